@@ -1,0 +1,211 @@
+/**
+ * @file curve.c
+ * Contact point, curvature and curve phase of circles and ellipses (MATH.md).
+ */
+#include "curve.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "pb_math.h"
+#include "pb_status.h"
+
+/* Aspect ratios outside this range are refused: the tables are checked to
+ * 1e-4 rad on 0.2..5 and stay well inside it on 0.1..10. */
+#define ASPECT_MIN 0.1f
+#define ASPECT_MAX 10.0f
+#define LIMIT_CENTER 1000.0f
+#define LIMIT_ROTATION 1000.0f
+
+#define TABLE_STEP (PB_HALF_PI / (float)PB_PHASE_TABLE_INTERVALS)
+
+/* 5-point Gauss-Legendre on [-1, 1]: the arc-length integrand is analytic,
+ * so per-interval error is far below float resolution. */
+static const float GL_NODE[5] = {-0.9061798459386640f, -0.5384693101056831f, 0.0f,
+                                 0.5384693101056831f, 0.9061798459386640f};
+static const float GL_WEIGHT[5] = {0.2369268850561891f, 0.4786286704993665f, 0.5688888888888889f,
+                                   0.4786286704993665f, 0.2369268850561891f};
+
+/* |dc/dt| of the ellipse (a cos t, b sin t), m/rad. */
+static float arcSpeed(float a, float b, float t) {
+  float s, c;
+  pbSinCos(t, &s, &c);
+  return sqrtf(a * a * s * s + b * b * c * c);
+}
+
+static int32_t checkParams(const pbCurveParams_t* p) {
+  if (p->kind != PB_CURVE_CIRCLE && p->kind != PB_CURVE_ELLIPSE) {
+    return PB_ERR_CURVE_KIND;
+  }
+  if (p->direction != PB_DIRECTION_CCW && p->direction != PB_DIRECTION_CW) {
+    return PB_ERR_CURVE_DIRECTION;
+  }
+  if (!pbIsFinite(p->a) || !(p->a > 0.0f)) {
+    return PB_ERR_CURVE_A;
+  }
+  if (!pbIsFinite(p->b) || !(p->b > 0.0f)) {
+    return PB_ERR_CURVE_B;
+  }
+  if (p->kind == PB_CURVE_CIRCLE && p->b != p->a) {
+    return PB_ERR_CURVE_B;
+  }
+  const float aspect = p->b / p->a;
+  if (!(aspect >= ASPECT_MIN && aspect <= ASPECT_MAX)) {
+    return PB_ERR_CURVE_B;
+  }
+  if (!pbIsFinite(p->centerX) || !pbIsFinite(p->centerY) || fabsf(p->centerX) > LIMIT_CENTER ||
+      fabsf(p->centerY) > LIMIT_CENTER) {
+    return PB_ERR_CURVE_CENTER;
+  }
+  if (!pbIsFinite(p->rotation) || fabsf(p->rotation) > LIMIT_ROTATION) {
+    return PB_ERR_CURVE_ROTATION;
+  }
+  return PB_OK;
+}
+
+/* Quarter-turn arc length by compensated summation of per-interval
+ * quadratures, then normalised so that P(pi/2) = pi/2 exactly. */
+static void buildPhaseTable(pbCurve_t* curve) {
+  const float a = curve->params.a;
+  const float b = curve->params.b;
+  float sigma[PB_PHASE_TABLE_INTERVALS + 1];
+  float sum = 0.0f;
+  float carry = 0.0f;
+  sigma[0] = 0.0f;
+  for (int i = 0; i < PB_PHASE_TABLE_INTERVALS; i++) {
+    const float mid = ((float)i + 0.5f) * TABLE_STEP;
+    float piece = 0.0f;
+    for (int q = 0; q < 5; q++) {
+      piece += GL_WEIGHT[q] * arcSpeed(a, b, mid + 0.5f * TABLE_STEP * GL_NODE[q]);
+    }
+    piece *= 0.5f * TABLE_STEP;
+    /* Kahan summation: 64 pieces would otherwise lose ~1e-5 relative. */
+    const float y = piece - carry;
+    const float t = sum + y;
+    carry = (t - sum) - y;
+    sum = t;
+    sigma[i + 1] = sum;
+  }
+  const float quarter = sum;
+  curve->perimeter = 4.0f * quarter;
+  const float toPhase = PB_HALF_PI / quarter;
+  for (int i = 0; i <= PB_PHASE_TABLE_INTERVALS; i++) {
+    curve->phase[i] = sigma[i] * toPhase;
+    curve->phaseSlope[i] = arcSpeed(a, b, (float)i * TABLE_STEP) * toPhase;
+  }
+  curve->phase[PB_PHASE_TABLE_INTERVALS] = PB_HALF_PI;
+}
+
+int32_t pbCurveInit(pbCurve_t* curve, const pbCurveParams_t* params) {
+  if (curve == 0 || params == 0) {
+    return PB_ERR_NULL;
+  }
+  memset(curve, 0, sizeof(*curve));
+  const int32_t status = checkParams(params);
+  if (status != PB_OK) {
+    return status;
+  }
+  curve->params = *params;
+  pbSinCos(params->rotation, &curve->sinRot, &curve->cosRot);
+  const float big = fmaxf(params->a, params->b);
+  const float small = fminf(params->a, params->b);
+  curve->kappaMax = big / (small * small);
+  curve->kappaMin = small / (big * big);
+  if (params->kind == PB_CURVE_CIRCLE) {
+    curve->perimeter = PB_TWO_PI * params->a;
+  } else {
+    buildPhaseTable(curve);
+  }
+  return PB_OK;
+}
+
+/* P(t) for t in [0, 2 pi): quarter-wave symmetry of the ellipse,
+ * P(pi - t) = pi - P(t) and P(t + pi) = P(t) + pi. */
+static float tablePhase(const pbCurve_t* curve, float t) {
+  int32_t quadrant = (int32_t)(t * (1.0f / PB_HALF_PI));
+  if (quadrant < 0) {
+    quadrant = 0;
+  } else if (quadrant > 3) {
+    quadrant = 3;
+  }
+  float tau = t - (float)quadrant * PB_HALF_PI;
+  const bool odd = (quadrant & 1) != 0;
+  if (odd) {
+    tau = PB_HALF_PI - tau;
+  }
+  const float x = tau * (1.0f / TABLE_STEP);
+  int32_t i = (int32_t)x;
+  if (i < 0) {
+    i = 0;
+  } else if (i > PB_PHASE_TABLE_INTERVALS - 1) {
+    i = PB_PHASE_TABLE_INTERVALS - 1;
+  }
+  const float s = x - (float)i;
+  const float s2 = s * s;
+  const float s3 = s2 * s;
+  /* Cubic Hermite with exact slopes (h00, h10, h01, h11 basis). */
+  const float p = (2.0f * s3 - 3.0f * s2 + 1.0f) * curve->phase[i] +
+                  (s3 - 2.0f * s2 + s) * TABLE_STEP * curve->phaseSlope[i] +
+                  (-2.0f * s3 + 3.0f * s2) * curve->phase[i + 1] +
+                  (s3 - s2) * TABLE_STEP * curve->phaseSlope[i + 1];
+  const float inQuadrant = odd ? PB_HALF_PI - p : p;
+  return pbWrapTwoPi((float)quadrant * PB_HALF_PI + inQuadrant);
+}
+
+void pbCurveToLocal(const pbCurve_t* curve, float x, float y, float theta, float* xl, float* yl,
+                    float* thetal) {
+  const float dx = x - curve->params.centerX;
+  const float dy = y - curve->params.centerY;
+  const float mirror = (float)curve->params.direction;
+  *xl = curve->cosRot * dx + curve->sinRot * dy;
+  *yl = mirror * (-curve->sinRot * dx + curve->cosRot * dy);
+  *thetal = mirror * (theta - curve->params.rotation);
+}
+
+void pbCurveFromLocal(const pbCurve_t* curve, float xl, float yl, float* x, float* y) {
+  const float yb = (float)curve->params.direction * yl;
+  *x = curve->params.centerX + curve->cosRot * xl - curve->sinRot * yb;
+  *y = curve->params.centerY + curve->sinRot * xl + curve->cosRot * yb;
+}
+
+void pbCurveEvalLocal(const pbCurve_t* curve, float thetal, pbCurveLocal_t* out) {
+  float s, c;
+  pbSinCos(thetal, &s, &c);
+  out->sinTheta = s;
+  out->cosTheta = c;
+  const float a = curve->params.a;
+  if (curve->params.kind == PB_CURVE_CIRCLE) {
+    out->contactX = a * s;
+    out->contactY = -a * c;
+    out->kappa = 1.0f / a;
+    out->phase = pbWrapTwoPi(thetal - PB_HALF_PI);
+    return;
+  }
+  const float b = curve->params.b;
+  const float a2 = a * a;
+  const float b2 = b * b;
+  /* Support function h: distance from the centre to the tangent line. */
+  const float h = sqrtf(a2 * s * s + b2 * c * c);
+  out->contactX = a2 * s / h;
+  out->contactY = -b2 * c / h;
+  out->kappa = h * h * h / (a2 * b2);
+  /* Eccentric angle of the contact point, by atan2: no branch jump. */
+  const float t = pbWrapTwoPi(pbAtan2(-b * c, a * s));
+  out->phase = tablePhase(curve, t);
+}
+
+void pbCurveEval(const pbCurve_t* curve, float theta, pbCurvePoint_t* out) {
+  float xl, yl, thetal;
+  pbCurveToLocal(curve, curve->params.centerX, curve->params.centerY, theta, &xl, &yl, &thetal);
+  pbCurveLocal_t local;
+  pbCurveEvalLocal(curve, thetal, &local);
+  pbCurveFromLocal(curve, local.contactX, local.contactY, &out->contactX, &out->contactY);
+  out->kappa = local.kappa;
+  out->phase = local.phase;
+}
+
+float pbCurvePhase(const pbCurve_t* curve, float theta) {
+  pbCurvePoint_t point;
+  pbCurveEval(curve, theta, &point);
+  return point.phase;
+}

@@ -1,0 +1,88 @@
+"""Swarm simulation of unicycles under the C law (the bare law, no app).
+
+The loop runs in C (``pbSimRun``); this module sets it up, adds optional
+pose noise, and returns the record as arrays. Rates, noise and duration are
+explicit arguments: nothing here has a default that a mission does not state.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from .core import SIM_FIELDS, Law, LawConfig, sim_run
+
+#: Steps simulated per call into C between progress reports.
+_CHUNK = 500
+
+
+@dataclass(frozen=True)
+class AgentStart:
+    """An agent's initial state: name, position (m), heading (rad)."""
+
+    name: str
+    x: float
+    y: float
+    theta: float
+
+
+@dataclass
+class SimResult:
+    """Record of a simulation, one row per control sample.
+
+    Arrays are (steps, N): ``x``, ``y`` (m), ``theta`` (rad), ``psi`` (curve
+    phase, rad), ``u`` (commanded turn rate, rad/s), ``e`` (|e_k|, m); ``t``
+    (steps,) in s.
+    """
+
+    law: Law
+    names: list[str]
+    t: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    theta: np.ndarray
+    psi: np.ndarray
+    u: np.ndarray
+    e: np.ndarray
+
+
+def simulate(
+    config: LawConfig,
+    agents: Sequence[AgentStart],
+    duration_s: float,
+    pose_noise: tuple[float, float] = (0.0, 0.0),
+    seed: int = 0,
+    progress: Callable[[int, int], None] | None = None,
+) -> SimResult:
+    """Fly ``agents`` under the law for ``duration_s`` at ``config.rate_hz``.
+
+    ``pose_noise`` is the standard deviation of the measurement error of
+    position (m, per axis) and heading (rad), white and Gaussian;
+    ``progress(done, total)`` is called between chunks of steps.
+    """
+    if len(agents) != config.n_agents:
+        raise ValueError(f"{len(agents)} agents given but the law is configured for {config.n_agents}")
+    law = Law(config)
+    n = len(agents)
+    steps = int(round(duration_s * config.rate_hz)) + 1
+    state = np.array([[a.x, a.y, a.theta] for a in agents], dtype=float)
+    u_held = np.zeros(n)
+    rng = np.random.default_rng(seed)
+    scale = np.array([pose_noise[0], pose_noise[0], pose_noise[1]], dtype=float)
+    noisy = bool(np.any(scale > 0))
+    records = []
+    done = 0
+    while done < steps:
+        chunk = min(_CHUNK, steps - done)
+        noise = rng.standard_normal((chunk, n, 3)) * scale if noisy else None
+        state, u_held, rec = sim_run(law, state, u_held, chunk, noise)
+        records.append(rec)
+        done += chunk
+        if progress is not None:
+            progress(done, steps)
+    record = np.concatenate(records, axis=0).astype(float)
+    fields = {name: record[:, :, i] for i, name in enumerate(SIM_FIELDS)}
+    t = np.arange(steps) / config.rate_hz
+    return SimResult(law=law, names=[a.name for a in agents], t=t, **fields)
