@@ -9,9 +9,10 @@ from __future__ import annotations
 
 import ctypes
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Literal, Sequence
+from typing import Literal
 
 import numpy as np
 
@@ -136,7 +137,17 @@ class _SimAgent(ctypes.Structure):
     ]
 
 
-_MIRRORS = [_CurveParams, _Curve, _LawConfig, _Law, _Pose, _Peer, _LawOutput, _CurvePoint, _SimAgent]
+_MIRRORS = [
+    _CurveParams,
+    _Curve,
+    _LawConfig,
+    _Law,
+    _Pose,
+    _Peer,
+    _LawOutput,
+    _CurvePoint,
+    _SimAgent,
+]
 
 
 def library_path() -> Path:
@@ -436,7 +447,9 @@ def sim_run(
     state, the new held turn rates and the record (n_steps, N, len(SIM_FIELDS)).
     """
     n = state.shape[0]
-    agents = (_SimAgent * n)(*[_SimAgent(s[0], s[1], s[2], u) for s, u in zip(state, u_held)])
+    agents = (_SimAgent * n)(
+        *[_SimAgent(s[0], s[1], s[2], u) for s, u in zip(state, u_held, strict=True)]
+    )
     record = np.zeros((n_steps, n, len(SIM_FIELDS)), dtype=np.float32)
     noise_ptr = None
     if noise is not None:

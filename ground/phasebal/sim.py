@@ -63,7 +63,9 @@ def simulate(
     ``progress(done, total)`` is called between chunks of steps.
     """
     if len(agents) != config.n_agents:
-        raise ValueError(f"{len(agents)} agents given but the law is configured for {config.n_agents}")
+        raise ValueError(
+            f"{len(agents)} agents given but the law is configured for {config.n_agents}"
+        )
     law = Law(config)
     n = len(agents)
     steps = int(round(duration_s * config.rate_hz)) + 1

@@ -1,0 +1,109 @@
+#!/usr/bin/env python3
+"""Compile drone C sources for the Crazyflie's Cortex-M4F and check their objects.
+
+Usage: python tools/arm_check.py [-I DIR ...] [FILE.c ...]
+With no files, checks the control core (firmware/app_phasebal/src core modules).
+
+Each file is compiled with the firmware's own flags plus -Wextra, warnings as
+errors; the undefined symbols of every object are then searched for
+double-precision helpers (__aeabi_d*, __aeabi_f2d, ...) and double math
+functions (sin, sqrt, ...): the M4F has a single-precision FPU only, so each
+of those is a slow software call and a mistake in drone code.
+Exit status 0 when clean, 1 with the offending file and symbol otherwise.
+"""
+
+from __future__ import annotations
+
+import argparse
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+CORE = ["pb_math.c", "pb_status.c", "curve.c", "phase_law.c"]
+
+#: crazyflie-firmware's compiler flags for the Crazyflie 2.x (CRAZYFLIE.md), plus -Wextra.
+FIRMWARE_FLAGS = [
+    "-mcpu=cortex-m4",
+    "-mthumb",
+    "-mfloat-abi=hard",
+    "-mfpu=fpv4-sp-d16",
+    "-fno-math-errno",
+    "-Os",
+    "-Werror",
+    "-Wall",
+    "-Wextra",
+    "-Wdouble-promotion",
+    "-std=gnu11",
+    "-ffunction-sections",
+    "-fdata-sections",
+]
+
+_DOUBLE_MATH = (
+    "sin cos tan asin acos atan atan2 sqrt exp log log10 pow floor ceil "
+    "fabs fmod round trunc hypot sinh cosh tanh fmin fmax"
+).split()
+FORBIDDEN = re.compile(
+    r"^(__aeabi_d\w*|__aeabi_[fil]2d|__aeabi_ul2d|" + "|".join(_DOUBLE_MATH) + r")$"
+)
+
+
+def check(files: list[Path], includes: list[Path], gcc: str = "arm-none-eabi-gcc") -> list[str]:
+    """Compile each file and return the problems found (empty when clean)."""
+    problems = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for source in files:
+            obj = Path(tmp) / (source.stem + ".o")
+            cmd = [
+                gcc,
+                *FIRMWARE_FLAGS,
+                *[f"-I{d}" for d in includes],
+                "-c",
+                str(source),
+                "-o",
+                str(obj),
+            ]
+            build = subprocess.run(cmd, capture_output=True, text=True)
+            if build.returncode != 0:
+                problems.append(f"{source}: does not compile for Cortex-M4F:\n{build.stderr}")
+                continue
+            nm = subprocess.run(
+                ["arm-none-eabi-nm", "-u", str(obj)], capture_output=True, text=True, check=True
+            )
+            for line in nm.stdout.split("\n"):
+                symbol = line.split()[-1] if line.split() else ""
+                if FORBIDDEN.match(symbol):
+                    problems.append(
+                        f"{source}: references {symbol} (double precision on a float-only FPU)"
+                    )
+    return problems
+
+
+def main() -> int:
+    """Command-line entry point."""
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("-I", dest="includes", action="append", default=[], type=Path)
+    parser.add_argument("files", nargs="*", type=Path)
+    args = parser.parse_args()
+    if shutil.which("arm-none-eabi-gcc") is None:
+        print(
+            "arm-none-eabi-gcc not found: install Debian's gcc-arm-none-eabi and "
+            "libnewlib-arm-none-eabi",
+            file=sys.stderr,
+        )
+        return 2
+    src = ROOT / "firmware/app_phasebal/src"
+    files = args.files or [src / name for name in CORE]
+    problems = check(files, [src, *args.includes])
+    for problem in problems:
+        print(problem, file=sys.stderr)
+    if not problems:
+        print(f"{len(files)} file(s) clean for Cortex-M4F: no warnings, no double precision")
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
