@@ -173,3 +173,30 @@ def test_that_a_pose_past_the_boundary_still_steers_back():
     assert out.e_norm > 1.0
     assert out.u == pytest.approx(law.u_max)
     assert out.saturated
+
+
+def settling_time(t, x, threshold):
+    """Time after which x stays below threshold."""
+    above = np.nonzero(x >= threshold)[0]
+    return 0.0 if above.size == 0 else float(t[min(above[-1] + 1, t.size - 1)])
+
+
+@pytest.mark.parametrize(
+    "curve,table,gains,want",
+    [
+        (CIRCLE, PAPER_CIRCLE, (1.0, 0.5), (8.9, 9.8)),
+        (ELLIPSE, PAPER_ELLIPSE, (1.0, 0.5), (11.0, 12.2)),
+        (CIRCLE, PAPER_CIRCLE, (0.5, 0.5), (9.2, 15.1)),
+        (ELLIPSE, PAPER_ELLIPSE, (0.1, 0.1), (68.1, 87.7)),
+    ],
+    ids=["circle-1-0.5", "ellipse-1-0.5", "circle-0.5-0.5", "ellipse-0.1-0.1"],
+)
+def test_that_settling_times_match_the_continuous_time_reference(curve, table, gains, want):
+    # MATH.md's reference (continuous time): |p| < 0.01 and max|e| < 0.01 for good.
+    # 1 kHz sampling is continuous time to the resolution of that table.
+    kc, k = gains
+    result = simulate(config(curve, 3, kc=kc, k=k, rate_hz=1000), starts(table), want[1] + 10)
+    p = np.abs(np.mean(np.exp(1j * result.psi), axis=1))
+    assert settling_time(result.t, p, 0.01) == pytest.approx(want[0], abs=0.25)
+    assert settling_time(result.t, result.e.max(axis=1), 0.01) == pytest.approx(want[1], abs=0.25)
+    assert result.e.max() <= 0.51
