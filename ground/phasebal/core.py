@@ -199,6 +199,7 @@ def _load() -> ctypes.CDLL:
         ctypes.POINTER(_SimAgent),
         ctypes.c_int32,
         ctypes.c_int32,
+        ctypes.c_int32,
         ctypes.c_void_p,
         ctypes.c_void_p,
     ]
@@ -439,25 +440,29 @@ def sim_run(
     u_held: np.ndarray,
     n_steps: int,
     noise: np.ndarray | None = None,
+    substeps: int = 1,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Advance unicycles under the C law (``pbSimRun``).
 
     ``state`` is (N, 3) true x, y, theta; ``u_held`` (N,) the turn rates being
-    held; ``noise`` (n_steps, N, 3) measurement errors or None. Returns the new
-    state, the new held turn rates and the record (n_steps, N, len(SIM_FIELDS)).
+    held; ``noise`` (n_steps, N, 3) measurement errors or None; each control
+    period is recorded ``substeps`` times. Returns the new state, the new held
+    turn rates and the record (n_steps * substeps, N, len(SIM_FIELDS)).
     """
     n = state.shape[0]
     agents = (_SimAgent * n)(
         *[_SimAgent(s[0], s[1], s[2], u) for s, u in zip(state, u_held, strict=True)]
     )
-    record = np.zeros((n_steps, n, len(SIM_FIELDS)), dtype=np.float32)
+    record = np.zeros((n_steps * substeps, n, len(SIM_FIELDS)), dtype=np.float32)
     noise_ptr = None
     if noise is not None:
         noise = np.ascontiguousarray(noise, dtype=np.float32)
         if noise.shape != (n_steps, n, 3):
             raise ValueError(f"noise must have shape {(n_steps, n, 3)}, not {noise.shape}")
         noise_ptr = noise.ctypes.data
-    status = _lib.pbSimRun(ctypes.byref(law._c), agents, n, n_steps, noise_ptr, record.ctypes.data)
+    status = _lib.pbSimRun(
+        ctypes.byref(law._c), agents, n, n_steps, substeps, noise_ptr, record.ctypes.data
+    )
     _raise(StepError, status)
     new_state = np.array([[a.x, a.y, a.theta] for a in agents])
     new_u = np.array([a.u for a in agents], dtype=float)

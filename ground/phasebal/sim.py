@@ -7,6 +7,7 @@ explicit arguments: nothing here has a default that a mission does not state.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
@@ -16,6 +17,8 @@ from .core import SIM_FIELDS, Law, LawConfig, sim_run
 
 #: Steps simulated per call into C between progress reports.
 _CHUNK = 500
+#: Telemetry is recorded at least this often, whatever the control rate (rows/s).
+MIN_RECORD_RATE_HZ = 20.0
 
 
 @dataclass(frozen=True)
@@ -30,7 +33,8 @@ class AgentStart:
 
 @dataclass
 class SimResult:
-    """Record of a simulation, one row per control sample.
+    """Record of a simulation, one row per control sample (or several per
+    sample when the control rate is below :data:`MIN_RECORD_RATE_HZ`).
 
     Arrays are (steps, N): ``x``, ``y`` (m), ``theta`` (rad), ``psi`` (curve
     phase, rad), ``u`` (commanded turn rate, rad/s), ``e`` (|e_k|, m); ``t``
@@ -74,17 +78,20 @@ def simulate(
     rng = np.random.default_rng(seed)
     scale = np.array([pose_noise[0], pose_noise[0], pose_noise[1]], dtype=float)
     noisy = bool(np.any(scale > 0))
+    substeps = max(1, math.ceil(MIN_RECORD_RATE_HZ / config.rate_hz - 1e-9))
     records = []
     done = 0
     while done < steps:
         chunk = min(_CHUNK, steps - done)
         noise = rng.standard_normal((chunk, n, 3)) * scale if noisy else None
-        state, u_held, rec = sim_run(law, state, u_held, chunk, noise)
+        state, u_held, rec = sim_run(law, state, u_held, chunk, noise, substeps)
         records.append(rec)
         done += chunk
         if progress is not None:
             progress(done, steps)
     record = np.concatenate(records, axis=0).astype(float)
+    t = np.arange(steps * substeps) / (config.rate_hz * substeps)
+    keep = t <= duration_s + 1e-9
+    t, record = t[keep], record[keep]
     fields = {name: record[:, :, i] for i, name in enumerate(SIM_FIELDS)}
-    t = np.arange(steps) / config.rate_hz
     return SimResult(law=law, names=[a.name for a in agents], t=t, **fields)

@@ -29,19 +29,30 @@ static void propagate(pbSimAgent_t* agent, double v, double dt) {
   agent->theta = wrapPi(theta1);
 }
 
+static void recordRow(const pbLaw_t* law, const pbSimAgent_t* agent, float* r) {
+  const pbPose_t truth = {(float)agent->x, (float)agent->y, (float)agent->theta};
+  r[PB_SIM_X] = truth.x;
+  r[PB_SIM_Y] = truth.y;
+  r[PB_SIM_THETA] = truth.theta;
+  r[PB_SIM_PSI] = pbCurvePhase(&law->curve, truth.theta);
+  r[PB_SIM_U] = agent->u;
+  r[PB_SIM_E] = pbLawTubeError(law, &truth);
+}
+
 int32_t pbSimRun(const pbLaw_t* law, pbSimAgent_t* agents, int32_t nAgents, int32_t nSteps,
-                 const float* noise, float* record) {
+                 int32_t substeps, const float* noise, float* record) {
   if (law == 0 || agents == 0) {
     return PB_ERR_NULL;
   }
   if (!law->configured) {
     return PB_ERR_NOT_CONFIGURED;
   }
-  if (nAgents < 1 || nAgents > PB_MAX_AGENTS || nSteps < 0) {
+  if (nAgents < 1 || nAgents > PB_MAX_AGENTS || nSteps < 0 || substeps < 1 ||
+      substeps > PB_SIM_MAX_SUBSTEPS) {
     return PB_ERR_PEER_COUNT;
   }
   const double v = (double)law->config.speed;
-  const double dt = 1.0 / (double)law->config.rateHz;
+  const double dt = 1.0 / ((double)law->config.rateHz * (double)substeps);
   pbPose_t measured[PB_MAX_AGENTS];
   pbPeer_t peers[PB_MAX_AGENTS];
   for (int32_t step = 0; step < nSteps; step++) {
@@ -59,20 +70,16 @@ int32_t pbSimRun(const pbLaw_t* law, pbSimAgent_t* agents, int32_t nAgents, int3
       if (status != PB_OK) {
         return status;
       }
-      if (record) {
-        float* r = &record[((int64_t)step * nAgents + k) * PB_SIM_FIELDS];
-        const pbPose_t truth = {(float)agents[k].x, (float)agents[k].y, (float)agents[k].theta};
-        r[PB_SIM_X] = truth.x;
-        r[PB_SIM_Y] = truth.y;
-        r[PB_SIM_THETA] = truth.theta;
-        r[PB_SIM_PSI] = pbCurvePhase(&law->curve, truth.theta);
-        r[PB_SIM_U] = out.u;
-        r[PB_SIM_E] = pbLawTubeError(law, &truth);
-      }
       agents[k].u = out.u;
     }
-    for (int32_t k = 0; k < nAgents; k++) {
-      propagate(&agents[k], v, dt);
+    for (int32_t sub = 0; sub < substeps; sub++) {
+      for (int32_t k = 0; k < nAgents; k++) {
+        if (record) {
+          const int64_t row = ((int64_t)step * substeps + sub) * nAgents + k;
+          recordRow(law, &agents[k], &record[row * PB_SIM_FIELDS]);
+        }
+        propagate(&agents[k], v, dt);
+      }
     }
   }
   return PB_OK;

@@ -27,6 +27,9 @@ enum {
   PB_SIM_FIELDS
 };
 
+/** Most record rows per control period. */
+#define PB_SIM_MAX_SUBSTEPS 100
+
 /** True state of one simulated agent. */
 typedef struct {
   double x, y, theta;  /**< m, m, rad */
@@ -34,12 +37,15 @@ typedef struct {
 } pbSimAgent_t;
 
 /**
- * Advance the swarm by nSteps control periods.
- * @param noise   nSteps * nAgents * 3 pose-measurement errors (m, m, rad), or NULL
- * @param record  nSteps * nAgents * PB_SIM_FIELDS floats, or NULL
+ * Advance the swarm by nSteps control periods, each flown in `substeps`
+ * equal pieces of exact arc and recorded at the start of each piece, so that
+ * a slow control loop can still be recorded densely.
+ * @param substeps 1..PB_SIM_MAX_SUBSTEPS
+ * @param noise    nSteps * nAgents * 3 pose-measurement errors (m, m, rad), or NULL
+ * @param record   nSteps * substeps * nAgents * PB_SIM_FIELDS floats, or NULL
  * @return PB_OK or the first law status that was not PB_OK
  */
 int32_t pbSimRun(const pbLaw_t* law, pbSimAgent_t* agents, int32_t nAgents, int32_t nSteps,
-                 const float* noise, float* record);
+                 int32_t substeps, const float* noise, float* record);
 
 #endif /* UNICYCLE_SWARM_H */

@@ -18,7 +18,7 @@ static const pbStatusText_t STATUS_TEXT[] = {
   {PB_ERR_CURVE_A, "curve.a", "semi-axis a (circle: radius) must be finite and > 0, and b/a within 0.1..10"},
   {PB_ERR_CURVE_B, "curve.b", "semi-axis b must be finite and > 0, b/a within 0.1..10, and equal to a for a circle"},
   {PB_ERR_CURVE_CENTER, "curve.center", "centre must be finite and within 1000 m of the origin"},
-  {PB_ERR_CURVE_ROTATION, "curve.rotation_deg", "rotation must be finite and within +-1000 rad"},
+  {PB_ERR_CURVE_ROTATION, "curve.rotation_deg", "rotation must be finite and at most 1000 rad (57295 deg) in magnitude"},
   {PB_ERR_KC, "law.Kc", "barrier gain Kc must be finite and > 0 (it is a length: scale it with the curve)"},
   {PB_ERR_K, "law.K", "coupling gain K must be finite (> 0 balances, < 0 synchronizes)"},
   {PB_ERR_DELTA, "law.delta", "tube half-width delta must be finite and > 0"},

@@ -1,0 +1,593 @@
+/**
+ * @file app_phasebal.c
+ * The Crazyflie app: thin glue between the firmware and the pure modules.
+ *
+ *  - mission_link: app-channel frames <-> decoded configuration/commands
+ *  - mission_fsm:  states, failsafes, what to fly
+ *  - phase_law:    the turn rate (once per control period)
+ *  - peer_table:   beacons heard, their ages, the TDMA beacon schedule
+ *
+ * One task (appMain) wakes with vTaskDelayUntil at the control ticks
+ * (law.rate_hz, >= 50 Hz, so streamed setpoints are <= 20 ms apart and the
+ * commander watchdog never fires) and at this agent's beacon slots. The P2P
+ * callback (syslink task) only copies the packet into a ring and returns.
+ *
+ * Heading modes (law.heading_mode):
+ *  yaw     - the paper's: body-frame vx = v, yaw rate = u, heading = estimated yaw
+ *  virtual - heading integrated onboard, world-frame velocity v e^{i theta}, yaw held
+ *
+ * Landing is always: stop streaming, crtpCommanderHighLevelLand, then
+ * commanderRelaxPriority (relaxing first would let the stopped HL planner
+ * output "motors off").
+ */
+#include <math.h>
+#include <stdbool.h>
+#include <stdint.h>
+#include <string.h>
+
+#include "app.h"
+#include "FreeRTOS.h"
+#include "task.h"
+
+#include "app_channel.h"
+#include "commander.h"
+#include "crtp_commander_high_level.h"
+#include "log.h"
+#include "param.h"
+#include "pm.h"
+#include "radiolink.h"
+#include "supervisor.h"
+
+#define DEBUG_MODULE "PHASEBAL"
+#include "debug.h"
+
+#include "mission_fsm.h"
+#include "mission_link.h"
+#include "pb_math.h"
+#include "pb_status.h"
+#include "peer_table.h"
+#include "phase_law.h"
+
+/** P2P port of the phase beacons (4 bits). */
+#define BEACON_P2P_PORT 0x05u
+/** P2P packets buffered between the callback and the app task. */
+#define P2P_RING 16u
+/** App-channel packets handled per control step at most. */
+#define APPCHANNEL_PER_STEP 8
+/** Status frames to the ground every this many ms. */
+#define STATUS_PERIOD_MS 250u
+/** Control period before a mission sets one (and while idle), ms. */
+#define IDLE_PERIOD_MS 20u
+#define TAKEOFF_DURATION_S 2.0f
+#define LAND_DURATION_S 2.5f
+#define GOTO_SPEED_M_S 0.5f
+#define RAD_TO_DEG 57.29577951308232f
+#define DEG_TO_RAD 0.017453292519943295f
+/** Controller / estimator values the mission needs (stabilizer.controller PID, estimator Kalman). */
+#define CONTROLLER_PID 1
+#define ESTIMATOR_KALMAN 2
+/** Status bit set while a peer is silent (older than the peer timeout) in RUN. */
+#define HEADING_MODE_YAW 0
+#define HEADING_MODE_VIRTUAL 1
+
+typedef struct {
+  uint8_t size;
+  uint8_t data[P2P_MAX_DATA_SIZE];
+  uint32_t tick;
+} p2pSlot_t;
+
+/* --- state (firmware style: static, one instance) ------------------------- */
+static pbFsm_t fsm;
+static pbLaw_t law;
+static pbMissionLink_t link;
+static pbMissionConfig_t mission;
+static pbPeerTable_t peerTable;
+static pbPeer_t peerList[PB_MAX_AGENTS];
+
+static p2pSlot_t p2pRing[P2P_RING];
+static volatile uint32_t p2pHead;
+static volatile uint32_t p2pTail;
+static volatile uint32_t p2pOverflow;
+
+static logVarId_t idX, idY, idZ, idYaw, idPoseTick;
+static paramVarId_t idController, idEstimator;
+
+static uint32_t periodMs = IDLE_PERIOD_MS;
+static bool haveMission;
+static uint32_t heartbeatTick;
+static bool poseSeen;
+static uint16_t lastPoseTick16;
+static uint32_t lastPoseTick;
+static uint32_t lastStatusTick;
+static int32_t prevState;
+static float virtualTheta;   /* rad */
+static float yawHoldDeg;     /* deg */
+static float uApplied;       /* rad/s */
+static bool inTube;
+static bool saturated;
+
+/* --- logs and params (the user-facing API, see the bottom) ----------------- */
+static float logPsi;
+static float logU;
+static float logE;
+static float logTheta;
+static uint8_t logState;
+static uint8_t logPeers;
+static uint8_t logLastErr;
+static uint8_t logLoss;
+static uint32_t statusRecord;
+static uint16_t logMissionId;
+static uint8_t abortRequest;
+
+/* P2P callback, syslink task: copy and return. */
+static void p2pReceive(P2PPacket* p) {
+  if (p == 0 || p->port != BEACON_P2P_PORT || p->size == 0u || p->size > PB_LINK_MAX_FRAME) {
+    return;
+  }
+  const uint32_t head = p2pHead;
+  if (head - p2pTail >= P2P_RING) {
+    p2pOverflow++;
+    return;
+  }
+  p2pSlot_t* slot = &p2pRing[head % P2P_RING];
+  slot->size = p->size;
+  memcpy(slot->data, p->data, p->size);
+  slot->tick = xTaskGetTickCount();
+  __sync_synchronize();
+  p2pHead = head + 1u;
+}
+
+/* Param callback (param task): only raise a flag for the app task. */
+static void abortRequested(void) {
+  /* handled in the control step */
+}
+
+static void drainBeacons(void) {
+  for (uint32_t n = 0; n < P2P_RING && p2pTail != p2pHead; n++) {
+    const p2pSlot_t* slot = &p2pRing[p2pTail % P2P_RING];
+    pbLinkBeacon_t beacon;
+    if (haveMission && pbLinkDecodeBeacon(slot->data, slot->size, &beacon) &&
+        beacon.missionId == mission.missionId) {
+      /* Every beacon aligns the schedule; only phases of running peers count. */
+      (void)pbPeerTableRecord(&peerTable, beacon.sender, beacon.phase, beacon.state == PB_FSM_RUN,
+                              beacon.seq, slot->tick);
+    }
+    __sync_synchronize();
+    p2pTail = p2pTail + 1u;
+  }
+}
+
+static uint8_t agentFlags(const pbFsmInput_t* in) {
+  uint8_t flags = 0;
+  if (inTube) {
+    flags |= PB_AGENT_FLAG_IN_TUBE;
+  }
+  if (saturated) {
+    flags |= PB_AGENT_FLAG_SATURATED;
+  }
+  if (in->mocapAgeS >= 0.0f && in->mocapAgeS <= fsm.limits.mocapTimeoutS) {
+    flags |= PB_AGENT_FLAG_MOCAP_FRESH;
+  }
+  if (in->batteryLow) {
+    flags |= PB_AGENT_FLAG_BATTERY_LOW;
+  }
+  return flags;
+}
+
+static void sendBeacon(uint8_t flags) {
+  static P2PPacket packet;
+  pbLinkBeacon_t beacon;
+  beacon.phase = logPsi;
+  beacon.missionId = mission.missionId;
+  beacon.sender = (uint8_t)mission.agentIndex;
+  beacon.state = (uint8_t)fsm.state;
+  beacon.flags = flags;
+  beacon.seq = 0;
+  const size_t len = pbLinkEncodeBeacon(&link, &beacon, packet.data);
+  if (len > 0u) {
+    packet.port = BEACON_P2P_PORT;
+    packet.size = (uint8_t)len;
+    (void)radiolinkSendP2PPacketBroadcast(&packet);
+  }
+}
+
+static void sendFrame(uint8_t* frame, size_t len) {
+  if (len > 0u) {
+    (void)appchannelSendDataPacket(frame, len);
+  }
+}
+
+/* Mission configuration -> law + state machine, every field checked. */
+static int32_t acceptMission(const pbMissionConfig_t* cfg, float nowS) {
+  if (pbFsmIsAirborne(&fsm)) {
+    return -1;
+  }
+  pbLaw_t candidate;
+  int32_t status = pbLawInit(&candidate, &cfg->law);
+  if (status != PB_OK) {
+    return status;
+  }
+  if (cfg->law.rateHz < 50.0f) {
+    return PB_APP_ERR_RATE_LOW;
+  }
+  if (cfg->agentIndex < 0 || cfg->agentIndex >= cfg->law.nAgents) {
+    return PB_APP_ERR_AGENT_INDEX;
+  }
+  if (cfg->headingMode != HEADING_MODE_YAW && cfg->headingMode != HEADING_MODE_VIRTUAL) {
+    return PB_APP_ERR_HEADING_MODE;
+  }
+  pbFsmLimits_t limits;
+  memset(&limits, 0, sizeof(limits));
+  limits.height = cfg->height;
+  limits.startX = cfg->startX;
+  limits.startY = cfg->startY;
+  limits.startHeading = cfg->startHeading;
+  limits.delta = cfg->law.delta;
+  limits.tubeMargin = cfg->tubeMargin / cfg->law.delta; /* wire: metres beyond delta */
+  for (int32_t i = 0; i < 3; i++) {
+    limits.arenaMin[i] = cfg->arenaMin[i];
+    limits.arenaMax[i] = cfg->arenaMax[i];
+  }
+  limits.mocapTimeoutS = (float)cfg->mocapTimeoutMs * 0.001f;
+  limits.heartbeatTimeoutS = (float)cfg->heartbeatTimeoutMs * 0.001f;
+  limits.batteryMinV = cfg->batteryMinV;
+  limits.takeoffDurationS = TAKEOFF_DURATION_S;
+  limits.gotoSpeed = GOTO_SPEED_M_S;
+  limits.landDurationS = LAND_DURATION_S;
+  status = pbFsmCheckLimits(&limits);
+  if (status != PB_APP_OK) {
+    return status;
+  }
+  const pbPose_t start = {cfg->startX, cfg->startY, cfg->startHeading};
+  if (!(pbLawTubeError(&candidate, &start) < cfg->law.delta)) {
+    return PB_APP_ERR_START_TUBE;
+  }
+  if (pbFsmConfigure(&fsm, &limits, nowS) != PB_FSM_RESULT_OK) {
+    return -1;
+  }
+  law = candidate;
+  mission = *cfg;
+  haveMission = true;
+  periodMs = (uint32_t)(1000.0f / cfg->law.rateHz);
+  if (periodMs < 1u) {
+    periodMs = 1u;
+  }
+  const uint32_t now = xTaskGetTickCount();
+  (void)pbPeerTableInit(&peerTable, cfg->law.nAgents, cfg->agentIndex, now);
+  pbLinkSetAgent(&link, cfg->agentIndex);
+  heartbeatTick = now;
+  /* velocity_body needs the PID controller; MoCap yaw needs the Kalman estimator. */
+  if (PARAM_VARID_IS_VALID(idController)) {
+    paramSetInt(idController, CONTROLLER_PID);
+  }
+  if (PARAM_VARID_IS_VALID(idEstimator)) {
+    paramSetInt(idEstimator, ESTIMATOR_KALMAN);
+  }
+  DEBUG_PRINT("mission %u accepted: agent %d of %d, %s heading\n", (unsigned)cfg->missionId,
+              (int)cfg->agentIndex, (int)cfg->law.nAgents,
+              cfg->headingMode == HEADING_MODE_YAW ? "yaw" : "virtual");
+  return PB_OK;
+}
+
+static void readInputs(uint32_t now, pbFsmInput_t* in) {
+  memset(in, 0, sizeof(*in));
+  in->nowS = (float)now * 0.001f;
+  in->x = logGetFloat(idX);
+  in->y = logGetFloat(idY);
+  in->z = logGetFloat(idZ);
+  /* locSrvZ.tick is the uint16 tick of the last external pose: track changes
+   * into a 32-bit tick so the age survives the 65 s wrap. */
+  const uint16_t tick16 = (uint16_t)logGetUint(idPoseTick);
+  if (tick16 != lastPoseTick16) {
+    lastPoseTick16 = tick16;
+    lastPoseTick = now - (uint16_t)((uint16_t)now - tick16);
+    poseSeen = true;
+  }
+  in->mocapAgeS = poseSeen ? (float)(now - lastPoseTick) * 0.001f : -1.0f;
+  in->heartbeatAgeS = (float)(now - heartbeatTick) * 0.001f;
+  in->eNorm = logE;
+  in->vbat = pmGetBatteryVoltage();
+  in->batteryLow = pmIsBatteryLow();
+  in->trajectoryFinished = crtpCommanderHighLevelIsTrajectoryFinished();
+  in->flying = supervisorIsFlying();
+  in->tumbled = supervisorIsTumbled();
+}
+
+static void handleGround(uint32_t now, const pbFsmInput_t* in) {
+  static uint8_t rx[APPCHANNEL_MTU];
+  static uint8_t tx[PB_LINK_MAX_FRAME];
+  for (int32_t n = 0; n < APPCHANNEL_PER_STEP; n++) {
+    const size_t len = appchannelReceiveDataPacket(rx, sizeof(rx), 0);
+    if (len == 0u) {
+      return;
+    }
+    pbLinkEvent_t ev;
+    pbLinkHandleGround(&link, rx, len, &ev);
+    switch (ev.kind) {
+      case PB_LINK_EVENT_HELLO:
+        if (ev.peerVersion != PB_PROTOCOL_VERSION) {
+          pbFsmSetError(&fsm, PB_APP_ERR_VERSION);
+        }
+        sendFrame(tx, pbLinkEncodeHelloReply(&link, ev.peerVersion, tx));
+        break;
+      case PB_LINK_EVENT_COMMAND_REFUSED:
+        pbFsmSetError(&fsm, PB_APP_ERR_VERSION);
+        sendFrame(tx, pbLinkEncodeCommandAck(&link, haveMission ? mission.missionId : 0u, ev.command,
+                                             PB_RESULT_VERSION_MISMATCH, PB_PROTOCOL_VERSION,
+                                             (uint8_t)fsm.state, ev.seq, tx));
+        break;
+      case PB_LINK_EVENT_FOREIGN:
+        pbFsmSetError(&fsm, PB_APP_ERR_VERSION);
+        break;
+      case PB_LINK_EVENT_COMMAND: {
+        uint8_t result;
+        int32_t detail = 0;
+        if (ev.command != PB_CMD_ABORT && (!haveMission || ev.missionId != mission.missionId)) {
+          result = haveMission ? PB_RESULT_WRONG_MISSION : PB_RESULT_NOT_CONFIGURED;
+        } else {
+          heartbeatTick = now;
+          result = (uint8_t)pbFsmCommand(&fsm, ev.command, in, &detail);
+        }
+        sendFrame(tx, pbLinkEncodeCommandAck(&link, haveMission ? mission.missionId : 0u, ev.command, result,
+                                             (uint8_t)detail, (uint8_t)fsm.state, ev.seq, tx));
+        break;
+      }
+      case PB_LINK_EVENT_CONFIG: {
+        const int32_t status = acceptMission(&ev.config, in->nowS);
+        uint8_t result = PB_RESULT_OK;
+        uint8_t detail = 0;
+        if (status == -1) {
+          result = PB_RESULT_WRONG_STATE;
+        } else if (status != PB_OK) {
+          result = PB_RESULT_CONFIG_INVALID;
+          detail = (uint8_t)status;
+          pbFsmSetError(&fsm, status);
+        }
+        sendFrame(tx, pbLinkEncodeConfigAck(&link, ev.crc, ev.missionId, result, detail, tx));
+        break;
+      }
+      case PB_LINK_EVENT_CONFIG_REFUSED:
+        sendFrame(tx, pbLinkEncodeConfigAck(&link, ev.crc, ev.missionId, ev.result, ev.detail, tx));
+        break;
+      default:
+        break;
+    }
+  }
+}
+
+/* Safe hand-over to the HL planner (CRAZYFLIE.md): the caller has already
+ * stopped streaming; land first, relax the priority last. */
+static void landNow(void) {
+  if (crtpCommanderHighLevelLand(0.0f, LAND_DURATION_S) != 0) {
+    pbFsmSetError(&fsm, PB_APP_ERR_HL);
+  }
+  commanderRelaxPriority();
+}
+
+static void streamHover(void) {
+  setpoint_t sp;
+  memset(&sp, 0, sizeof(sp));
+  sp.mode.x = modeVelocity;
+  sp.mode.y = modeVelocity;
+  sp.mode.z = modeAbs;
+  sp.mode.yaw = modeVelocity;
+  sp.position.z = fsm.limits.height;
+  sp.velocity_body = false;
+  commanderSetSetpoint(&sp, COMMANDER_PRIORITY_EXTRX);
+}
+
+static void streamLaw(const pbFsmInput_t* in) {
+  const float yawRad = logGetFloat(idYaw) * DEG_TO_RAD;
+  const float theta = (mission.headingMode == HEADING_MODE_YAW) ? yawRad : virtualTheta;
+  const pbPose_t pose = {in->x, in->y, pbWrapPi(theta)};
+  const int32_t nPeers = pbPeerTableFill(&peerTable, xTaskGetTickCount(), peerList);
+  pbLawOutput_t out;
+  const int32_t status = pbLawStep(&law, &pose, uApplied, peerList, nPeers, &out);
+  if (status != PB_OK) {
+    pbFsmFailsafe(&fsm, PB_APP_ERR_LAW_STEP, in->nowS);
+    pbFsmSetError(&fsm, status);
+    landNow();
+    return;
+  }
+  uApplied = out.u;
+  logPsi = out.phase;
+  logU = out.u;
+  logE = out.eNorm;
+  logTheta = pose.theta;
+  inTube = out.eNorm < law.config.delta;
+  saturated = out.saturated != 0;
+  const float v = law.config.speed;
+  setpoint_t sp;
+  memset(&sp, 0, sizeof(sp));
+  sp.mode.x = modeVelocity;
+  sp.mode.y = modeVelocity;
+  sp.mode.z = modeAbs;
+  sp.position.z = fsm.limits.height;
+  if (mission.headingMode == HEADING_MODE_YAW) {
+    sp.mode.yaw = modeVelocity;
+    sp.attitudeRate.yaw = out.u * RAD_TO_DEG; /* + = CCW */
+    sp.velocity.x = v;
+    sp.velocity.y = 0.0f;
+    sp.velocity_body = true;
+  } else {
+    float s, c;
+    pbSinCos(pose.theta, &s, &c);
+    sp.mode.yaw = modeAbs;
+    sp.attitude.yaw = yawHoldDeg;
+    sp.velocity.x = v * c;
+    sp.velocity.y = v * s;
+    sp.velocity_body = false;
+    virtualTheta = pbWrapPi(virtualTheta + out.u * law.period);
+  }
+  commanderSetSetpoint(&sp, COMMANDER_PRIORITY_EXTRX);
+}
+
+static void controlStep(uint32_t now) {
+  pbFsmInput_t in;
+  readInputs(now, &in);
+  handleGround(now, &in);
+  if (abortRequest) {
+    abortRequest = 0;
+    pbFsmFailsafe(&fsm, PB_APP_ERR_ABORT, in.nowS);
+  }
+  pbFsmOutput_t out;
+  pbFsmStep(&fsm, &in, &out);
+
+  if (fsm.state == PB_FSM_RUN && prevState != PB_FSM_RUN) {
+    virtualTheta = mission.startHeading;
+    yawHoldDeg = logGetFloat(idYaw);
+    uApplied = 0.0f;
+  }
+  switch (out.action) {
+    case PB_FSM_ACT_TAKEOFF:
+      if (crtpCommanderHighLevelTakeoff(fsm.limits.height, fsm.limits.takeoffDurationS) != 0) {
+        pbFsmFailsafe(&fsm, PB_APP_ERR_HL, in.nowS);
+      }
+      break;
+    case PB_FSM_ACT_GOTO_START: {
+      /* Yaw mode starts with yaw = start heading; virtual mode keeps its yaw. */
+      const float yaw = (mission.headingMode == HEADING_MODE_YAW) ? mission.startHeading
+                                                                   : logGetFloat(idYaw) * DEG_TO_RAD;
+      if (crtpCommanderHighLevelGoTo(fsm.limits.startX, fsm.limits.startY, fsm.limits.height, yaw,
+                                     out.gotoDurationS, false) != 0) {
+        pbFsmFailsafe(&fsm, PB_APP_ERR_HL, in.nowS);
+      }
+      break;
+    }
+    case PB_FSM_ACT_LAND:
+      /* Streaming stops here: nothing below streams outside RUN. */
+      landNow();
+      break;
+    default:
+      break;
+  }
+  if (out.action != PB_FSM_ACT_LAND) {
+    if (out.stream == PB_FSM_STREAM_LAW) {
+      streamLaw(&in);
+    } else if (out.stream == PB_FSM_STREAM_HOVER) {
+      streamHover();
+    }
+  }
+
+  pbPeerTableTick(&peerTable, now);
+  const int32_t fresh = haveMission ? pbPeerTableFresh(&peerTable, now,
+                                                       (uint32_t)(law.config.peerTimeoutS * 1000.0f))
+                                    : 0;
+  if (fsm.state == PB_FSM_RUN && fresh < law.config.nAgents - 1 && fsm.lastError == PB_APP_OK &&
+      (in.nowS - fsm.enteredS) > 2.0f * law.config.peerTimeoutS) {
+    /* Degradation, not a failsafe: the silent peer leaves the coupling sum. */
+    pbFsmSetError(&fsm, PB_APP_ERR_PEER_SILENT);
+  }
+  logState = (uint8_t)fsm.state;
+  logPeers = (uint8_t)fresh;
+  logLastErr = (uint8_t)fsm.lastError;
+  logLoss = peerTable.lossPercent;
+  logMissionId = haveMission ? mission.missionId : 0u;
+  statusRecord = (uint32_t)logState | ((uint32_t)logLastErr << 8) | ((uint32_t)logPeers << 16) |
+                 ((uint32_t)logLoss << 24);
+  prevState = fsm.state;
+
+  if (fsm.state != PB_FSM_IDLE || fsm.lastError != PB_APP_OK) {
+    if ((now - lastStatusTick) >= STATUS_PERIOD_MS) {
+      static uint8_t tx[PB_LINK_MAX_FRAME];
+      lastStatusTick = now;
+      pbLinkStatus_t st;
+      st.phase = logPsi;
+      st.u = logU;
+      st.eNorm = logE;
+      st.missionId = logMissionId;
+      const float mv = in.vbat * 1000.0f;
+      st.batteryMv = (uint16_t)(mv > 0.0f && mv < 65535.0f ? mv : 0.0f);
+      st.state = logState;
+      st.freshPeers = logPeers;
+      st.beaconLoss = logLoss;
+      st.lastError = logLastErr;
+      st.flags = agentFlags(&in);
+      sendFrame(tx, pbLinkEncodeStatus(&link, &st, tx));
+    }
+  }
+}
+
+static bool beaconing(void) {
+  return haveMission && fsm.state >= PB_FSM_HOVER && fsm.state <= PB_FSM_RUN;
+}
+
+void appMain(void) {
+  pbFsmInit(&fsm);
+  pbLinkInit(&link, 0u);
+  memset(&peerTable, 0, sizeof(peerTable));
+  idX = logGetVarId("stateEstimate", "x");
+  idY = logGetVarId("stateEstimate", "y");
+  idZ = logGetVarId("stateEstimate", "z");
+  idYaw = logGetVarId("stateEstimate", "yaw");
+  idPoseTick = logGetVarId("locSrvZ", "tick");
+  idController = paramGetVarId("stabilizer", "controller");
+  idEstimator = paramGetVarId("stabilizer", "estimator");
+  p2pRegisterCB(p2pReceive);
+  DEBUG_PRINT("ready, waiting for a mission\n");
+
+  TickType_t lastWake = xTaskGetTickCount();
+  uint32_t nextControl = lastWake + periodMs;
+  while (1) {
+    uint32_t next = nextControl;
+    if (beaconing() && (int32_t)(pbPeerTableNextTx(&peerTable) - next) < 0) {
+      next = pbPeerTableNextTx(&peerTable);
+    }
+    if ((int32_t)(next - lastWake) > 0) {
+      vTaskDelayUntil(&lastWake, (TickType_t)(next - lastWake));
+    }
+    const uint32_t now = xTaskGetTickCount();
+    drainBeacons();
+    if ((int32_t)(now - nextControl) >= 0) {
+      nextControl += periodMs;
+      if ((int32_t)(now - nextControl) > 0) {
+        nextControl = now + periodMs; /* overrun: resynchronise rather than burst */
+      }
+      controlStep(now);
+    }
+    if (beaconing() && pbPeerTableTxDue(&peerTable, now)) {
+      pbFsmInput_t in;
+      memset(&in, 0, sizeof(in));
+      in.mocapAgeS = poseSeen ? (float)(now - lastPoseTick) * 0.001f : -1.0f;
+      in.batteryLow = pmIsBatteryLow();
+      sendBeacon(agentFlags(&in));
+    }
+  }
+}
+
+/**
+ * Status of app_phasebal (group phasebal). The ground station reads these to
+ * show each drone's mission state, peers and last error.
+ */
+LOG_GROUP_START(phasebal)
+/** @brief Own curve phase at the measured pose (rad) */
+LOG_ADD(LOG_FLOAT, psi, &logPsi)
+/** @brief Turn rate being applied (rad/s, + = CCW) */
+LOG_ADD(LOG_FLOAT, u, &logU)
+/** @brief |e|, distance from the contact point (m) */
+LOG_ADD(LOG_FLOAT, e, &logE)
+/** @brief Heading the law uses: estimated yaw or the virtual heading (rad) */
+LOG_ADD(LOG_FLOAT, theta, &logTheta)
+/** @brief Mission state (PB_STATE) */
+LOG_ADD(LOG_UINT8, state, &logState)
+/** @brief Peers heard within the peer timeout */
+LOG_ADD(LOG_UINT8, npeers, &logPeers)
+/** @brief Last error (pbStatus_t < 64, app check 64..79, failsafe 80..) */
+LOG_ADD(LOG_UINT8, lastErr, &logLastErr)
+/** @brief Beacons lost over the last second (%) */
+LOG_ADD(LOG_UINT8, loss, &logLoss)
+/** @brief Status record: state | lastErr << 8 | npeers << 16 | loss << 24 */
+LOG_ADD(LOG_UINT32, status, &statusRecord)
+LOG_GROUP_STOP(phasebal)
+
+/**
+ * Control of app_phasebal (group phasebal).
+ */
+PARAM_GROUP_START(phasebal)
+/** @brief Status record (read-only): state | lastErr << 8 | npeers << 16 | loss << 24 */
+PARAM_ADD(PARAM_UINT32 | PARAM_RONLY, status, &statusRecord)
+/** @brief Accepted mission id (read-only), 0 if none */
+PARAM_ADD(PARAM_UINT16 | PARAM_RONLY, missionId, &logMissionId)
+/** @brief Write 1 to abort: land from any state (the ground's fallback to PB_CMD_ABORT) */
+PARAM_ADD_WITH_CALLBACK(PARAM_UINT8, abort, &abortRequest, abortRequested)
+PARAM_GROUP_STOP(phasebal)

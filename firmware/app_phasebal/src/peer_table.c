@@ -1,0 +1,133 @@
+/**
+ * @file peer_table.c
+ * Peer table and TDMA beacon schedule (peer_table.h).
+ */
+#include "peer_table.h"
+
+#include <string.h>
+
+#include "pb_math.h"
+
+#define PHASE_LIMIT 1e3f
+
+/* First transmit tick >= nowMs in own slot, given the frame origin. */
+static uint32_t nextSlot(const pbPeerTable_t* t, uint32_t nowMs) {
+  const uint32_t offset = (uint32_t)t->self * t->slotMs;
+  /* Ticks wrap at 2^32: unsigned differences stay right. */
+  const uint32_t sinceOrigin = (nowMs - t->origin - offset) % t->frameMs;
+  return (sinceOrigin == 0u) ? nowMs : nowMs + (t->frameMs - sinceOrigin);
+}
+
+bool pbPeerTableInit(pbPeerTable_t* t, int32_t nAgents, int32_t self, uint32_t nowMs) {
+  if (t == 0) {
+    return false;
+  }
+  memset(t, 0, sizeof(*t));
+  t->reference = -1;
+  if (nAgents < 1 || nAgents > PB_MAX_AGENTS || self < 0 || self >= nAgents) {
+    return false;
+  }
+  t->nAgents = nAgents;
+  t->self = self;
+  t->frameMs = PB_BEACON_FRAME_MS;
+  if ((uint32_t)nAgents > t->frameMs) {
+    t->frameMs = (uint32_t)nAgents; /* 1 ms slots: beacons below 25 Hz for N > 40 */
+  }
+  t->slotMs = t->frameMs / (uint32_t)nAgents;
+  t->origin = nowMs;
+  t->windowStart = nowMs;
+  t->nextTx = nextSlot(t, nowMs);
+  return true;
+}
+
+bool pbPeerTableRecord(pbPeerTable_t* t, int32_t sender, float phase, bool running, uint8_t seq,
+                       uint32_t rxMs) {
+  if (t == 0 || t->nAgents < 1 || sender < 0 || sender >= t->nAgents || sender == t->self) {
+    return false;
+  }
+  if (running && (!pbIsFinite(phase) || phase > PHASE_LIMIT || phase < -PHASE_LIMIT)) {
+    return false;
+  }
+  if (t->seqSeen[sender]) {
+    const uint8_t gap = (uint8_t)(seq - t->lastSeq[sender] - 1u);
+    /* A large gap is a reboot or a long silence, not loss within the window. */
+    if (gap < 64u) {
+      t->lost = (uint16_t)(t->lost + gap);
+    }
+  }
+  t->received++;
+  t->seqSeen[sender] = 1;
+  t->lastSeq[sender] = seq;
+  if (running) {
+    t->phase[sender] = phase;
+    t->rxTick[sender] = rxMs;
+    t->heard[sender] = 1;
+  }
+
+  /* Align to the lowest-index agent heard recently (only agents below self). */
+  const bool refStale = t->reference < 0 || (rxMs - t->referenceTick) > PB_BEACON_REF_TIMEOUT_MS;
+  if (sender < t->self && (refStale || sender <= t->reference)) {
+    t->reference = sender;
+    t->referenceTick = rxMs;
+    t->origin = rxMs - PB_BEACON_LATENCY_MS - (uint32_t)sender * t->slotMs;
+    t->nextTx = nextSlot(t, rxMs + 1u);
+  }
+  return true;
+}
+
+int32_t pbPeerTableFill(const pbPeerTable_t* t, uint32_t nowMs, pbPeer_t* peers) {
+  if (t == 0 || peers == 0) {
+    return 0;
+  }
+  int32_t n = 0;
+  for (int32_t j = 0; j < t->nAgents && j < PB_MAX_AGENTS; j++) {
+    if (j == t->self) {
+      continue;
+    }
+    peers[n].phase = t->phase[j];
+    peers[n].ageS = t->heard[j] ? (float)(nowMs - t->rxTick[j]) * 0.001f : -1.0f;
+    n++;
+  }
+  return n;
+}
+
+int32_t pbPeerTableFresh(const pbPeerTable_t* t, uint32_t nowMs, uint32_t timeoutMs) {
+  if (t == 0) {
+    return 0;
+  }
+  int32_t n = 0;
+  for (int32_t j = 0; j < t->nAgents && j < PB_MAX_AGENTS; j++) {
+    if (j != t->self && t->heard[j] && (nowMs - t->rxTick[j]) <= timeoutMs) {
+      n++;
+    }
+  }
+  return n;
+}
+
+bool pbPeerTableTxDue(pbPeerTable_t* t, uint32_t nowMs) {
+  if (t == 0 || t->nAgents < 1) {
+    return false;
+  }
+  if ((int32_t)(nowMs - t->nextTx) < 0) {
+    return false;
+  }
+  t->nextTx = nextSlot(t, nowMs + 1u);
+  return true;
+}
+
+uint32_t pbPeerTableNextTx(const pbPeerTable_t* t) {
+  return t ? t->nextTx : 0u;
+}
+
+void pbPeerTableTick(pbPeerTable_t* t, uint32_t nowMs) {
+  if (t == 0) {
+    return;
+  }
+  if ((nowMs - t->windowStart) >= PB_BEACON_LOSS_WINDOW_MS) {
+    const uint32_t total = (uint32_t)t->received + t->lost;
+    t->lossPercent = (total == 0u) ? 0u : (uint8_t)((100u * t->lost) / total);
+    t->received = 0;
+    t->lost = 0;
+    t->windowStart = nowMs;
+  }
+}

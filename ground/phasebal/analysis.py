@@ -1,0 +1,262 @@
+"""Analysis of a run (simulated or flown): headline metrics, summary.json and plots.
+
+One analysis for every run: its input is a :class:`~phasebal.telemetry.Telemetry`
+table, whether it came from the simulator (``phasebal sim``) or from a
+flight log (``phasebal report``). The phase and gap arithmetic here is plain
+numpy over the recorded curve phases; the law itself is not recomputed.
+
+Metrics (rad, m, s):
+
+- order parameter ``|p| = |mean_k e^{i psi_k}|``: 0 when balanced, 1 when synchronized;
+- sorted phase gaps: the N gaps between neighbours in phase order (sum 2 pi);
+  gap error ``max |gap - 2 pi / N|``: 0 in the splay state (equal spacing);
+- ``t_balanced_s``: the time after which the gap error stays below
+  :data:`BALANCED_THRESHOLD_RAD` to the end of the run (``None`` if it never does);
+- ``max_e_over_delta``: the largest |e_k| / delta over the run; below 1 means the
+  tube guarantee held.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+
+from .telemetry import Telemetry, rows_per_second
+
+if TYPE_CHECKING:
+    from .mission import Mission
+
+#: rad: a run counts as balanced while the largest gap error is below this.
+BALANCED_THRESHOLD_RAD = 1e-2
+#: |p| below which the order parameter counts as settled (MATH.md reference table).
+ORDER_SETTLED = 1e-2
+#: m: max |e| below which the agents count as on the curve (MATH.md reference table).
+TUBE_SETTLED_M = 1e-2
+#: s: turn-rate statistics are over this final window of the run.
+U_WINDOW_S = 10.0
+
+TWO_PI = 2.0 * math.pi
+
+
+@dataclass
+class SwarmSeries:
+    """A telemetry table as (samples, N) arrays on one time grid ``t`` (s).
+
+    ``x``, ``y`` (m), ``theta`` (rad), ``psi`` (rad, [0, 2 pi)), ``u`` (rad/s),
+    ``e`` (m); columns in the order of ``names``. ``resampled`` is True when
+    the agents' samples were not simultaneous and were interpolated.
+    """
+
+    names: list[str]
+    t: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    theta: np.ndarray
+    psi: np.ndarray
+    u: np.ndarray
+    e: np.ndarray
+    resampled: bool
+
+
+_SERIES = ("x", "y", "theta", "psi", "u", "e")
+_ANGLES = ("theta", "psi")
+
+
+def swarm_series(telemetry: Telemetry) -> SwarmSeries:
+    """Pivot a telemetry table to one time grid.
+
+    If every agent has the same sample times (the simulator), they are used
+    as they are. Otherwise (a flight: each drone logs on its own clock tick)
+    the series are interpolated linearly onto a grid over the span all agents
+    cover, at the median sample interval; angles are unwrapped first.
+    """
+    names = telemetry.names
+    if not names:
+        raise ValueError("telemetry has no rows")
+    per_agent = []
+    for name in names:
+        rows = telemetry["agent"] == name
+        order = np.argsort(telemetry["t"][rows], kind="stable")
+        per_agent.append({c: telemetry[c][rows][order] for c in ("t", *_SERIES)})
+    t0 = per_agent[0]["t"]
+    same = all(a["t"].shape == t0.shape and np.array_equal(a["t"], t0) for a in per_agent)
+    if same:
+        t = t0
+        cols = {c: np.column_stack([a[c] for a in per_agent]) for c in _SERIES}
+    else:
+        start = max(a["t"][0] for a in per_agent)
+        end = min(a["t"][-1] for a in per_agent)
+        if not end > start:
+            raise ValueError("the agents' telemetry spans do not overlap in time")
+        step = float(np.median(np.concatenate([np.diff(a["t"]) for a in per_agent])))
+        t = start + step * np.arange(int(math.floor((end - start) / step + 1e-9)) + 1)
+        cols = {}
+        for c in _SERIES:
+            series = []
+            for a in per_agent:
+                values = np.unwrap(a[c]) if c in _ANGLES else a[c]
+                series.append(np.interp(t, a["t"], values))
+            cols[c] = np.column_stack(series)
+        cols["psi"] = np.mod(cols["psi"], TWO_PI)
+    return SwarmSeries(names=names, t=t, resampled=not same, **cols)
+
+
+def order_parameter(psi: np.ndarray) -> np.ndarray:
+    """|p| = |mean_k e^{i psi_k}| per sample, for phases ``psi`` (samples, N) in rad."""
+    return np.abs(np.mean(np.exp(1j * np.asarray(psi)), axis=-1))
+
+
+def sorted_gaps(psi: np.ndarray) -> np.ndarray:
+    """Gaps (rad) between phase-sorted neighbours, (samples, N); each row sums to 2 pi.
+
+    Gap j runs from the j-th smallest phase to the next one; the last gap
+    wraps from the largest phase round to the smallest.
+    """
+    s = np.sort(np.mod(np.atleast_2d(psi), TWO_PI), axis=-1)
+    wrap = s[:, :1] + TWO_PI - s[:, -1:]
+    return np.concatenate([np.diff(s, axis=-1), wrap], axis=-1)
+
+
+def gaps_ahead(psi: np.ndarray) -> np.ndarray:
+    """Gap (rad) from each agent to the next agent ahead in phase, (samples, N).
+
+    The same N gaps as :func:`sorted_gaps`, but column k belongs to agent k,
+    so a gap's curve is continuous across the 2 pi wrap (it changes owner
+    only when one agent overtakes another). With one agent the gap is 2 pi.
+    """
+    psi = np.atleast_2d(psi)
+    n = psi.shape[-1]
+    if n == 1:
+        return np.full(psi.shape, TWO_PI)
+    ahead = np.mod(psi[:, None, :] - psi[:, :, None], TWO_PI)  # [s, k, j] = psi_j - psi_k
+    idx = np.arange(n)
+    ahead[:, idx, idx] = np.inf
+    return np.min(ahead, axis=-1)
+
+
+def gap_error(psi: np.ndarray) -> np.ndarray:
+    """max_j |gap_j - 2 pi / N| per sample (rad): 0 in the splay state."""
+    gaps = sorted_gaps(psi)
+    return np.max(np.abs(gaps - TWO_PI / gaps.shape[-1]), axis=-1)
+
+
+def settle_time(t: np.ndarray, signal: np.ndarray, threshold: float) -> float | None:
+    """First time (s) after which ``signal`` stays below ``threshold`` to the end, or None."""
+    above = np.flatnonzero(~(np.asarray(signal) < threshold))
+    if above.size == 0:
+        return float(t[0])
+    if above[-1] == len(t) - 1:
+        return None
+    return float(t[above[-1] + 1])
+
+
+def _stats(values: np.ndarray) -> dict[str, float]:
+    return {
+        "mean": float(np.mean(values)),
+        "min": float(np.min(values)),
+        "max": float(np.max(values)),
+        "std": float(np.std(values)),
+    }
+
+
+def summarize(
+    telemetry: Telemetry,
+    *,
+    delta: float,
+    u_max: float | None = None,
+    parameters: Mapping[str, Any] | None = None,
+) -> dict[str, Any]:
+    """Headline metrics of a run (JSON-ready dict).
+
+    ``delta`` (m) is the tube half-width, ``u_max`` (rad/s) the turn-rate
+    limit in effect (for the saturation fraction; None to skip it),
+    ``parameters`` what produced the run (copied under ``"parameters"``).
+    """
+    series = swarm_series(telemetry)
+    t, psi, e, u = series.t, series.psi, series.e, series.u
+    n = len(series.names)
+    p = order_parameter(psi)
+    err = gap_error(psi)
+    final_gaps = sorted_gaps(psi[-1:])[0]
+    window = t >= t[-1] - U_WINDOW_S
+    rates = rows_per_second(telemetry)
+
+    agents = {}
+    for k, name in enumerate(series.names):
+        agents[name] = {
+            "initial_e": float(e[0, k]),
+            "final_e": float(e[-1, k]),
+            "max_e": float(np.max(e[:, k])),
+            "final_psi": float(psi[-1, k]),
+            "u_last_window": _stats(u[window, k]),
+            "rows_per_s": float(rates[name]),
+        }
+    saturated = None
+    if u_max is not None:
+        saturated = float(np.mean(np.abs(u) >= u_max * (1.0 - 1e-6)))
+    return {
+        "n_agents": n,
+        "names": series.names,
+        "t_start_s": float(t[0]),
+        "t_end_s": float(t[-1]),
+        "samples": int(t.size),
+        "resampled": series.resampled,
+        "rows_per_s_per_agent_min": float(min(rates.values())),
+        "order_parameter_final": float(p[-1]),
+        "max_gap_error_final": float(err[-1]),
+        "gap_target_rad": TWO_PI / n,
+        "final_gaps_rad": [float(g) for g in final_gaps],
+        "balanced_threshold_rad": BALANCED_THRESHOLD_RAD,
+        "t_balanced_s": settle_time(t, err, BALANCED_THRESHOLD_RAD),
+        "order_settled_threshold": ORDER_SETTLED,
+        "t_order_settled_s": settle_time(t, p, ORDER_SETTLED),
+        "tube_settled_threshold_m": TUBE_SETTLED_M,
+        "t_tube_settled_s": settle_time(t, np.max(e, axis=1), TUBE_SETTLED_M),
+        "delta_m": float(delta),
+        "max_e_m": float(np.max(e)),
+        "max_e_over_delta": float(np.max(e) / delta),
+        "max_e_final_m": float(np.max(e[-1])),
+        "u_window_s": U_WINDOW_S,
+        "u_last_window": _stats(u[window]),
+        "u_max_effective": u_max,
+        "u_saturated_fraction": saturated,
+        "agents": agents,
+        "parameters": dict(parameters or {}),
+    }
+
+
+#: Files :func:`analyze` writes into the run directory.
+SUMMARY_FILE = "summary.json"
+PLOT_FILES = ("trajectories.png", "turn_rates.png", "phase_gaps.png")
+
+
+def analyze(telemetry: Telemetry, mission: Mission, out_dir: str | Path) -> dict[str, Any]:
+    """Summarize a run of ``mission``, write ``summary.json`` and the plots into ``out_dir``.
+
+    Returns the summary (with ``"files"``: the names written, telemetry.csv
+    excluded). ``out_dir`` must exist.
+    """
+    from . import plots  # matplotlib is imported only when plots are drawn
+    from .core import Law
+
+    out_dir = Path(out_dir)
+    law = Law(mission.law)
+    summary = summarize(
+        telemetry,
+        delta=mission.law.delta,
+        u_max=law.u_max,
+        parameters=mission.parameters(),
+    )
+    series = swarm_series(telemetry)
+    plots.plot_trajectories(series, law.curve, mission.law.delta, out_dir / PLOT_FILES[0])
+    plots.plot_turn_rates(series, law.u_max, out_dir / PLOT_FILES[1])
+    plots.plot_phase_gaps(series, BALANCED_THRESHOLD_RAD, out_dir / PLOT_FILES[2])
+    summary["files"] = [SUMMARY_FILE, *PLOT_FILES]
+    (out_dir / SUMMARY_FILE).write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
+    return summary

@@ -1,0 +1,166 @@
+"""The ``phasebal`` command: simulate a mission and report on it.
+
+``phasebal sim MISSION.toml --out DIR`` flies the mission's agents in the
+simulator (the C law) and writes DIR/telemetry.csv, DIR/summary.json and the
+plots; ``phasebal demo`` does the same for the paper's circle experiment.
+User errors (a bad mission, a missing file, an unwritable directory) print
+one paragraph naming the cause and exit with code 2.
+"""
+
+from __future__ import annotations
+
+import importlib.resources
+from pathlib import Path
+from typing import Annotated, Any, NoReturn
+
+import typer
+from rich.console import Console
+from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
+from rich.table import Table
+from rich.text import Text
+
+from .analysis import analyze
+from .core import CoreError
+from .mission import Mission, MissionError, load_mission, parse_mission
+from .sim import simulate
+from .telemetry import TelemetryError, telemetry_from_sim, write_telemetry_csv
+
+#: Exit code of a user error (bad mission, missing file, unwritable output).
+EXIT_USER_ERROR = 2
+#: Runs of more agent-steps than this show a progress bar (smaller ones finish in well under 1 s).
+PROGRESS_MIN_AGENT_STEPS = 300_000
+#: Where ``phasebal demo`` writes its run, relative to the current directory.
+DEMO_DIR = "phasebal-demo"
+#: The paper missions shipped in the package (identical to examples/).
+PAPER_MISSIONS = ("circle_paper.toml", "ellipse_paper.toml")
+TELEMETRY_FILE = "telemetry.csv"
+
+app = typer.Typer(
+    add_completion=False,
+    no_args_is_help=True,
+    pretty_exceptions_show_locals=False,
+    help="Phase-balanced Crazyflie formations on closed curves: simulate and report.",
+)
+_out = Console(highlight=False)
+_err = Console(stderr=True, highlight=False)
+
+
+def _fail(message: str) -> NoReturn:
+    _err.print(Text(f"error: {message}"), soft_wrap=True)
+    raise typer.Exit(EXIT_USER_ERROR)
+
+
+def packaged_mission(name: str) -> Mission:
+    """Load one of :data:`PAPER_MISSIONS` from the installed package."""
+    resource = importlib.resources.files("phasebal") / "missions" / name
+    return parse_mission(resource.read_text(encoding="utf-8"), path=Path(str(resource)))
+
+
+def _prepare_out_dir(out_dir: Path) -> None:
+    try:
+        out_dir.mkdir(parents=True, exist_ok=True)
+        probe = out_dir / ".phasebal-write-test"
+        probe.write_bytes(b"")
+        probe.unlink()
+    except OSError as exc:
+        _fail(
+            f"cannot write the run directory {out_dir}: {exc.strerror or exc}. "
+            "Choose another --out directory, or fix its permissions."
+        )
+
+
+def run_sim(mission: Mission, out_dir: Path, show_progress: bool = True) -> dict[str, Any]:
+    """Simulate ``mission`` and write telemetry.csv, summary.json and the plots into ``out_dir``.
+
+    ``out_dir`` must exist and be writable. Returns the summary.
+    """
+    steps = int(round(mission.sim.duration_s * mission.law.rate_hz)) + 1
+    sim_args = dict(
+        config=mission.law,
+        agents=mission.agents,
+        duration_s=mission.sim.duration_s,
+        pose_noise=mission.sim.pose_noise,
+        seed=mission.sim.seed,
+    )
+    if show_progress and steps * len(mission.agents) > PROGRESS_MIN_AGENT_STEPS:
+        columns = (TextColumn("simulating"), BarColumn(), TextColumn("{task.percentage:>3.0f}%"),
+                   TimeRemainingColumn())
+        with Progress(*columns, console=_err, transient=True) as bar:
+            task = bar.add_task("sim", total=steps)
+            result = simulate(**sim_args, progress=lambda done, _: bar.update(task, completed=done))
+    else:
+        result = simulate(**sim_args)
+    telemetry = telemetry_from_sim(result)
+    write_telemetry_csv(telemetry, out_dir / TELEMETRY_FILE)
+    return analyze(telemetry, mission, out_dir)
+
+
+def _fmt(value: float | None, unit: str = "", digits: int = 3) -> str:
+    if value is None:
+        return "never"
+    return f"{value:.{digits}g}{(' ' + unit) if unit else ''}"
+
+
+def _print_summary(summary: dict[str, Any], out_dir: Path) -> None:
+    table = Table(title="phasebal run", show_header=True, title_justify="left")
+    table.add_column("result")
+    table.add_column("value", justify="right")
+    rows = [
+        ("order parameter |p| at end", _fmt(summary["order_parameter_final"])),
+        ("max gap error at end", _fmt(summary["max_gap_error_final"], "rad")),
+        (f"balanced (gap error < {summary['balanced_threshold_rad']:g} rad) from",
+         _fmt(summary["t_balanced_s"], "s")),
+        ("max |e| / delta over the run", _fmt(summary["max_e_over_delta"])),
+        ("max |e| at end", _fmt(summary["max_e_final_m"], "m")),
+        (f"mean u, last {summary['u_window_s']:g} s", _fmt(summary["u_last_window"]["mean"],
+                                                            "rad/s")),
+        ("u_max in effect", _fmt(summary["u_max_effective"], "rad/s")),
+    ]
+    for name, agent in summary["agents"].items():
+        rows.append((f"{name}: initial |e|", _fmt(agent["initial_e"], "m")))
+    for label, value in rows:
+        table.add_row(Text(label), Text(value))
+    _out.print(table)
+    held = summary["max_e_over_delta"] < 1.0
+    _out.print(Text(
+        f"Tube guarantee {'held' if held else 'VIOLATED'}; "
+        + ("balanced." if summary["t_balanced_s"] is not None else "not balanced by the end."),
+    ))
+    files = ", ".join([TELEMETRY_FILE, *summary["files"]])
+    _out.print(Text(f"Report written to {out_dir}/ ({files})"), soft_wrap=True)
+
+
+def _run(mission_loader, out_dir: Path) -> None:
+    try:
+        mission = mission_loader()
+    except MissionError as exc:
+        _fail(f"{exc}")
+    _prepare_out_dir(out_dir)
+    try:
+        summary = run_sim(mission, out_dir)
+    except CoreError as exc:
+        _fail(f"the C core refused the mission: {exc}")
+    except (OSError, TelemetryError) as exc:
+        _fail(f"cannot write the run into {out_dir}: {exc}")
+    _print_summary(summary, out_dir)
+
+
+@app.command()
+def sim(
+    mission: Annotated[Path, typer.Argument(help="Mission TOML file (docs/MISSION.md).")],
+    out: Annotated[
+        Path, typer.Option("--out", help="Run directory to write (created if missing).")
+    ],
+) -> None:
+    """Simulate MISSION and write telemetry.csv, summary.json and plots into --out."""
+    _run(lambda: load_mission(mission), out)
+
+
+@app.command()
+def demo() -> None:
+    """Simulate the paper's circle experiment into ./phasebal-demo/ and print the report."""
+    _run(lambda: packaged_mission(PAPER_MISSIONS[0]), Path.cwd() / DEMO_DIR)
+
+
+if __name__ == "__main__":
+    app()

@@ -1,0 +1,635 @@
+"""Mission files: load, validate and explain a mission TOML (docs/MISSION.md).
+
+A mission fixes the curve, the law, the simulation settings and the agents'
+initial states. The schema is a table (:data:`SCHEMA`): each section lists
+its keys with their kind, unit, default and meaning, and the loader, the
+error messages and the key reference in docs/MISSION.md all come from that
+one table. Adding a section (``[flight]``, ``[safety]``, ...) means adding a
+:class:`Section` to :data:`SCHEMA`; its checked values are then in
+:attr:`Mission.values` under the section's name.
+
+Rules: unknown keys, missing keys and wrong types are errors; only the keys
+that have a documented default may be left out, and the defaults used are
+recorded in :attr:`Mission.defaults_applied`. The C core checks the values
+(:class:`~phasebal.core.ConfigError`); its field names are mapped back to the
+mission's keys. Every error is a :class:`MissionError` naming the key.
+
+Units in the file: m, m/s, rad/s, Hz, s, and degrees for angles (keys ending
+in ``_deg``); the loaded objects are in radians.
+"""
+
+from __future__ import annotations
+
+import difflib
+import hashlib
+import math
+import re
+import sys
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .core import ConfigError, Curve, CurveSpec, Law, LawConfig
+from .sim import AgentStart
+
+if sys.version_info >= (3, 11):
+    import tomllib
+else:  # pragma: no cover - exercised on Python 3.10 only
+    import tomli as tomllib
+
+
+class MissionError(Exception):
+    """A mission file the loader refused.
+
+    ``key`` is the offending mission key (``law.delta``,
+    ``agents[2].heading_deg``), or ``None`` for a file-level problem; the
+    message says what is wrong and what would fix it.
+    """
+
+    def __init__(self, key: str | None, message: str, source: str | None = None):
+        where = f"{source}: " if source else ""
+        super().__init__(f"{where}{key}: {message}" if key else f"{where}{message}")
+        self.key = key
+        self.reason = message
+        self.source = source
+
+
+# --- value kinds ------------------------------------------------------------------------------
+
+
+class _WrongValue(Exception):
+    """Raised by a value kind's parser; the loader adds the key."""
+
+
+@dataclass(frozen=True)
+class ValueKind:
+    """What a key accepts: a description for messages and docs, and a parser."""
+
+    describe: str
+    example: str
+    parse: Callable[[Any], Any]
+
+
+def _toml_repr(value: Any) -> str:
+    if isinstance(value, str):
+        return f'the string "{value}"'
+    if isinstance(value, bool):
+        return f"the boolean {str(value).lower()}"
+    if isinstance(value, dict):
+        return "a table"
+    if isinstance(value, list):
+        return f"a list of {len(value)}"
+    return f"{type(value).__name__} {value!r}"
+
+
+def _number(value: Any) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise _WrongValue(f"got {_toml_repr(value)}")
+    if not math.isfinite(value):
+        raise _WrongValue(f"got {value!r}; it must be finite")
+    return float(value)
+
+
+def _integer(value: Any) -> int:
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise _WrongValue(f"got {_toml_repr(value)}")
+    return int(value)
+
+
+def _boolean(value: Any) -> bool:
+    if not isinstance(value, bool):
+        raise _WrongValue(f"got {_toml_repr(value)}")
+    return value
+
+
+def _point(value: Any) -> tuple[float, float]:
+    if not isinstance(value, list) or len(value) != 2:
+        raise _WrongValue(f"got {_toml_repr(value)}")
+    return (_number(value[0]), _number(value[1]))
+
+
+def _harmonics(value: Any) -> int | str:
+    if value == "splay":
+        return "splay"
+    if isinstance(value, int) and not isinstance(value, bool):
+        return int(value)
+    raise _WrongValue(f"got {_toml_repr(value)}")
+
+
+def _choice(*choices: str) -> ValueKind:
+    def parse(value: Any) -> str:
+        if value not in choices:
+            raise _WrongValue(f"got {_toml_repr(value)}")
+        return value
+
+    return ValueKind(" or ".join(f'"{c}"' for c in choices), f'"{choices[0]}"', parse)
+
+
+_NAME_RE = re.compile(r"[A-Za-z0-9_.-]{1,32}")
+
+
+def _name(value: Any) -> str:
+    if not isinstance(value, str) or not _NAME_RE.fullmatch(value):
+        raise _WrongValue(f"got {_toml_repr(value)}")
+    return value
+
+
+def _text(value: Any) -> str:
+    if not isinstance(value, str) or not value:
+        raise _WrongValue(f"got {_toml_repr(value)}")
+    return value
+
+
+def _non_negative(parse: Callable[[Any], Any]) -> Callable[[Any], Any]:
+    def checked(value: Any) -> Any:
+        out = parse(value)
+        if out < 0:
+            raise _WrongValue(f"got {value!r}")
+        return out
+
+    return checked
+
+
+def _positive(parse: Callable[[Any], Any]) -> Callable[[Any], Any]:
+    def checked(value: Any) -> Any:
+        out = parse(value)
+        if out <= 0:
+            raise _WrongValue(f"got {value!r}")
+        return out
+
+    return checked
+
+
+NUMBER = ValueKind("a number", "1.0", _number)
+POSITIVE = ValueKind("a number > 0", "60", _positive(_number))
+NON_NEGATIVE = ValueKind("a number >= 0", "0.0", _non_negative(_number))
+SEED = ValueKind("an integer >= 0", "0", _non_negative(_integer))
+BOOLEAN = ValueKind("true or false", "true", _boolean)
+POINT = ValueKind("a list of two numbers [x, y]", "[0.0, 0.0]", _point)
+HARMONICS = ValueKind('"splay" or an integer 0..32', '"splay"', _harmonics)
+NAME = ValueKind(
+    "a name of 1 to 32 letters, digits, '_', '.' or '-'", '"cf1"', _name
+)
+TEXT = ValueKind("a non-empty string", '"radio://0/80/2M/E7E7E7E701"', _text)
+
+
+# --- the schema -------------------------------------------------------------------------------
+
+#: Marks a key that has no default: the mission must give it.
+REQUIRED = object()
+
+
+@dataclass(frozen=True)
+class Key:
+    """One mission key: name, kind, unit, meaning, default (or :data:`REQUIRED`).
+
+    ``labels_only`` marks a key that names things without changing behaviour
+    (a radio URI): its default is not listed in ``Mission.defaults_applied``.
+    ``only_when = (sibling, value)`` makes the key belong to the section only
+    when the sibling key (read before it) has that value: required then if it
+    has no default, and an error otherwise.
+    """
+
+    name: str
+    kind: ValueKind
+    unit: str
+    doc: str
+    default: Any = REQUIRED
+    only_when: tuple[str, Any] | None = None
+    example: str | None = None
+    labels_only: bool = False
+
+    @property
+    def required(self) -> bool:
+        """True if the mission must give this key."""
+        return self.default is REQUIRED
+
+
+@dataclass(frozen=True)
+class Section:
+    """A mission table (``[name]``), or an array of tables (``[[name]]``) if ``array``."""
+
+    name: str
+    doc: str
+    keys: tuple[Key, ...]
+    array: bool = False
+
+
+CURVE = Section(
+    "curve",
+    "The closed curve the swarm flies, in the world frame.",
+    (
+        Key("kind", _choice("circle", "ellipse"), "", "curve shape"),
+        Key("radius", POSITIVE, "m", "circle radius", only_when=("kind", "circle"), example="1.0"),
+        Key("a", POSITIVE, "m", "semi-axis along the curve's own x axis",
+            only_when=("kind", "ellipse"), example="1.25"),
+        Key("b", POSITIVE, "m", "semi-axis along the curve's own y axis",
+            only_when=("kind", "ellipse"), example="1.0"),
+        Key("center", POINT, "m", "centre [x, y] in the world frame"),
+        Key("rotation_deg", NUMBER, "deg", "the curve's x axis from the world x axis, CCW",
+            example="0.0"),
+        Key("direction", _choice("ccw", "cw"), "", "travel direction (seen from above)"),
+    ),
+)
+
+LAW = Section(
+    "law",
+    "The turn-rate law (MATH.md) and its control loop.",
+    (
+        Key("Kc", NUMBER, "m", "barrier gain (a length: scale it with the curve)"),
+        Key("K", NUMBER, "", "phase coupling gain (> 0 balances, < 0 synchronizes)",
+            example="0.5"),
+        Key("delta", NUMBER, "m",
+            "tube half-width: each agent must start closer than delta to its contact point"),
+        Key("speed", NUMBER, "m/s", "constant forward speed v"),
+        Key("harmonics", HARMONICS, "",
+            'coupling harmonics M: "splay" = floor(N/2) (equal spacing for any N), 1 = the paper'),
+        Key("rate_hz", NUMBER, "Hz", "control rate (MATH.md: run the law at >= 50 Hz)",
+            example="50"),
+        Key("u_max", NUMBER, "rad/s", "turn-rate limit; must be >= speed * kappa_max",
+            default=None, example="2.0"),
+        Key("peer_timeout_s", NUMBER, "s", "peers older than this leave the coupling sum",
+            default=0.5, example="0.5"),
+        Key("sampled_correction", BOOLEAN, "",
+            "evaluate the law half a control period ahead (cuts the ellipse residual)",
+            default=True),
+    ),
+)
+
+SIM = Section(
+    "sim",
+    "Settings of `phasebal sim` (the simulated run).",
+    (
+        Key("duration_s", POSITIVE, "s", "simulated time", example="60"),
+        Key("pose_noise_m", NON_NEGATIVE, "m",
+            "std. dev. of the position measurement error, per axis", default=0.0),
+        Key("heading_noise_deg", NON_NEGATIVE, "deg",
+            "std. dev. of the heading measurement error", default=0.0),
+        Key("seed", SEED, "", "random seed of the measurement noise", default=0),
+    ),
+)
+
+AGENTS = Section(
+    "agents",
+    "One `[[agents]]` table per agent, in swarm order; `agents[0]` is the first.",
+    (
+        Key("name", NAME, "", "unique agent name (telemetry, logs)"),
+        Key("x", NUMBER, "m", "initial position, world frame", example="0.0"),
+        Key("y", NUMBER, "m", "initial position, world frame", example="1.2"),
+        Key("heading_deg", NUMBER, "deg", "initial heading, CCW from the world x axis",
+            example="180"),
+        Key("uri", TEXT, "", "Crazyflie radio URI (flight only)", default=None,
+            labels_only=True),
+        Key("body", TEXT, "", "motion-capture rigid-body name (flight only)",
+            default=None, labels_only=True),
+    ),
+    array=True,
+)
+
+#: Every section a mission may hold, in file order.
+SCHEMA: tuple[Section, ...] = (CURVE, LAW, SIM, AGENTS)
+
+
+def _default_text(key: Key) -> str:
+    if key.required:
+        return "required"
+    if key.name == "u_max" and key.default is None:
+        return "1.5 * speed * kappa_max"
+    if key.default is None:
+        return "none"
+    if isinstance(key.default, bool):
+        return str(key.default).lower()
+    return repr(key.default)
+
+
+def reference_markdown() -> str:
+    """The key reference of docs/MISSION.md, generated from :data:`SCHEMA`."""
+    lines = []
+    for section in SCHEMA:
+        header = f"[[{section.name}]]" if section.array else f"[{section.name}]"
+        lines += [f"### `{header}`", "", section.doc, ""]
+        lines += ["| key | value | unit | default | meaning |", "|---|---|---|---|---|"]
+        for key in section.keys:
+            meaning = key.doc
+            if key.only_when:
+                meaning += f" (only with {key.only_when[0]} = \"{key.only_when[1]}\")"
+            lines.append(
+                f"| `{key.name}` | {key.kind.describe} | {key.unit or '-'} "
+                f"| {_default_text(key)} | {meaning} |"
+            )
+        lines.append("")
+    return "\n".join(lines)
+
+
+# --- the mission --------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class SimSettings:
+    """Settings of a simulated run: duration (s), measurement noise (m, rad), seed."""
+
+    duration_s: float
+    pose_noise_m: float
+    heading_noise_rad: float
+    seed: int
+
+    @property
+    def pose_noise(self) -> tuple[float, float]:
+        """``(position m, heading rad)`` standard deviations, as :func:`sim.simulate` takes."""
+        return (self.pose_noise_m, self.heading_noise_rad)
+
+
+@dataclass(frozen=True)
+class Mission:
+    """A checked mission.
+
+    ``curve`` and ``law`` are what the C core takes; ``agents`` are the
+    initial states (rad) in swarm order, ``initial_e`` their |e| (m) from the
+    contact point of their heading; ``values`` holds every section's checked
+    values as written in the file (degrees, defaults filled in), by section
+    name (``values["agents"]`` is a list); ``defaults_applied`` lists the keys
+    that took their default. ``text``, ``path`` and ``sha256`` are the source,
+    for provenance.
+    """
+
+    curve: CurveSpec
+    law: LawConfig
+    agents: tuple[AgentStart, ...]
+    initial_e: tuple[float, ...]
+    sim: SimSettings
+    values: Mapping[str, Any]
+    defaults_applied: tuple[str, ...]
+    text: str
+    path: Path | None
+    sha256: str = field(default="")
+
+    @property
+    def names(self) -> list[str]:
+        """Agent names in swarm order."""
+        return [a.name for a in self.agents]
+
+    def parameters(self) -> dict[str, Any]:
+        """Parameters in effect, for summaries: file values plus effective u_max, M, geometry."""
+        law = Law(self.law)
+        return {
+            "mission": str(self.path) if self.path else None,
+            "mission_sha256": self.sha256,
+            "curve": dict(self.values["curve"]),
+            "law": dict(self.values["law"]),
+            "sim": dict(self.values["sim"]),
+            "defaults_applied": list(self.defaults_applied),
+            "n_agents": len(self.agents),
+            "u_max_effective": law.u_max,
+            "harmonics_effective": law.harmonics,
+            "perimeter_m": law.curve.perimeter,
+            "kappa_max": law.curve.kappa_max,
+            "omega_nominal": law.omega_nominal,
+        }
+
+
+def load_mission(path: str | Path) -> Mission:
+    """Read and check the mission file at ``path``; raises :class:`MissionError`."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise MissionError(None, f"mission file {path} does not exist: check the path") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise MissionError(None, f"cannot read mission file {path}: {exc}") from None
+    return parse_mission(text, path=path)
+
+
+def parse_mission(text: str, path: Path | None = None) -> Mission:
+    """Check mission TOML ``text`` (``path`` is recorded for provenance and messages)."""
+    source = str(path) if path else None
+    try:
+        raw = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise MissionError(None, f"not valid TOML: {exc}", source) from None
+    try:
+        values, defaults = _check_schema(raw)
+        return _build(values, defaults, text, path)
+    except MissionError as exc:
+        if source and exc.source is None:
+            raise MissionError(exc.key, exc.reason, source) from None
+        raise
+
+
+# --- checking -----------------------------------------------------------------------------------
+
+
+def _suggest(name: str, known: list[str], what: str = "keys") -> str:
+    lowered = {k.lower(): k for k in known}
+    close = difflib.get_close_matches(name.lower(), list(lowered), n=1, cutoff=0.6)
+    hint = f'Did you mean "{lowered[close[0]]}" (names are case-sensitive)? ' if close else ""
+    return f"{hint}Known {what} here: {', '.join(known)}"
+
+
+def _check_table(section: Section, table: Any, where: str) -> tuple[dict[str, Any], list[str]]:
+    if not isinstance(table, dict):
+        shape = f"[[{section.name}]]" if section.array else f"[{section.name}]"
+        raise MissionError(where, f"must be a {shape} table, got {_toml_repr(table)}")
+    known = [k.name for k in section.keys]
+    for name in table:
+        if name not in known:
+            # Before the missing-key checks: an unknown key is often a misspelled required one.
+            raise MissionError(f"{where}.{name}", f"unknown key. {_suggest(name, known)}")
+    values: dict[str, Any] = {}
+    defaults: list[str] = []
+    for key in section.keys:
+        full = f"{where}.{key.name}"
+        if key.only_when and values.get(key.only_when[0]) != key.only_when[1]:
+            if key.name in table:
+                sibling, wanted = key.only_when
+                others = [k.name for k in section.keys if k.only_when == (sibling, values[sibling])]
+                fix = (
+                    f'; with {sibling} = "{values.get(sibling)}" give {", ".join(others)}'
+                    if others else ""
+                )
+                raise MissionError(
+                    full, f'only applies with {sibling} = "{wanted}": remove it{fix}'
+                )
+            continue
+        if key.name not in table:
+            if key.required:
+                raise MissionError(
+                    full,
+                    f"missing: add {key.name} = {key.example or key.kind.example}"
+                    + (f"  ({key.unit}, {key.doc})" if key.unit else f"  ({key.doc})"),
+                )
+            values[key.name] = key.default
+            if not key.labels_only:
+                defaults.append(full)
+            continue
+        try:
+            values[key.name] = key.kind.parse(table[key.name])
+        except _WrongValue as exc:
+            unit = f" in {key.unit}" if key.unit else ""
+            raise MissionError(
+                full,
+                f"must be {key.kind.describe}{unit}, {exc}; "
+                f"e.g. {key.name} = {key.example or key.kind.example}",
+            ) from None
+    return values, defaults
+
+
+def _check_schema(raw: dict[str, Any]) -> tuple[dict[str, Any], list[str]]:
+    known = [s.name for s in SCHEMA]
+    for name in raw:
+        if name not in known:
+            raise MissionError(
+                name, f"unknown section. {_suggest(name, known, 'sections')} (docs/MISSION.md)"
+            )
+    values: dict[str, Any] = {}
+    defaults: list[str] = []
+    for section in SCHEMA:
+        if section.name not in raw:
+            shape = f"[[{section.name}]]" if section.array else f"[{section.name}]"
+            raise MissionError(section.name, f"missing: add a {shape} table (docs/MISSION.md)")
+        table = raw[section.name]
+        if section.array:
+            if not isinstance(table, list) or not all(isinstance(t, dict) for t in table):
+                raise MissionError(
+                    section.name,
+                    f"must be an array of tables: write each one as [[{section.name}]]",
+                )
+            rows = []
+            for i, entry in enumerate(table):
+                row, row_defaults = _check_table(section, entry, f"{section.name}[{i}]")
+                rows.append(row)
+                defaults += row_defaults
+            values[section.name] = rows
+        else:
+            values[section.name], section_defaults = _check_table(section, table, section.name)
+            defaults += section_defaults
+    return values, defaults
+
+
+def _curve_key(c_field: str, kind: str) -> str:
+    """Mission key of a C field name (C calls a circle's radius ``curve.a``)."""
+    if kind == "circle" and c_field in ("curve.a", "curve.b"):
+        return "curve.radius"
+    return c_field
+
+
+def _config_error(exc: ConfigError, values: dict[str, Any], extra: str = "") -> MissionError:
+    key = _curve_key(exc.field, values["curve"]["kind"])
+    if key == "agents":
+        return MissionError(key, f"{exc.reason} (the mission has {len(values['agents'])})")
+    section, _, name = key.partition(".")
+    given = values.get(section, {}).get(name) if name else None
+    shown = f" (given: {given!r})" if given is not None else ""
+    return MissionError(key, f"{exc.reason}{shown}{extra}")
+
+
+def _build(values: dict[str, Any], defaults: list[str], text: str, path: Path | None) -> Mission:
+    c = values["curve"]
+    radius = c.get("radius")
+    spec = CurveSpec(
+        kind=c["kind"],
+        a=radius if c["kind"] == "circle" else c["a"],
+        b=radius if c["kind"] == "circle" else c["b"],
+        center=c["center"],
+        rotation=math.radians(c["rotation_deg"]),
+        direction=c["direction"],
+    )
+    try:
+        curve = Curve(spec)
+    except ConfigError as exc:
+        raise _config_error(exc, values) from None
+
+    rows = values["agents"]
+    if not rows:
+        raise MissionError("agents", "the mission has no agents: add an [[agents]] table per agent")
+    seen: dict[str, int] = {}
+    for i, row in enumerate(rows):
+        if row["name"] in seen:
+            raise MissionError(
+                f"agents[{i}].name",
+                f'"{row["name"]}" is already the name of agents[{seen[row["name"]]}]: '
+                "give every agent its own name",
+            )
+        seen[row["name"]] = i
+
+    law_values = values["law"]
+    config = LawConfig(
+        curve=spec,
+        kc=law_values["Kc"],
+        k=law_values["K"],
+        delta=law_values["delta"],
+        speed=law_values["speed"],
+        rate_hz=law_values["rate_hz"],
+        n_agents=len(rows),
+        harmonics=law_values["harmonics"],
+        u_max=law_values["u_max"],
+        peer_timeout_s=law_values["peer_timeout_s"],
+        sampled_correction=law_values["sampled_correction"],
+    )
+    try:
+        law = Law(config)
+    except ConfigError as exc:
+        extra = ""
+        if exc.field == "law.u_max":
+            floor = law_values["speed"] * curve.kappa_max
+            extra = (
+                f"; here speed * kappa_max = {floor:.4g} rad/s: raise law.u_max to at least "
+                f"that (about 1.5x is recommended) or remove it to take the default"
+            )
+        raise _config_error(exc, values, extra) from None
+
+    agents = tuple(
+        AgentStart(row["name"], row["x"], row["y"], math.radians(row["heading_deg"]))
+        for row in rows
+    )
+    delta = law_values["delta"]
+    initial_e = []
+    for i, agent in enumerate(agents):
+        e = law.tube_error((agent.x, agent.y, agent.theta))
+        if not e < delta:
+            raise MissionError(
+                f"agents[{i}]",
+                f'agent "{agent.name}" starts |e| = {e:.3f} m from the contact point of its '
+                f"heading, which is not less than law.delta = {delta:g} m, so the tube "
+                f"guarantee does not hold. {_start_fix(curve, agent, delta)}",
+            )
+        initial_e.append(e)
+
+    s = values["sim"]
+    sim = SimSettings(
+        duration_s=s["duration_s"],
+        pose_noise_m=s["pose_noise_m"],
+        heading_noise_rad=math.radians(s["heading_noise_deg"]),
+        seed=s["seed"],
+    )
+    return Mission(
+        curve=spec,
+        law=config,
+        agents=agents,
+        initial_e=tuple(initial_e),
+        sim=sim,
+        values=values,
+        defaults_applied=tuple(defaults),
+        text=text,
+        path=path,
+        sha256=hashlib.sha256(text.encode("utf-8")).hexdigest(),
+    )
+
+
+def _start_fix(curve: Curve, agent: AgentStart, delta: float) -> str:
+    """A concrete fix for a start outside the tube: the heading that minimises |e| there."""
+    headings = np.linspace(0.0, 2 * math.pi, 720, endpoint=False)
+    geo = curve.evaluate(headings)
+    dist = np.hypot(agent.x - geo["contact_x"], agent.y - geo["contact_y"])
+    best = int(np.argmin(dist))
+    if dist[best] < delta:
+        return (
+            f"At this position heading_deg = {math.degrees(headings[best]):.0f} gives "
+            f"|e| = {dist[best]:.2f} m; or move the agent closer to the curve, or raise law.delta."
+        )
+    return (
+        f"No heading works here (nearest |e| = {dist[best]:.2f} m): move the agent to within "
+        f"law.delta of the curve, or raise law.delta."
+    )
