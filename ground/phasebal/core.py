@@ -20,6 +20,7 @@ MAX_AGENTS = 64
 MAX_HARMONICS = MAX_AGENTS // 2
 HARMONICS_SPLAY = -1
 PHASE_TABLE_INTERVALS = 64
+KERNEL_INTERVALS = 256
 BARRIER_FLOOR = 1e-3
 
 _CURVE_KIND = {"circle": 0, "ellipse": 1}
@@ -93,6 +94,8 @@ class _Law(ctypes.Structure):
         ("omegaNominal", ctypes.c_float),
         ("period", ctypes.c_float),
         ("configured", ctypes.c_int32),
+        ("kernel", ctypes.c_float * (KERNEL_INTERVALS + 1)),
+        ("kernelSlope", ctypes.c_float * (KERNEL_INTERVALS + 1)),
     ]
 
 

@@ -91,7 +91,7 @@ static void buildPhaseTable(pbCurve_t* curve) {
   const float toPhase = PB_HALF_PI / quarter;
   for (int i = 0; i <= PB_PHASE_TABLE_INTERVALS; i++) {
     curve->phase[i] = sigma[i] * toPhase;
-    curve->phaseSlope[i] = arcSpeed(a, b, (float)i * TABLE_STEP) * toPhase;
+    curve->phaseSlope[i] = arcSpeed(a, b, (float)i * TABLE_STEP) * toPhase * TABLE_STEP;
   }
   curve->phase[PB_PHASE_TABLE_INTERVALS] = PB_HALF_PI;
 }
@@ -119,37 +119,38 @@ int32_t pbCurveInit(pbCurve_t* curve, const pbCurveParams_t* params) {
   return PB_OK;
 }
 
-/* P(t) for t in [0, 2 pi): quarter-wave symmetry of the ellipse,
- * P(pi - t) = pi - P(t) and P(t + pi) = P(t) + pi. */
-static float tablePhase(const pbCurve_t* curve, float t) {
-  int32_t quadrant = (int32_t)(t * (1.0f / PB_HALF_PI));
-  if (quadrant < 0) {
-    quadrant = 0;
-  } else if (quadrant > 3) {
-    quadrant = 3;
-  }
-  float tau = t - (float)quadrant * PB_HALF_PI;
-  const bool odd = (quadrant & 1) != 0;
-  if (odd) {
-    tau = PB_HALF_PI - tau;
-  }
-  const float x = tau * (1.0f / TABLE_STEP);
+/* Cubic Hermite between nodes y0, y1 with slopes pre-scaled by the node
+ * step (d0, d1), at s in [0, 1], in Horner form (4 multiply-adds). */
+static float hermite(float y0, float d0, float y1, float d1, float s) {
+  const float rise = y1 - y0;
+  return y0 + s * (d0 + s * ((3.0f * rise - 2.0f * d0 - d1) + s * (d0 + d1 - 2.0f * rise)));
+}
+
+/* P(alpha) for alpha in [0, pi/2], from the quarter-turn table. */
+static float quarterPhase(const pbCurve_t* curve, float alpha) {
+  const float x = alpha * (1.0f / TABLE_STEP);
   int32_t i = (int32_t)x;
   if (i < 0) {
     i = 0;
   } else if (i > PB_PHASE_TABLE_INTERVALS - 1) {
     i = PB_PHASE_TABLE_INTERVALS - 1;
   }
-  const float s = x - (float)i;
-  const float s2 = s * s;
-  const float s3 = s2 * s;
-  /* Cubic Hermite with exact slopes (h00, h10, h01, h11 basis). */
-  const float p = (2.0f * s3 - 3.0f * s2 + 1.0f) * curve->phase[i] +
-                  (s3 - 2.0f * s2 + s) * TABLE_STEP * curve->phaseSlope[i] +
-                  (-2.0f * s3 + 3.0f * s2) * curve->phase[i + 1] +
-                  (s3 - s2) * TABLE_STEP * curve->phaseSlope[i + 1];
-  const float inQuadrant = odd ? PB_HALF_PI - p : p;
-  return pbWrapTwoPi((float)quadrant * PB_HALF_PI + inQuadrant);
+  return hermite(curve->phase[i], curve->phaseSlope[i], curve->phase[i + 1],
+                 curve->phaseSlope[i + 1], x - (float)i);
+}
+
+/* Curve phase of the contact point (a cos t, b sin t) given as the signed
+ * pair (X, Y) = (a sin theta, -b cos theta) ~ (cos t, sin t). By the
+ * ellipse's quarter-wave symmetry, P(pi - t) = pi - P(t) and
+ * P(t + pi) = P(t) + pi, every quadrant reads the table at
+ * alpha = atan2(|Y|, |X|) in [0, pi/2]: no wrap, no branch jump. */
+static float ellipsePhase(const pbCurve_t* curve, float x, float y) {
+  const float p = quarterPhase(curve, pbAtan2(fabsf(y), fabsf(x)));
+  if (y >= 0.0f) {
+    return (x >= 0.0f) ? p : PB_PI - p;
+  }
+  const float phase = (x < 0.0f) ? PB_PI + p : PB_TWO_PI - p;
+  return (phase >= PB_TWO_PI) ? 0.0f : phase;
 }
 
 void pbCurveToLocal(const pbCurve_t* curve, float x, float y, float theta, float* xl, float* yl,
@@ -189,9 +190,7 @@ void pbCurveEvalLocal(const pbCurve_t* curve, float thetal, pbCurveLocal_t* out)
   out->contactX = a2 * s / h;
   out->contactY = -b2 * c / h;
   out->kappa = h * h * h / (a2 * b2);
-  /* Eccentric angle of the contact point, by atan2: no branch jump. */
-  const float t = pbWrapTwoPi(pbAtan2(-b * c, a * s));
-  out->phase = tablePhase(curve, t);
+  out->phase = ellipsePhase(curve, a * s, -b * c);
 }
 
 void pbCurveEval(const pbCurve_t* curve, float theta, pbCurvePoint_t* out) {

@@ -53,7 +53,7 @@ typedef struct {
   float kappaMin;         /**< 1/m, smallest curvature */
   /** Quarter-turn table of P(t) = 2 pi sigma(t) / perimeter, t = k pi/2 / INTERVALS. */
   float phase[PB_PHASE_TABLE_INTERVALS + 1];
-  /** dP/dt at the same nodes, exact. */
+  /** dP/dt at the same nodes, exact, times the node step pi/2 / INTERVALS. */
   float phaseSlope[PB_PHASE_TABLE_INTERVALS + 1];
 } pbCurve_t;
 

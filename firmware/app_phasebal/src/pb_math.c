@@ -24,6 +24,9 @@ bool pbIsFinite(float x) {
 }
 
 void pbSinCos(float x, float* s, float* c) {
+  if (!(fabsf(x) < PB_MATH_DOMAIN)) {
+    x = 0.0f; /* see pb_math.h: out of domain, answer for 0 rather than overflow */
+  }
   const float kf = x * TWO_OVER_PI;
   const int32_t k = (int32_t)(kf >= 0.0f ? kf + 0.5f : kf - 0.5f);
   const float fk = (float)k;
@@ -74,7 +77,18 @@ float pbAtan2(float y, float x) {
 }
 
 float pbWrapTwoPi(float x) {
-  float w = x - PB_TWO_PI * floorf(x * (1.0f / PB_TWO_PI));
+  /* Outside the documented domain (and for NaN) the float-to-int conversion
+   * below would be undefined: answer 0 instead. */
+  if (!(fabsf(x) < PB_MATH_DOMAIN)) {
+    return 0.0f;
+  }
+  /* Floor by truncation (one VCVT): newlib's floorf is a software routine. */
+  const float q = x * (1.0f / PB_TWO_PI);
+  float k = (float)(int32_t)q;
+  if (k > q) {
+    k -= 1.0f;
+  }
+  float w = x - PB_TWO_PI * k;
   /* Rounding can land exactly on 2 pi or a hair below 0. */
   if (w >= PB_TWO_PI || w < 0.0f) {
     w = 0.0f;

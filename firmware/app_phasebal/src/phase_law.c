@@ -15,13 +15,7 @@
 /* Phases beyond this are not phases; a peer reporting one is left out. */
 #define PEER_PHASE_LIMIT 1e3f
 
-/* 1/m for the harmonic weights, m = 0..PB_MAX_HARMONICS. */
-static const float INV_HARMONIC[PB_MAX_HARMONICS + 1] = {
-  0.0f, 1.0f / 1, 1.0f / 2, 1.0f / 3, 1.0f / 4, 1.0f / 5, 1.0f / 6, 1.0f / 7, 1.0f / 8,
-  1.0f / 9, 1.0f / 10, 1.0f / 11, 1.0f / 12, 1.0f / 13, 1.0f / 14, 1.0f / 15, 1.0f / 16,
-  1.0f / 17, 1.0f / 18, 1.0f / 19, 1.0f / 20, 1.0f / 21, 1.0f / 22, 1.0f / 23, 1.0f / 24,
-  1.0f / 25, 1.0f / 26, 1.0f / 27, 1.0f / 28, 1.0f / 29, 1.0f / 30, 1.0f / 31, 1.0f / 32,
-};
+#define KERNEL_STEP (PB_PI / (float)PB_KERNEL_INTERVALS)
 
 static bool positiveFinite(float x) {
   return pbIsFinite(x) && x > 0.0f;
@@ -34,6 +28,27 @@ float pbLawDefaultUMax(const pbLawConfig_t* config) {
     return -1.0f;
   }
   return 1.5f * config->speed * scratch.kappaMax;
+}
+
+/* f_M and f_M' at every node: e^{i m x} by repeated complex products. */
+static void buildKernel(pbLaw_t* law) {
+  for (int32_t i = 0; i <= PB_KERNEL_INTERVALS; i++) {
+    float s1, c1;
+    pbSinCos((float)i * KERNEL_STEP, &s1, &c1);
+    float sm = s1;
+    float cm = c1;
+    float value = 0.0f;
+    float slope = 0.0f;
+    for (int32_t m = 1; m <= law->harmonics; m++) {
+      value += sm / (float)m;
+      slope += cm;
+      const float next = cm * c1 - sm * s1;
+      sm = sm * c1 + cm * s1;
+      cm = next;
+    }
+    law->kernel[i] = value;
+    law->kernelSlope[i] = slope * KERNEL_STEP;
+  }
 }
 
 int32_t pbLawInit(pbLaw_t* law, const pbLawConfig_t* config) {
@@ -80,46 +95,67 @@ int32_t pbLawInit(pbLaw_t* law, const pbLawConfig_t* config) {
   }
   law->config = *config;
   law->harmonics = (config->harmonics == PB_HARMONICS_SPLAY) ? config->nAgents / 2 : config->harmonics;
+  buildKernel(law);
   law->omegaNominal = PB_TWO_PI * config->speed / law->curve.perimeter;
   law->period = 1.0f / config->rateHz;
   law->configured = 1;
   return PB_OK;
 }
 
+/* Comparisons written so that NaN fails them, and infinities exceed the limit. */
 static bool poseValid(const pbPose_t* pose) {
-  return pbIsFinite(pose->x) && pbIsFinite(pose->y) && pbIsFinite(pose->theta) &&
-         fabsf(pose->x) < POSE_LIMIT && fabsf(pose->y) < POSE_LIMIT && fabsf(pose->theta) < POSE_LIMIT;
+  return fabsf(pose->x) < POSE_LIMIT && fabsf(pose->y) < POSE_LIMIT && fabsf(pose->theta) < POSE_LIMIT;
 }
 
-/* (K/N) sum_j sum_m (1/m) sin(m (psi_j - psi_k)), with the peers' phases
- * predicted forward by (age + lead) at the nominal rate. The m-th harmonic
- * is Im(d^m) with d = e^{i (psi_j - psi_k)}: one sine/cosine per peer, then
- * complex products. */
+/* f_M(x) from the table: odd and 2 pi periodic. Phase differences of
+ * reported-and-predicted phases lie within a turn or two of 0, so two
+ * conditional steps usually replace the general wrap. */
+static float kernelAt(const pbLaw_t* law, float x) {
+  float w = x;
+  if (w < 0.0f) {
+    w += PB_TWO_PI;
+  }
+  if (w >= PB_TWO_PI) {
+    w -= PB_TWO_PI;
+  }
+  if (!(w >= 0.0f && w < PB_TWO_PI)) {
+    w = pbWrapTwoPi(w);
+  }
+  float sign = 1.0f;
+  if (w > PB_PI) {
+    w = PB_TWO_PI - w;
+    sign = -1.0f;
+  }
+  const float pos = w * (1.0f / KERNEL_STEP);
+  int32_t i = (int32_t)pos;
+  if (i > PB_KERNEL_INTERVALS - 1) {
+    i = PB_KERNEL_INTERVALS - 1;
+  }
+  /* Cubic Hermite in Horner form; slopes are stored pre-scaled by the step. */
+  const float s = pos - (float)i;
+  const float y0 = law->kernel[i];
+  const float d0 = law->kernelSlope[i];
+  const float d1 = law->kernelSlope[i + 1];
+  const float rise = law->kernel[i + 1] - y0;
+  return sign * (y0 + s * (d0 + s * ((3.0f * rise - 2.0f * d0 - d1) + s * (d0 + d1 - 2.0f * rise))));
+}
+
+/* (K/N) sum_j f_M(psi_j - psi_k), with the peers' phases predicted forward
+ * by (age + lead) at the nominal rate. */
 static float phaseCoupling(const pbLaw_t* law, float ownPhase, float lead, const pbPeer_t* peers,
                            int32_t nPeers, int32_t* used) {
-  const int32_t harmonics = law->harmonics;
+  const float timeout = law->config.peerTimeoutS;
   float sum = 0.0f;
   int32_t count = 0;
   for (int32_t j = 0; j < nPeers; j++) {
     const pbPeer_t* peer = &peers[j];
-    if (!pbIsFinite(peer->phase) || !pbIsFinite(peer->ageS) || peer->ageS < 0.0f ||
-        peer->ageS > law->config.peerTimeoutS || fabsf(peer->phase) > PEER_PHASE_LIMIT) {
+    /* Written so that NaN fails: a NaN or infinite age or phase is left out. */
+    if (!(peer->ageS >= 0.0f && peer->ageS <= timeout && fabsf(peer->phase) <= PEER_PHASE_LIMIT)) {
       continue;
     }
     count++;
     const float predicted = peer->phase + law->omegaNominal * (peer->ageS + lead);
-    float dIm, dRe;
-    pbSinCos(pbWrapPi(predicted - ownPhase), &dIm, &dRe);
-    float pRe = dRe;
-    float pIm = dIm;
-    float term = 0.0f;
-    for (int32_t m = 1; m <= harmonics; m++) {
-      term += INV_HARMONIC[m] * pIm;
-      const float nextRe = pRe * dRe - pIm * dIm;
-      pIm = pRe * dIm + pIm * dRe;
-      pRe = nextRe;
-    }
-    sum += term;
+    sum += kernelAt(law, predicted - ownPhase);
   }
   *used = count;
   return law->config.k * sum / (float)law->config.nAgents;
@@ -150,7 +186,7 @@ int32_t pbLawStep(const pbLaw_t* law, const pbPose_t* pose, float uApplied,
   if (!poseValid(pose)) {
     return PB_ERR_POSE;
   }
-  if (!pbIsFinite(uApplied) || fabsf(uApplied) > POSE_LIMIT) {
+  if (!(fabsf(uApplied) < POSE_LIMIT)) {
     return PB_ERR_U_APPLIED;
   }
   if (nPeers < 0 || nPeers > PB_MAX_AGENTS || (nPeers > 0 && peers == 0)) {
@@ -178,9 +214,17 @@ int32_t pbLawStep(const pbLaw_t* law, const pbPose_t* pose, float uApplied,
     lead = 0.5f * law->period;
     const float turn = (float)curve->params.direction * uApplied * lead;
     const float half = 0.5f * turn;
-    float sh, ch;
-    pbSinCos(half, &sh, &ch);
-    const float sinc = (fabsf(half) < 1e-4f) ? 1.0f - half * half * (1.0f / 6.0f) : sh / half;
+    /* sin(h)/h by its series while |h| < 0.1 rad (error < 3e-10); at 50 Hz
+     * |h| = |u| T / 4 stays below that up to u = 20 rad/s. */
+    float sinc;
+    if (fabsf(half) < 0.1f) {
+      const float h2 = half * half;
+      sinc = 1.0f - h2 * (1.0f / 6.0f) * (1.0f - h2 * (1.0f / 20.0f));
+    } else {
+      float sh, ch;
+      pbSinCos(half, &sh, &ch);
+      sinc = sh / half;
+    }
     float sm, cm;
     pbSinCos(thetal + half, &sm, &cm);
     const float chord = cfg->speed * lead * sinc;

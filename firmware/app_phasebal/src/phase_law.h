@@ -20,6 +20,12 @@
  * configured swarm size. The remaining agents keep flying the curve and
  * keep their mutual spacing term; the tube guarantee does not depend on peers.
  *
+ * Coupling kernel. The M-harmonic coupling of one peer at phase difference x
+ * is f_M(x) = sum_{m=1..M} sin(m x) / m. It is tabulated once in pbLawInit
+ * (odd and 2 pi periodic, so [0, pi] suffices; cubic Hermite with exact
+ * slopes, error below 2e-8 for M <= 5 and 2e-5 at M = 32), so that a peer
+ * costs one table lookup whatever M is: no sine or cosine per peer.
+ *
  * Sampled data. The law is evaluated once per control period T and held. With
  * sampledCorrection = 1 it is evaluated at the state predicted half a period
  * ahead along the arc being flown (with the turn rate being applied), which
@@ -40,6 +46,8 @@
 #define PB_HARMONICS_SPLAY (-1)
 /** The barrier denominator is floored at this fraction of delta^2. */
 #define PB_BARRIER_FLOOR 1e-3f
+/** Intervals of the coupling-kernel table over [0, pi] (257 nodes x 2 floats = 2056 bytes). */
+#define PB_KERNEL_INTERVALS 256
 
 /** Everything a mission fixes about the law. */
 typedef struct {
@@ -64,6 +72,10 @@ typedef struct {
   float omegaNominal;     /**< rad/s, 2 pi v / perimeter */
   float period;           /**< s, 1 / rateHz */
   int32_t configured;     /**< 1 once pbLawInit succeeded */
+  /** Coupling kernel f_M(x) = sum_{m=1..M} sin(m x) / m at x = k pi / INTERVALS. */
+  float kernel[PB_KERNEL_INTERVALS + 1];
+  /** f_M'(x) = sum_{m=1..M} cos(m x) at the same nodes, exact, times the node step. */
+  float kernelSlope[PB_KERNEL_INTERVALS + 1];
 } pbLaw_t;
 
 /** The agent's own pose estimate. */

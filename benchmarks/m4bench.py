@@ -1,0 +1,203 @@
+"""On-target cost of the C control core: Cortex-M4F build, run under QEMU.
+
+Builds firmware/app_phasebal/src/*.c (in place, never copied) with the
+firmware's compiler flags together with the bare-metal harness in
+benchmarks/m4/, runs it on QEMU's netduinoplus2 (STM32F405) with
+``-icount shift=0`` and parses the semihosted report. Under icount the
+virtual clock advances 1 ns per instruction and QEMU's STM32 timers are
+clocked at 1 GHz, so TIM2 (prescaler 0) counts executed instructions; the
+harness checks this against known-length loops (``calib/*``).
+
+Instructions are not cycles: VDIV/VSQRT take 14 cycles on a Cortex-M4F,
+loads 2, taken branches 2-4, flash wait states more. Counts are exact and
+deterministic, so they can be asserted; cycle estimates cannot.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import struct
+import subprocess
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+CORE_SRC = ROOT / "firmware" / "app_phasebal" / "src"
+HARNESS = ROOT / "benchmarks" / "m4"
+
+CC = "arm-none-eabi-gcc"
+SIZE = "arm-none-eabi-size"
+QEMU = "qemu-system-arm"
+
+#: The Crazyflie firmware's flags (CRAZYFLIE.md) plus -Wextra.
+FIRMWARE_FLAGS = [
+    "-mcpu=cortex-m4",
+    "-mthumb",
+    "-mfloat-abi=hard",
+    "-mfpu=fpv4-sp-d16",
+    "-fno-math-errno",
+    "-Os",
+    "-Wall",
+    "-Wextra",
+    "-Wdouble-promotion",
+    "-Werror",
+    "-std=gnu11",
+    "-ffunction-sections",
+    "-fdata-sections",
+]
+LINK_FLAGS = ["-nostartfiles", "-Wl,--gc-sections", "--specs=nano.specs", "--specs=nosys.specs"]
+QEMU_ARGS = [
+    "-M", "netduinoplus2",
+    "-nographic", "-monitor", "none", "-serial", "none",
+    "-icount", "shift=0",
+    "-semihosting-config", "enable=on,target=native",
+]  # fmt: skip
+
+#: Undefined symbols in a core object that mean double-precision code slipped in.
+DOUBLE_SYMBOLS = ("__aeabi_d", "__aeabi_f2d", "sin", "cos", "atan2", "sqrt", "floor", "exp", "log")
+
+BUDGET_KEY = "ellipse/N=10/M=5"
+BUDGET_INSTRUCTIONS = 1500
+
+
+class BenchmarkError(RuntimeError):
+    """The build or the QEMU run failed; the message carries the tool output."""
+
+
+def missing_tools() -> list[str]:
+    """Names of the cross tools that are not on PATH."""
+    return [t for t in (CC, SIZE, QEMU) if shutil.which(t) is None]
+
+
+@dataclass
+class M4Result:
+    """Parsed report of one QEMU run."""
+
+    counts: dict[str, int] = field(default_factory=dict)
+    floats: dict[str, float] = field(default_factory=dict)
+    sizes: dict[str, dict[str, int]] = field(default_factory=dict)
+    raw: str = ""
+
+    def steps(self) -> dict[str, int]:
+        """Worst-case instructions per control step, keyed "<curve>/N=<n>/M=<m>"."""
+        return {
+            k[: -len("/step:max")]: v
+            for k, v in self.counts.items()
+            if k.endswith("/step:max") and k.count("/") == 3
+        }
+
+
+def _run(cmd: list[str], timeout: float) -> str:
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    if proc.returncode != 0:
+        raise BenchmarkError(
+            f"{' '.join(cmd)} exited {proc.returncode}:\n{proc.stdout}{proc.stderr}"
+        )
+    return proc.stdout
+
+
+def core_sources(src_dir: Path = CORE_SRC) -> list[Path]:
+    """The control core's C files: the PHASEBAL_CORE_SOURCES list of CMakeLists.txt.
+
+    The app's other files in src/ (RTOS glue, radio) are not part of the
+    control step and need the firmware's headers, so they are not built here.
+    """
+    cmake = (ROOT / "CMakeLists.txt").read_text()
+    match = re.search(r"set\(PHASEBAL_CORE_SOURCES(.*?)\)", cmake, re.S)
+    if not match:
+        raise BenchmarkError("CMakeLists.txt has no set(PHASEBAL_CORE_SOURCES ...) list")
+    names = re.findall(r"/src/(\w+\.c)", match.group(1))
+    return [src_dir / name for name in names]
+
+
+def build(workdir: Path, src_dir: Path = CORE_SRC) -> tuple[Path, dict[str, dict[str, int]]]:
+    """Compile core + harness, link the ELF; return it and the core objects' sizes (bytes)."""
+    include = [f"-I{src_dir}", f"-I{HARNESS}"]
+    objects = []
+    core_objects = []
+    for src in core_sources(src_dir) + sorted(HARNESS.glob("*.c")):
+        obj = workdir / f"{src.parent.name}_{src.stem}.o"
+        _run([CC, *FIRMWARE_FLAGS, *include, "-c", str(src), "-o", str(obj)], 60)
+        objects.append(obj)
+        if src.parent == src_dir:
+            core_objects.append(obj)
+    elf = workdir / "phasebal_m4_bench.elf"
+    _run(
+        [CC, *FIRMWARE_FLAGS, *LINK_FLAGS, f"-T{HARNESS / 'link.ld'}", *map(str, objects),
+         "-lm", "-o", str(elf)],
+        60,
+    )  # fmt: skip
+    sizes = {}
+    for line in _run([SIZE, *map(str, core_objects)], 30).splitlines()[1:]:
+        text, data, bss, _dec, _hex, name = line.split()
+        sizes[Path(name).stem.split("_", 1)[1] + ".c"] = {
+            "text": int(text), "data": int(data), "bss": int(bss)
+        }  # fmt: skip
+    for obj in core_objects:
+        undefined = _run(["arm-none-eabi-nm", "-u", str(obj)], 30).split()
+        bad = [s for s in undefined if s.startswith(DOUBLE_SYMBOLS) and not s.endswith("f")]
+        if bad:
+            raise BenchmarkError(f"{obj.name} pulls in double-precision symbols: {bad}")
+    return elf, sizes
+
+
+def run_qemu(elf: Path, timeout: float = 60.0) -> str:
+    """Run the benchmark ELF under QEMU; return its semihosted output."""
+    cmd = [QEMU, *QEMU_ARGS, "-kernel", str(elf)]
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    # QEMU writes the semihosting console to stderr.
+    out = proc.stdout + proc.stderr
+    if proc.returncode != 0 or "END" not in out.splitlines():
+        raise BenchmarkError(f"benchmark exited {proc.returncode} before END:\n{out}")
+    return out
+
+
+def parse(text: str) -> M4Result:
+    """Turn "COUNT key n" / "FLOAT key bits" lines into a result."""
+    result = M4Result(raw=text)
+    for line in text.splitlines():
+        parts = line.split()
+        if len(parts) == 3 and parts[0] == "COUNT":
+            result.counts[parts[1]] = int(parts[2])
+        elif len(parts) == 3 and parts[0] == "FLOAT":
+            result.floats[parts[1]] = struct.unpack("<f", struct.pack("<I", int(parts[2], 16)))[0]
+        elif parts and parts[0] in ("ERROR", "FAULT"):
+            raise BenchmarkError(f"benchmark reported: {line}\n{text}")
+    return result
+
+
+def measure(src_dir: Path = CORE_SRC, keep: Path | None = None) -> M4Result:
+    """Build and run once; ``keep`` keeps the build products in that folder."""
+    if keep is not None:
+        keep.mkdir(parents=True, exist_ok=True)
+        elf, sizes = build(keep, src_dir)
+        result = parse(run_qemu(elf))
+    else:
+        with tempfile.TemporaryDirectory(prefix="phasebal-m4-") as tmp:
+            elf, sizes = build(Path(tmp), src_dir)
+            result = parse(run_qemu(elf))
+    result.sizes = sizes
+    return result
+
+
+def calibration(result: M4Result) -> dict[str, float]:
+    """What the calibration loops say about the counters (1.0 = one tick per instruction)."""
+    c = result.counts
+    return {
+        "tim2_ticks_per_instruction_int_loop": c["calib/int_loop_100000"] / 200000,
+        "tim2_ticks_per_instruction_vdiv_loop": c["calib/div_loop_1000"] / 3000,
+        "systick_ticks_per_instruction": c["calib/systick_int_loop_100000"] / 200000,
+        "dwt_cyccnt_delta_over_200000_instructions": c["calib/dwt_int_loop_100000"],
+        "tim2_back_to_back_read_ticks": c["calib/c_read_overhead"],
+    }
+
+
+if __name__ == "__main__":
+    res = measure(keep=Path(os.environ["KEEP"]) if "KEEP" in os.environ else None)
+    for key, value in sorted(res.steps().items()):
+        print(f"{key:24s} {value:7d}")
+    print(calibration(res))
+    print(res.sizes)

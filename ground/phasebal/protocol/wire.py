@@ -1,0 +1,450 @@
+"""Ground-station codec of the phasebal wire protocol (protocol/phasebal.xml).
+
+Frames are MAVLink v1, one per radio packet, built and parsed with the message
+classes that mavgen generated into :mod:`phasebal.protocol.generated.phasebal`.
+The field rules below mirror ``protocol/c/pb_wire.c`` one for one, with the
+same reason codes; ``protocol/vectors/`` holds both sides to the same answers.
+
+Units on the wire: m, rad, rad/s, s, Hz as float32; the safety limits as
+integers in mm, ms and mV (see protocol/README.md).
+"""
+
+from __future__ import annotations
+
+import enum
+import math
+import struct
+import zlib
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any, Literal
+
+from .generated import phasebal as gen
+
+if TYPE_CHECKING:  # the core binding is needed only to build a configuration
+    from phasebal.core import LawConfig
+
+PROTOCOL_VERSION: int = gen.PB_PROTOCOL_VERSION
+STX = gen.PROTOCOL_MARKER_V1
+HEADER_LEN = gen.HEADER_LEN_V1
+OVERHEAD = HEADER_LEN + 2
+APPCHANNEL_MTU = 30
+P2P_MTU = 57
+GROUND_SYSTEM_ID = 255
+COMPONENT_ID = 1
+MAX_AGENTS = 64
+MAX_HARMONICS = MAX_AGENTS // 2
+HARMONICS_SPLAY = -1
+#: 2 pi rounded up to float32: the largest curve phase a sender may report (rad).
+TWO_PI_F32: float = struct.unpack("<f", struct.pack("<f", 2 * math.pi))[0]
+
+
+def _int_enum(name: str, enum_name: str, prefix: str) -> Any:
+    entries = {
+        e.name[len(prefix) :]: value
+        for value, e in gen.enums[enum_name].items()
+        if not e.name.endswith("_ENUM_END")
+    }
+    return enum.IntEnum(name, entries)
+
+
+Reason = _int_enum("Reason", "PB_WIRE_REASON", "PB_WIRE_REASON_")
+Result = _int_enum("Result", "PB_RESULT", "PB_RESULT_")
+State = _int_enum("State", "PB_STATE", "PB_STATE_")
+Command = _int_enum("Command", "PB_CMD", "PB_CMD_")
+Role = _int_enum("Role", "PB_ROLE", "PB_ROLE_")
+CurveKind = _int_enum("CurveKind", "PB_CURVE_KIND", "PB_CURVE_KIND_")
+HeadingMode = _int_enum("HeadingMode", "PB_HEADING_MODE", "PB_HEADING_MODE_")
+AgentFlag = enum.IntFlag(
+    "AgentFlag",
+    {
+        e.name[len("PB_AGENT_FLAG_") :]: v
+        for v, e in gen.enums["PB_AGENT_FLAG"].items()
+        if not e.name.endswith("_ENUM_END")
+    },
+)
+AGENT_FLAG_MASK = int(sum(AgentFlag))
+
+#: Message classes by message name, e.g. ``MESSAGES["PB_BEACON"]``.
+MESSAGES: dict[str, type] = {cls.msgname: cls for cls in gen.mavlink_map.values()}
+_BY_ID: dict[int, type] = dict(gen.mavlink_map)
+
+#: Configuration parts in the order their payloads enter the configuration CRC.
+CONFIG_PARTS = ("PB_CFG_CURVE", "PB_CFG_LAW", "PB_CFG_FLIGHT", "PB_CFG_SAFETY", "PB_CFG_START")
+
+
+class WireError(ValueError):
+    """A packet (or a message about to be sent) that the protocol refuses."""
+
+    def __init__(self, reason: int, field_name: str = "", detail: str = ""):
+        self.reason = Reason(reason)
+        self.field = field_name
+        where = f" in field {field_name!r}" if field_name else ""
+        super().__init__(f"{self.reason.name}{where}" + (f": {detail}" if detail else ""))
+
+
+class VersionMismatchError(WireError):
+    """Drone and ground station speak different protocol versions."""
+
+    def __init__(self, ours: int, theirs: int, field_name: str = "protocol_version"):
+        self.ours = ours
+        self.theirs = theirs
+        super().__init__(
+            Reason.VERSION,
+            field_name,
+            f"this ground station speaks protocol version {ours}, the peer speaks {theirs}; "
+            "flash the firmware and install the ground station from the same release",
+        )
+
+
+@dataclass(frozen=True)
+class Packet:
+    """One decoded frame: header fields and the message's fields (wire units)."""
+
+    name: str
+    msg_id: int
+    seq: int
+    system_id: int
+    component_id: int
+    fields: dict[str, Any] = field(default_factory=dict)
+
+    def __getitem__(self, key: str) -> Any:
+        return self.fields[key]
+
+
+def frame_size(name: str) -> int:
+    """Bytes of a framed message (payload + 8)."""
+    cls = MESSAGES[name]
+    return struct.calcsize(cls.native_format.decode()) + OVERHEAD
+
+
+def _crc16(frame: bytes, crc_extra: int) -> int:
+    crc = gen.x25crc(frame[1:])
+    crc.accumulate(bytes([crc_extra]))
+    return crc.crc
+
+
+def _check_fields(name: str, f: Mapping[str, Any]) -> tuple[int, str]:
+    """The field rules of ``protocol/c/pb_wire.c`` (first offending field wins)."""
+
+    def finite(*names: str) -> str | None:
+        for n in names:
+            if not math.isfinite(f[n]):
+                return n
+        return None
+
+    def first(*rules: tuple[bool, str]) -> tuple[int, str]:
+        for ok, n in rules:
+            if not ok:
+                return Reason.RANGE, n
+        return Reason.OK, ""
+
+    def phase_ok(x: float) -> bool:
+        return 0.0 <= x <= TWO_PI_F32
+
+    if name == "PB_HELLO":
+        if f["protocol_version"] != PROTOCOL_VERSION:
+            return Reason.VERSION, "protocol_version"
+        return first(
+            (f["role"] in (Role.GROUND, Role.DRONE), "role"), (f["result"] < len(Result), "result")
+        )
+    if name == "PB_BEACON":
+        if (bad := finite("curve_phase")) is not None:
+            return Reason.NOT_FINITE, bad
+        return first(
+            (phase_ok(f["curve_phase"]), "curve_phase"),
+            (f["mission_id"] != 0, "mission_id"),
+            (f["sender"] < MAX_AGENTS, "sender"),
+            (f["state"] < len(State), "state"),
+            (f["flags"] & ~AGENT_FLAG_MASK == 0, "flags"),
+        )
+    if name == "PB_COMMAND":
+        if f["protocol_version"] != PROTOCOL_VERSION:
+            return Reason.VERSION, "protocol_version"
+        return first((f["command"] in Command.__members__.values(), "command"))
+    if name == "PB_COMMAND_ACK":
+        return first(
+            (f["command"] in Command.__members__.values(), "command"),
+            (f["result"] < len(Result), "result"),
+            (f["state"] < len(State), "state"),
+        )
+    if name == "PB_STATUS":
+        if (bad := finite("curve_phase", "u", "e_norm")) is not None:
+            return Reason.NOT_FINITE, bad
+        return first(
+            (phase_ok(f["curve_phase"]), "curve_phase"),
+            (f["e_norm"] >= 0.0, "e_norm"),
+            (f["state"] < len(State), "state"),
+            (f["fresh_peers"] <= MAX_AGENTS, "fresh_peers"),
+            (f["beacon_loss"] <= 100, "beacon_loss"),
+            (f["flags"] & ~AGENT_FLAG_MASK == 0, "flags"),
+        )
+    floats = {
+        "PB_CFG_CURVE": ("a", "b", "center_x", "center_y", "rotation"),
+        "PB_CFG_LAW": ("kc", "k", "delta", "speed", "u_max"),
+        "PB_CFG_FLIGHT": ("height", "rate_hz", "peer_timeout_s"),
+        "PB_CFG_START": ("start_x", "start_y", "start_heading"),
+    }
+    if name in floats:
+        if (bad := finite(*floats[name])) is not None:
+            return Reason.NOT_FINITE, bad
+        if name != "PB_CFG_FLIGHT":
+            return first((f["mission_id"] != 0, "mission_id"))
+        return first(
+            (f["mission_id"] != 0, "mission_id"),
+            (f["curve_kind"] < len(CurveKind), "curve_kind"),
+            (f["direction"] in (1, -1), "direction"),
+            (1 <= f["n_agents"] <= MAX_AGENTS, "n_agents"),
+            (f["agent_index"] < f["n_agents"], "agent_index"),
+            (HARMONICS_SPLAY <= f["harmonics"] <= MAX_HARMONICS, "harmonics"),
+            (f["heading_mode"] < len(HeadingMode), "heading_mode"),
+            (f["sampled_correction"] <= 1, "sampled_correction"),
+        )
+    if name == "PB_CFG_SAFETY":
+        return first(
+            (f["arena_min_x"] < f["arena_max_x"], "arena_max_x"),
+            (f["arena_min_y"] < f["arena_max_y"], "arena_max_y"),
+            (f["arena_min_z"] < f["arena_max_z"], "arena_max_z"),
+            (f["mission_id"] != 0, "mission_id"),
+            (f["mocap_timeout_ms"] > 0, "mocap_timeout_ms"),
+            (f["heartbeat_timeout_ms"] > 0, "heartbeat_timeout_ms"),
+        )
+    if name == "PB_CFG_COMMIT":
+        return first((f["mission_id"] != 0, "mission_id"))
+    if name == "PB_CONFIG_ACK":
+        return first((f["result"] < len(Result), "result"))
+    return Reason.UNKNOWN_MESSAGE, ""
+
+
+def _parse(data: bytes) -> tuple[int, str, Packet | None]:
+    """(reason, field, packet); the packet is present for VERSION, RANGE, NOT_FINITE and OK."""
+    data = bytes(data)
+    if len(data) < OVERHEAD:
+        return Reason.LENGTH, "", None
+    if data[0] != STX:
+        return Reason.FRAMING, "", None
+    if data[1] + OVERHEAD != len(data):
+        return Reason.LENGTH, "", None
+    cls = _BY_ID.get(data[5])
+    if cls is None:
+        return Reason.UNKNOWN_MESSAGE, "", None
+    if data[1] != cls.unpacker.size:
+        return Reason.LENGTH, "", None
+    if _crc16(data[:-2], cls.crc_extra) != int.from_bytes(data[-2:], "little"):
+        return Reason.CRC, "", None
+    values = cls.unpacker.unpack(data[HEADER_LEN:-2])
+    fields = dict(zip(cls.ordered_fieldnames, values, strict=True))
+    packet = Packet(cls.msgname, cls.id, data[2], data[3], data[4], fields)
+    reason, bad = _check_fields(cls.msgname, fields)
+    return reason, bad, packet
+
+
+def check(data: bytes) -> tuple[Reason, str]:
+    """Reason code (and offending field) a decoder gives ``data``; never raises."""
+    reason, bad, _ = _parse(data)
+    return Reason(reason), bad
+
+
+def decode(data: bytes) -> Packet:
+    """Decode one frame; raises :class:`WireError` (or :class:`VersionMismatchError`)."""
+    reason, bad, packet = _parse(data)
+    if reason == Reason.VERSION and packet is not None:
+        raise VersionMismatchError(PROTOCOL_VERSION, packet[bad], bad)
+    if reason != Reason.OK:
+        raise WireError(reason, bad)
+    assert packet is not None
+    return packet
+
+
+def encode(
+    name: str,
+    fields: Mapping[str, Any],
+    *,
+    seq: int = 0,
+    system_id: int = GROUND_SYSTEM_ID,
+    component_id: int = COMPONENT_ID,
+) -> bytes:
+    """Frame message ``name`` after the same field checks as the decoder."""
+    cls = MESSAGES.get(name)
+    if cls is None:
+        raise WireError(Reason.UNKNOWN_MESSAGE, "", name)
+    missing = set(cls.ordered_fieldnames) - set(fields)
+    extra = set(fields) - set(cls.ordered_fieldnames)
+    if missing or extra:
+        raise WireError(
+            Reason.RANGE, ", ".join(sorted(missing | extra)), "missing or unknown fields"
+        )
+    try:
+        payload = cls.unpacker.pack(*(fields[n] for n in cls.ordered_fieldnames))
+    except (struct.error, OverflowError) as err:
+        raise WireError(Reason.RANGE, "", str(err)) from err
+    # Check what will cross the air (floats rounded to float32), as the drone will.
+    sent = dict(zip(cls.ordered_fieldnames, cls.unpacker.unpack(payload), strict=True))
+    reason, bad = _check_fields(name, sent)
+    if reason == Reason.VERSION:
+        raise VersionMismatchError(PROTOCOL_VERSION, sent[bad], bad)
+    if reason != Reason.OK:
+        raise WireError(reason, bad)
+    header = bytes([STX, len(payload), seq & 0xFF, system_id, component_id, cls.id])
+    frame = header + payload
+    return frame + _crc16(frame, cls.crc_extra).to_bytes(2, "little")
+
+
+class Sender:
+    """One outgoing stream: stamps system id, component id and a wrapping sequence number."""
+
+    def __init__(self, system_id: int = GROUND_SYSTEM_ID, component_id: int = COMPONENT_ID):
+        self.system_id = system_id
+        self.component_id = component_id
+        self.seq = 0
+
+    def encode(self, name: str, **fields: Any) -> bytes:
+        """Frame one message; the sequence number advances only on success."""
+        frame = encode(
+            name, fields, seq=self.seq, system_id=self.system_id, component_id=self.component_id
+        )
+        self.seq = (self.seq + 1) & 0xFF
+        return frame
+
+    def hello(self) -> bytes:
+        """The ground's PB_HELLO."""
+        return self.encode(
+            "PB_HELLO",
+            protocol_version=PROTOCOL_VERSION,
+            peer_version=0,
+            role=Role.GROUND,
+            result=Result.OK,
+        )
+
+    def command(self, mission_id: int, command: Command) -> bytes:
+        """A PB_COMMAND for ``mission_id``."""
+        return self.encode(
+            "PB_COMMAND",
+            mission_id=mission_id,
+            command=int(command),
+            protocol_version=PROTOCOL_VERSION,
+        )
+
+
+def check_hello_reply(packet: Packet) -> None:
+    """Raise :class:`VersionMismatchError` naming both versions unless the drone agreed."""
+    if packet.name != "PB_HELLO":
+        raise WireError(Reason.UNKNOWN_MESSAGE, "", f"expected PB_HELLO, got {packet.name}")
+    if packet["protocol_version"] != PROTOCOL_VERSION or packet["result"] != Result.OK:
+        raise VersionMismatchError(PROTOCOL_VERSION, packet["protocol_version"])
+
+
+# ---- mission configuration -------------------------------------------------
+
+
+@dataclass(frozen=True)
+class MissionConfig:
+    """What one drone needs for a mission: the law plus its app fields.
+
+    ``law.u_max`` of ``None`` is sent as :func:`phasebal.core.default_u_max`.
+    Arena box (m, world frame), timeouts (s), tube margin (m) and battery
+    threshold (V) are rounded to mm, ms and mV on the wire.
+    """
+
+    mission_id: int
+    law: LawConfig
+    agent_index: int
+    height: float
+    start: tuple[float, float, float]  # x (m), y (m), heading (rad)
+    arena_min: tuple[float, float, float]
+    arena_max: tuple[float, float, float]
+    heading_mode: Literal["yaw", "virtual"] = "virtual"
+    mocap_timeout_s: float = 0.3
+    heartbeat_timeout_s: float = 1.0
+    tube_margin: float = 0.1
+    battery_min_v: float = 3.5
+
+
+def config_parts(cfg: MissionConfig) -> list[tuple[str, dict[str, Any]]]:
+    """The five configuration messages of ``cfg`` (name, fields), in part order."""
+    from phasebal.core import HARMONICS_SPLAY as SPLAY
+    from phasebal.core import default_u_max
+
+    law, curve = cfg.law, cfg.law.curve
+    u_max = default_u_max(law) if law.u_max is None else law.u_max
+    mm = lambda x: int(round(x * 1000.0))  # noqa: E731
+    mid = cfg.mission_id
+    return [
+        (
+            "PB_CFG_CURVE",
+            dict(
+                a=curve.a,
+                b=curve.b,
+                center_x=curve.center[0],
+                center_y=curve.center[1],
+                rotation=curve.rotation,
+                mission_id=mid,
+            ),
+        ),
+        (
+            "PB_CFG_LAW",
+            dict(kc=law.kc, k=law.k, delta=law.delta, speed=law.speed, u_max=u_max, mission_id=mid),
+        ),
+        (
+            "PB_CFG_FLIGHT",
+            dict(
+                height=cfg.height,
+                rate_hz=law.rate_hz,
+                peer_timeout_s=law.peer_timeout_s,
+                mission_id=mid,
+                curve_kind=int(CurveKind[curve.kind.upper()]),
+                direction=1 if curve.direction == "ccw" else -1,
+                n_agents=law.n_agents,
+                agent_index=cfg.agent_index,
+                harmonics=SPLAY if law.harmonics == "splay" else int(law.harmonics),
+                heading_mode=int(HeadingMode[cfg.heading_mode.upper()]),
+                sampled_correction=1 if law.sampled_correction else 0,
+            ),
+        ),
+        (
+            "PB_CFG_SAFETY",
+            dict(
+                arena_min_x=mm(cfg.arena_min[0]),
+                arena_min_y=mm(cfg.arena_min[1]),
+                arena_min_z=mm(cfg.arena_min[2]),
+                arena_max_x=mm(cfg.arena_max[0]),
+                arena_max_y=mm(cfg.arena_max[1]),
+                arena_max_z=mm(cfg.arena_max[2]),
+                mission_id=mid,
+                mocap_timeout_ms=mm(cfg.mocap_timeout_s),
+                heartbeat_timeout_ms=mm(cfg.heartbeat_timeout_s),
+                tube_margin_mm=mm(cfg.tube_margin),
+                battery_min_mv=mm(cfg.battery_min_v),
+            ),
+        ),
+        (
+            "PB_CFG_START",
+            dict(
+                start_x=cfg.start[0],
+                start_y=cfg.start[1],
+                start_heading=cfg.start[2],
+                mission_id=mid,
+            ),
+        ),
+    ]
+
+
+def config_crc(parts: list[tuple[str, Mapping[str, Any]]]) -> int:
+    """CRC-32 (zlib) of the part payloads in part order: what PB_CFG_COMMIT carries."""
+    if [name for name, _ in parts] != list(CONFIG_PARTS):
+        raise WireError(Reason.UNKNOWN_MESSAGE, "", f"parts must be {CONFIG_PARTS}")
+    crc = 0
+    for name, f in parts:
+        cls = MESSAGES[name]
+        crc = zlib.crc32(cls.unpacker.pack(*(f[n] for n in cls.ordered_fieldnames)), crc)
+    return crc
+
+
+def config_packets(cfg: MissionConfig, sender: Sender) -> list[bytes]:
+    """The frames that upload ``cfg``: five parts, then the commit with their CRC-32."""
+    parts = config_parts(cfg)
+    frames = [sender.encode(name, **f) for name, f in parts]
+    frames.append(
+        sender.encode("PB_CFG_COMMIT", config_crc=config_crc(parts), mission_id=cfg.mission_id)
+    )
+    return frames

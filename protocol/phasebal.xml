@@ -1,0 +1,201 @@
+<?xml version="1.0"?>
+<!--
+  The phasebal wire protocol: every message that crosses the air between the
+  ground station and a Crazyflie (app channel, CRTP port 13 ch 2, <= 30 bytes)
+  and between Crazyflies (P2P broadcast, <= 57 bytes). MAVLink v1 framing
+  (8 bytes overhead), so an app-channel message carries at most 22 payload
+  bytes. Regenerate with: python protocol/generate.py
+  Bump PB_PROTOCOL_VERSION on every change to this file that changes a
+  message or an enum value. PB_HELLO (id 0) is frozen: never change it.
+-->
+<mavlink>
+  <version>1</version>
+  <dialect>0</dialect>
+  <enums>
+    <enum name="PB_PROTOCOL">
+      <description>Protocol version carried by PB_HELLO and PB_COMMAND.</description>
+      <entry value="1" name="PB_PROTOCOL_VERSION">
+        <description>Version of this definition; drone and ground must agree.</description>
+      </entry>
+    </enum>
+    <enum name="PB_ROLE">
+      <description>Who sent a PB_HELLO.</description>
+      <entry value="1" name="PB_ROLE_GROUND"><description>Ground station.</description></entry>
+      <entry value="2" name="PB_ROLE_DRONE"><description>Crazyflie running app_phasebal.</description></entry>
+    </enum>
+    <enum name="PB_STATE">
+      <description>Mission state of one drone.</description>
+      <entry value="0" name="PB_STATE_IDLE"><description>On the ground, no accepted mission.</description></entry>
+      <entry value="1" name="PB_STATE_CONFIGURED"><description>On the ground, mission accepted.</description></entry>
+      <entry value="2" name="PB_STATE_TAKING_OFF"><description>High-level takeoff to the mission height.</description></entry>
+      <entry value="3" name="PB_STATE_HOVERING"><description>Holding position at height.</description></entry>
+      <entry value="4" name="PB_STATE_GOING_TO_START"><description>High-level go-to the start pose.</description></entry>
+      <entry value="5" name="PB_STATE_AT_START"><description>Holding the start pose, ready to start.</description></entry>
+      <entry value="6" name="PB_STATE_FLYING"><description>Phase law running.</description></entry>
+      <entry value="7" name="PB_STATE_LANDING"><description>High-level landing on command.</description></entry>
+      <entry value="8" name="PB_STATE_LANDED"><description>Landed after a mission.</description></entry>
+      <entry value="9" name="PB_STATE_ABORTED"><description>Failsafe landing or motors stopped; see last_error.</description></entry>
+    </enum>
+    <enum name="PB_AGENT_FLAG" bitmask="true">
+      <description>Condition bits in PB_BEACON and PB_STATUS.</description>
+      <entry value="1" name="PB_AGENT_FLAG_IN_TUBE"><description>|e| below delta.</description></entry>
+      <entry value="2" name="PB_AGENT_FLAG_SATURATED"><description>Turn rate limited at u_max.</description></entry>
+      <entry value="4" name="PB_AGENT_FLAG_MOCAP_FRESH"><description>Last MoCap pose younger than the MoCap timeout.</description></entry>
+      <entry value="8" name="PB_AGENT_FLAG_BATTERY_LOW"><description>Battery below the mission threshold.</description></entry>
+    </enum>
+    <enum name="PB_CMD">
+      <description>Commands of PB_COMMAND; each is answered by PB_COMMAND_ACK.</description>
+      <entry value="1" name="PB_CMD_TAKEOFF"><description>Take off to the mission height.</description></entry>
+      <entry value="2" name="PB_CMD_GO_TO_START"><description>Fly to this agent's start pose.</description></entry>
+      <entry value="3" name="PB_CMD_START"><description>Start the phase law.</description></entry>
+      <entry value="4" name="PB_CMD_LAND"><description>Land (stop streaming, HL land, relax priority).</description></entry>
+      <entry value="5" name="PB_CMD_ABORT"><description>Abort: failsafe landing now, from any state.</description></entry>
+      <entry value="6" name="PB_CMD_HEARTBEAT"><description>Ground link alive; resets the heartbeat timeout.</description></entry>
+    </enum>
+    <enum name="PB_RESULT">
+      <description>Result codes of PB_COMMAND_ACK, PB_CONFIG_ACK and PB_HELLO.</description>
+      <entry value="0" name="PB_RESULT_OK"><description>Accepted.</description></entry>
+      <entry value="1" name="PB_RESULT_VERSION_MISMATCH"><description>Protocol versions differ (both are in PB_HELLO).</description></entry>
+      <entry value="2" name="PB_RESULT_WRONG_MISSION"><description>mission_id is not the accepted mission.</description></entry>
+      <entry value="3" name="PB_RESULT_CONFIG_INCOMPLETE"><description>Commit before every configuration part arrived.</description></entry>
+      <entry value="4" name="PB_RESULT_CONFIG_CHECKSUM"><description>Configuration CRC-32 differs from the commit's.</description></entry>
+      <entry value="5" name="PB_RESULT_CONFIG_INVALID"><description>The law refused the configuration; detail is the pbStatus_t code.</description></entry>
+      <entry value="6" name="PB_RESULT_NOT_CONFIGURED"><description>Command needs an accepted mission.</description></entry>
+      <entry value="7" name="PB_RESULT_WRONG_STATE"><description>Command not allowed in the current state.</description></entry>
+      <entry value="8" name="PB_RESULT_UNSAFE"><description>A safety check refused it (battery, MoCap, arena); detail says which.</description></entry>
+    </enum>
+    <enum name="PB_WIRE_REASON">
+      <description>Why a decoder rejected a packet (C pbWireDecode and Python decode alike).</description>
+      <entry value="0" name="PB_WIRE_REASON_OK"><description>Valid packet.</description></entry>
+      <entry value="1" name="PB_WIRE_REASON_LENGTH"><description>Packet length differs from the message's fixed length.</description></entry>
+      <entry value="2" name="PB_WIRE_REASON_FRAMING"><description>Start byte is not MAVLink v1 (0xFE).</description></entry>
+      <entry value="3" name="PB_WIRE_REASON_CRC"><description>CRC-16/MCRF4XX with CRC_EXTRA mismatch.</description></entry>
+      <entry value="4" name="PB_WIRE_REASON_UNKNOWN_MESSAGE"><description>Message id not in this protocol.</description></entry>
+      <entry value="5" name="PB_WIRE_REASON_VERSION"><description>protocol_version differs from ours.</description></entry>
+      <entry value="6" name="PB_WIRE_REASON_RANGE"><description>A field is outside its range or enum.</description></entry>
+      <entry value="7" name="PB_WIRE_REASON_NOT_FINITE"><description>A float field is NaN or infinite.</description></entry>
+      <entry value="8" name="PB_WIRE_REASON_BUFFER"><description>Output buffer too small (encoders).</description></entry>
+      <entry value="9" name="PB_WIRE_REASON_NULL"><description>Null pointer argument (C only).</description></entry>
+    </enum>
+    <enum name="PB_CURVE_KIND">
+      <description>Curve kinds (pbCurveKind_t).</description>
+      <entry value="0" name="PB_CURVE_KIND_CIRCLE"><description>Circle of radius a (b = a).</description></entry>
+      <entry value="1" name="PB_CURVE_KIND_ELLIPSE"><description>Ellipse with semi-axes a, b.</description></entry>
+    </enum>
+    <enum name="PB_HEADING_MODE">
+      <description>How the drone realises the unicycle heading.</description>
+      <entry value="0" name="PB_HEADING_MODE_YAW"><description>Body-frame velocity plus yaw rate (PID controller).</description></entry>
+      <entry value="1" name="PB_HEADING_MODE_VIRTUAL"><description>Virtual heading integrated onboard, world-frame velocity.</description></entry>
+    </enum>
+  </enums>
+  <messages>
+    <message id="0" name="PB_HELLO">
+      <description>FROZEN. Version handshake, either direction. The ground sends role GROUND, peer_version 0; the drone answers with its own version, the ground's in peer_version and result OK or VERSION_MISMATCH.</description>
+      <field type="uint8_t" name="protocol_version">Sender's PB_PROTOCOL_VERSION.</field>
+      <field type="uint8_t" name="peer_version">Version last heard from the other side, 0 if none.</field>
+      <field type="uint8_t" name="role" enum="PB_ROLE">Sender's role.</field>
+      <field type="uint8_t" name="result" enum="PB_RESULT">OK or VERSION_MISMATCH (drone's answer); OK from the ground.</field>
+    </message>
+    <message id="1" name="PB_BEACON">
+      <description>Phase beacon, P2P broadcast by every flying drone at 20 Hz or more in its slot. The MAVLink sequence number counts beacons (beacon loss).</description>
+      <field type="float" name="curve_phase" units="rad">Sender's curve phase at its measured pose, [0, 2 pi].</field>
+      <field type="uint16_t" name="mission_id">Mission the sender flies; beacons of other missions are ignored.</field>
+      <field type="uint8_t" name="sender">Sender's agent index, 0..N-1.</field>
+      <field type="uint8_t" name="state" enum="PB_STATE">Sender's mission state.</field>
+      <field type="uint8_t" name="flags" enum="PB_AGENT_FLAG" display="bitmask">Sender's condition bits.</field>
+    </message>
+    <message id="2" name="PB_COMMAND">
+      <description>Ground to drone command; answered by PB_COMMAND_ACK.</description>
+      <field type="uint16_t" name="mission_id">Mission the command is for.</field>
+      <field type="uint8_t" name="command" enum="PB_CMD">What to do.</field>
+      <field type="uint8_t" name="protocol_version">Ground's PB_PROTOCOL_VERSION.</field>
+    </message>
+    <message id="3" name="PB_COMMAND_ACK">
+      <description>Drone to ground answer to one PB_COMMAND.</description>
+      <field type="uint16_t" name="mission_id">Drone's accepted mission (0 if none).</field>
+      <field type="uint8_t" name="command" enum="PB_CMD">Command being answered.</field>
+      <field type="uint8_t" name="result" enum="PB_RESULT">Outcome.</field>
+      <field type="uint8_t" name="detail">Result detail (pbStatus_t for CONFIG_INVALID, app reason for UNSAFE), 0 otherwise.</field>
+      <field type="uint8_t" name="state" enum="PB_STATE">Drone state after the command.</field>
+      <field type="uint8_t" name="command_seq">MAVLink sequence number of the command packet answered.</field>
+    </message>
+    <message id="4" name="PB_STATUS">
+      <description>Drone to ground telemetry, a few Hz.</description>
+      <field type="float" name="curve_phase" units="rad">Own curve phase, [0, 2 pi].</field>
+      <field type="float" name="u" units="rad/s">Turn rate being applied, + = CCW.</field>
+      <field type="float" name="e_norm" units="m">|e|, distance from the contact point.</field>
+      <field type="uint16_t" name="mission_id">Accepted mission (0 if none).</field>
+      <field type="uint16_t" name="battery_mv" units="mV">Battery voltage.</field>
+      <field type="uint8_t" name="state" enum="PB_STATE">Mission state.</field>
+      <field type="uint8_t" name="fresh_peers">Peers younger than the peer timeout, 0..N.</field>
+      <field type="uint8_t" name="beacon_loss" units="%">Beacons lost over the last second, 0..100.</field>
+      <field type="uint8_t" name="last_error">Last error code (pbStatus_t or app failsafe reason), 0 if none.</field>
+      <field type="uint8_t" name="flags" enum="PB_AGENT_FLAG" display="bitmask">Condition bits.</field>
+    </message>
+    <message id="10" name="PB_CFG_CURVE">
+      <description>Mission configuration part 1/5: curve geometry.</description>
+      <field type="float" name="a" units="m">Semi-axis along the curve's x axis (circle: radius).</field>
+      <field type="float" name="b" units="m">Semi-axis along the curve's y axis (circle: = a).</field>
+      <field type="float" name="center_x" units="m">Curve centre, world frame.</field>
+      <field type="float" name="center_y" units="m">Curve centre, world frame.</field>
+      <field type="float" name="rotation" units="rad">Curve x axis from the world x axis.</field>
+      <field type="uint16_t" name="mission_id">Mission this part belongs to (nonzero).</field>
+    </message>
+    <message id="11" name="PB_CFG_LAW">
+      <description>Mission configuration part 2/5: law gains.</description>
+      <field type="float" name="kc" units="m">Barrier gain Kc.</field>
+      <field type="float" name="k">Phase coupling gain K (&gt; 0 balances, &lt; 0 synchronises).</field>
+      <field type="float" name="delta" units="m">Tube half-width.</field>
+      <field type="float" name="speed" units="m/s">Forward speed v.</field>
+      <field type="float" name="u_max" units="rad/s">Turn-rate limit (ground fills the default 1.5 v kappa_max).</field>
+      <field type="uint16_t" name="mission_id">Mission this part belongs to (nonzero).</field>
+    </message>
+    <message id="12" name="PB_CFG_FLIGHT">
+      <description>Mission configuration part 3/5: rates, swarm and modes.</description>
+      <field type="float" name="height" units="m">Flight height.</field>
+      <field type="float" name="rate_hz" units="Hz">Control rate.</field>
+      <field type="float" name="peer_timeout_s" units="s">Peers older than this leave the coupling sum.</field>
+      <field type="uint16_t" name="mission_id">Mission this part belongs to (nonzero).</field>
+      <field type="uint8_t" name="curve_kind" enum="PB_CURVE_KIND">Curve kind.</field>
+      <field type="int8_t" name="direction">Travel direction (pbDirection_t): +1 CCW, -1 CW.</field>
+      <field type="uint8_t" name="n_agents">Swarm size N, 1..64.</field>
+      <field type="uint8_t" name="agent_index">This drone's index, 0..N-1.</field>
+      <field type="int8_t" name="harmonics">Coupling harmonics M, 0..32, or -1 for splay (floor(N/2)).</field>
+      <field type="uint8_t" name="heading_mode" enum="PB_HEADING_MODE">Heading realisation.</field>
+      <field type="uint8_t" name="sampled_correction">1: evaluate the law half a period ahead; 0: plain.</field>
+    </message>
+    <message id="13" name="PB_CFG_SAFETY">
+      <description>Mission configuration part 4/5: safety limits (integers: mm, ms, mV).</description>
+      <field type="int16_t" name="arena_min_x" units="mm">Arena box minimum, world frame.</field>
+      <field type="int16_t" name="arena_min_y" units="mm">Arena box minimum.</field>
+      <field type="int16_t" name="arena_min_z" units="mm">Arena box minimum.</field>
+      <field type="int16_t" name="arena_max_x" units="mm">Arena box maximum (&gt; minimum).</field>
+      <field type="int16_t" name="arena_max_y" units="mm">Arena box maximum.</field>
+      <field type="int16_t" name="arena_max_z" units="mm">Arena box maximum.</field>
+      <field type="uint16_t" name="mission_id">Mission this part belongs to (nonzero).</field>
+      <field type="uint16_t" name="mocap_timeout_ms" units="ms">Failsafe when the last MoCap pose is older (&gt; 0).</field>
+      <field type="uint16_t" name="heartbeat_timeout_ms" units="ms">Failsafe when the last ground heartbeat is older (&gt; 0).</field>
+      <field type="uint16_t" name="tube_margin_mm" units="mm">Failsafe when |e| exceeds delta plus this margin.</field>
+      <field type="uint16_t" name="battery_min_mv" units="mV">Refuse takeoff / land below this voltage.</field>
+    </message>
+    <message id="14" name="PB_CFG_START">
+      <description>Mission configuration part 5/5: this agent's start pose.</description>
+      <field type="float" name="start_x" units="m">Start position, world frame.</field>
+      <field type="float" name="start_y" units="m">Start position, world frame.</field>
+      <field type="float" name="start_heading" units="rad">Start heading, CCW from the world x axis.</field>
+      <field type="uint16_t" name="mission_id">Mission this part belongs to (nonzero).</field>
+    </message>
+    <message id="15" name="PB_CFG_COMMIT">
+      <description>Use the configuration: every part of mission_id must have arrived and their CRC-32 must match. Answered by PB_CONFIG_ACK.</description>
+      <field type="uint32_t" name="config_crc">CRC-32 (zlib) of the five part payloads in part order.</field>
+      <field type="uint16_t" name="mission_id">Mission to commit (nonzero).</field>
+    </message>
+    <message id="16" name="PB_CONFIG_ACK">
+      <description>Drone to ground answer to PB_CFG_COMMIT.</description>
+      <field type="uint32_t" name="config_crc">CRC-32 the drone computed over the parts it holds.</field>
+      <field type="uint16_t" name="mission_id">Mission committed.</field>
+      <field type="uint8_t" name="result" enum="PB_RESULT">OK, CONFIG_INCOMPLETE, CONFIG_CHECKSUM, WRONG_MISSION or CONFIG_INVALID.</field>
+      <field type="uint8_t" name="detail">pbStatus_t code for CONFIG_INVALID, bitmask of parts held for CONFIG_INCOMPLETE.</field>
+    </message>
+  </messages>
+</mavlink>

@@ -1,0 +1,209 @@
+"""The definition itself: channel budgets, the frozen hello, generated code up to date."""
+
+from __future__ import annotations
+
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+from phasebal import protocol
+from phasebal.protocol.generated import phasebal as gen
+
+REPO = Path(__file__).resolve().parents[2]
+P2P_MESSAGES = {"PB_BEACON"}
+ARM_FLAGS = [
+    "-mcpu=cortex-m4",
+    "-mthumb",
+    "-mfloat-abi=hard",
+    "-mfpu=fpv4-sp-d16",
+    "-fno-math-errno",
+    "-Os",
+    "-Werror",
+    "-Wall",
+    "-Wextra",
+    "-Wdouble-promotion",
+    "-std=gnu11",
+    "-ffunction-sections",
+    "-fdata-sections",
+]
+INCLUDES = [
+    REPO / "protocol" / "c",
+    REPO / "protocol" / "generated" / "c",
+    REPO / "firmware" / "app_phasebal" / "src",
+]
+
+
+@pytest.mark.parametrize("name", sorted(protocol.MESSAGES))
+def testThatEveryMessageFitsItsChannel(name):
+    limit = protocol.P2P_MTU if name in P2P_MESSAGES else protocol.APPCHANNEL_MTU
+    assert protocol.frame_size(name) <= limit
+    assert protocol.frame_size(name) <= protocol.APPCHANNEL_MTU  # any message may use either link
+
+
+def testThatTheBeaconIsSmallEnoughForTwentyHertzFromEveryDrone():
+    # 17 bytes at 20 Hz is 340 B/s per drone: well within one P2P slot per 50 ms.
+    assert protocol.frame_size("PB_BEACON") <= 20
+
+
+def testThatTheHelloMessageIsFrozen():
+    # A drone and a ground station of any two versions must parse each other's
+    # PB_HELLO, so its id, layout and CRC_EXTRA never change.
+    hello = protocol.MESSAGES["PB_HELLO"]
+    assert hello.id == 0
+    assert hello.ordered_fieldnames == ["protocol_version", "peer_version", "role", "result"]
+    assert hello.crc_extra == 14
+
+
+def testThatAMismatchedDroneIsRefusedWithBothVersionsNamed():
+    theirs = protocol.PROTOCOL_VERSION + 1
+    fields = dict(
+        protocol_version=theirs,
+        peer_version=protocol.PROTOCOL_VERSION,
+        role=2,
+        result=protocol.Result.VERSION_MISMATCH,
+    )
+    cls = protocol.MESSAGES["PB_HELLO"]
+    frame = cls(**fields).pack(gen.MAVLink(None, srcSystem=3, srcComponent=1))
+    with pytest.raises(protocol.VersionMismatchError) as err:
+        protocol.decode(frame)
+    assert (err.value.ours, err.value.theirs) == (protocol.PROTOCOL_VERSION, theirs)
+    assert f"version {protocol.PROTOCOL_VERSION}" in str(err.value) and str(theirs) in str(
+        err.value
+    )
+
+
+def testThatTheDroneHelloReplyIsAccepted():
+    reply = protocol.encode(
+        "PB_HELLO",
+        dict(
+            protocol_version=protocol.PROTOCOL_VERSION,
+            peer_version=protocol.PROTOCOL_VERSION,
+            role=2,
+            result=0,
+        ),
+        system_id=3,
+    )
+    protocol.check_hello_reply(protocol.decode(reply))
+
+
+def testThatTheSenderNumbersItsFramesAndWraps():
+    sender = protocol.Sender(system_id=255)
+    sender.seq = 255
+    first = protocol.decode(sender.command(7, protocol.Command.HEARTBEAT))
+    second = protocol.decode(sender.hello())
+    assert (first.seq, second.seq) == (255, 0)
+
+
+def testThatOutOfRangeFieldsAreNotSent():
+    with pytest.raises(protocol.WireError) as err:
+        protocol.encode(
+            "PB_BEACON", dict(curve_phase=float("nan"), mission_id=1, sender=0, state=0, flags=0)
+        )
+    assert err.value.reason == protocol.Reason.NOT_FINITE and err.value.field == "curve_phase"
+    with pytest.raises(protocol.WireError):
+        protocol.encode(
+            "PB_BEACON", dict(curve_phase=1.0, mission_id=70000, sender=0, state=0, flags=0)
+        )
+
+
+def testThatAMissionConfigBecomesFivePartsAndACheckedCommit():
+    from phasebal.core import CurveSpec, LawConfig
+
+    law = LawConfig(
+        CurveSpec("ellipse", 1.5, 1.0),
+        kc=0.5,
+        k=0.3,
+        delta=0.4,
+        speed=0.5,
+        rate_hz=50.0,
+        n_agents=4,
+    )
+    cfg = protocol.MissionConfig(
+        mission_id=9,
+        law=law,
+        agent_index=1,
+        height=1.0,
+        start=(1.5, 0.0, 1.5707964),
+        arena_min=(-2.0, -2.0, 0.0),
+        arena_max=(2.0, 2.0, 2.0),
+    )
+    frames = protocol.config_packets(cfg, protocol.Sender())
+    names = [protocol.decode(f).name for f in frames]
+    assert names == [*protocol.CONFIG_PARTS, "PB_CFG_COMMIT"]
+    assert all(len(f) <= protocol.APPCHANNEL_MTU for f in frames)
+    assert protocol.decode(frames[1])["u_max"] > 0  # the default limit was filled in
+    assert protocol.decode(frames[-1])["config_crc"] == protocol.config_crc(
+        protocol.config_parts(cfg)
+    )
+
+
+def testThatTheGeneratedCodeIsUpToDate():
+    stamp = (REPO / "protocol" / "generated" / "c" / "STAMP").read_text()
+    import hashlib
+
+    xml_hash = hashlib.sha256((REPO / "protocol" / "phasebal.xml").read_bytes()).hexdigest()
+    assert f"xml_sha256 {xml_hash}" in stamp, (
+        "phasebal.xml changed: run python protocol/generate.py"
+    )
+    from importlib import metadata
+
+    if f"pymavlink {metadata.version('pymavlink')}\n" not in stamp:
+        pytest.skip("another pymavlink version generated the tree; the XML hash matched")
+    done = subprocess.run(
+        [sys.executable, str(REPO / "protocol" / "generate.py"), "--check"],
+        capture_output=True,
+        text=True,
+    )
+    assert done.returncode == 0, done.stdout + done.stderr
+
+
+def testThatTheDefinitionValidatesAgainstTheMavlinkSchema():
+    pytest.importorskip("lxml")
+    done = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "pymavlink.tools.mavgen",
+            "--lang",
+            "Python3",
+            "--wire-protocol",
+            "1.0",
+            "-o",
+            "/dev/null",
+            str(REPO / "protocol" / "phasebal.xml"),
+        ],
+        capture_output=True,
+        text=True,
+    )
+    assert "ERROR" not in done.stdout + done.stderr
+
+
+@pytest.mark.skipif(shutil.which("arm-none-eabi-gcc") is None, reason="arm-none-eabi-gcc missing")
+def testThatTheCodecBuildsForTheCrazyflieWithoutDoubleMath(tmp_path):
+    obj = tmp_path / "pb_wire.o"
+    subprocess.run(
+        [
+            "arm-none-eabi-gcc",
+            *ARM_FLAGS,
+            *[f"-I{p}" for p in INCLUDES],
+            "-c",
+            str(REPO / "protocol" / "c" / "pb_wire.c"),
+            "-o",
+            str(obj),
+        ],
+        check=True,
+    )
+    undefined = subprocess.run(
+        ["arm-none-eabi-nm", "-u", str(obj)], capture_output=True, text=True, check=True
+    ).stdout.split()
+    banned = [
+        s
+        for s in undefined
+        if s.startswith("__aeabi_d")
+        or s == "__aeabi_f2d"
+        or s in {"sin", "cos", "atan2", "sqrt", "fabs", "floor", "isfinite", "__isfinite"}
+    ]
+    assert banned == []
+    assert set(undefined) - {"U"} <= {"memcpy", "memset"}

@@ -1,0 +1,185 @@
+"""Shared byte-exact vectors (protocol/vectors/vectors.json) on both codecs."""
+
+from __future__ import annotations
+
+import ctypes
+import json
+import zlib
+from pathlib import Path
+
+import c_wire
+import pytest
+from phasebal import protocol
+from phasebal.core import _LawConfig
+from phasebal.protocol.generated import phasebal as gen
+
+VECTORS = Path(__file__).resolve().parents[2] / "protocol" / "vectors" / "vectors.json"
+
+
+class MissionConfig(ctypes.Structure):
+    """Mirror of pbMissionConfig_t."""
+
+    _fields_ = [
+        ("missionId", ctypes.c_uint16),
+        ("configCrc", ctypes.c_uint32),
+        ("law", _LawConfig),
+        ("height", ctypes.c_float),
+        ("agentIndex", ctypes.c_int32),
+        ("headingMode", ctypes.c_int32),
+        ("arenaMin", ctypes.c_float * 3),
+        ("arenaMax", ctypes.c_float * 3),
+        ("mocapTimeoutMs", ctypes.c_uint32),
+        ("heartbeatTimeoutMs", ctypes.c_uint32),
+        ("tubeMargin", ctypes.c_float),
+        ("batteryMinV", ctypes.c_float),
+        ("startX", ctypes.c_float),
+        ("startY", ctypes.c_float),
+        ("startHeading", ctypes.c_float),
+    ]
+
+
+def _ids(items):
+    return [v["name"] for v in items]
+
+
+def pytest_generate_tests(metafunc):
+    doc = json.loads(VECTORS.read_text())
+    for key in ("valid", "invalid", "config_sequences"):
+        if key in metafunc.fixturenames:
+            metafunc.parametrize(key, doc[key], ids=_ids(doc[key]))
+
+
+def testThatTheVectorsAreForThisProtocolVersion():
+    assert json.loads(VECTORS.read_text())["protocol_version"] == protocol.PROTOCOL_VERSION
+
+
+def testThatPythonDecodesEveryValidVectorAndReencodesItByteExact(valid):
+    frame = bytes.fromhex(valid["hex"])
+    packet = protocol.decode(frame)
+    assert packet.name == valid["message"]
+    assert (packet.seq, packet.system_id, packet.component_id) == (
+        valid["seq"],
+        valid["system_id"],
+        valid["component_id"],
+    )
+    assert packet.fields == valid["fields"]
+    again = protocol.encode(
+        valid["message"],
+        valid["fields"],
+        seq=valid["seq"],
+        system_id=valid["system_id"],
+        component_id=valid["component_id"],
+    )
+    assert again == frame
+
+
+def testThatPymavlinkItselfAgreesWithEveryValidVector(valid):
+    frame = bytes.fromhex(valid["hex"])
+    mav = gen.MAVLink(None, srcSystem=valid["system_id"], srcComponent=valid["component_id"])
+    msg = protocol.MESSAGES[valid["message"]](**valid["fields"])
+    mav.seq = valid["seq"]
+    assert msg.pack(mav) == frame
+
+
+def testThatCDecodesEveryValidVectorAndReencodesItByteExact(valid):
+    frame = bytes.fromhex(valid["hex"])
+    reason, msg = c_wire.decode(frame)
+    assert c_wire.LIB.pbWireReasonName(reason).decode() == "OK"
+    assert protocol.wire._BY_ID[msg.msgId].msgname == valid["message"]
+    assert (msg.seq, msg.sysId, msg.compId) == (
+        valid["seq"],
+        valid["system_id"],
+        valid["component_id"],
+    )
+    assert c_wire.fields_of(msg) == valid["fields"]
+    reason, again = c_wire.encode(msg)
+    assert reason == 0 and again == frame
+    reason, _ = c_wire.encode(msg, cap=len(frame) - 1)
+    assert reason == protocol.Reason.BUFFER
+
+
+def testThatPythonRejectsEveryInvalidVectorWithItsReason(invalid):
+    frame = bytes.fromhex(invalid["hex"])
+    reason, field = protocol.check(frame)
+    assert (reason.name, field) == (invalid["reason"], invalid["field"])
+    with pytest.raises(protocol.WireError) as err:
+        protocol.decode(frame)
+    assert err.value.reason == reason
+
+
+def testThatCRejectsEveryInvalidVectorWithItsReason(invalid):
+    frame = bytes.fromhex(invalid["hex"])
+    reason, msg = c_wire.decode(frame)
+    assert c_wire.LIB.pbWireReasonName(reason).decode() == invalid["reason"]
+    assert c_wire.field_name(msg) == invalid["field"]
+
+
+def testThatBothCodecsComputeTheSameConfigCrc(config_sequences):
+    for hexframe in config_sequences["frames"]:
+        payload = bytes.fromhex(hexframe)[6:-2]
+        assert c_wire.LIB.pbWireCrc32(payload, len(payload), 0) == zlib.crc32(payload)
+
+
+def testThatTheDroneAssemblesOnlyACompleteUnmixedConfig(config_sequences):
+    assembly = c_wire.Assembly()
+    c_wire.LIB.pbWireConfigReset(ctypes.byref(assembly))
+    *parts, commit_hex = config_sequences["frames"]
+    for hexframe in parts:
+        reason, msg = c_wire.decode(bytes.fromhex(hexframe))
+        assert reason == 0
+        assert c_wire.LIB.pbWireConfigAddPart(ctypes.byref(assembly), ctypes.byref(msg)) == 0
+    reason, commit = c_wire.decode(bytes.fromhex(commit_hex))
+    assert reason == 0
+    out = MissionConfig()
+    crc_held = ctypes.c_uint32(123)
+    result = c_wire.LIB.pbWireConfigCommit(
+        ctypes.byref(assembly),
+        ctypes.addressof(commit.body),
+        ctypes.byref(out),
+        ctypes.byref(crc_held),
+    )
+    assert protocol.Result(result).name == config_sequences["result"]
+    assert crc_held.value == config_sequences["crc_held"]
+    if result != protocol.Result.OK:
+        assert out.missionId == 0  # untouched
+        return
+    want = config_sequences["config"]
+    law, curve = out.law, out.law.curve
+    got = dict(
+        missionId=out.missionId,
+        configCrc=out.configCrc,
+        kind=curve.kind,
+        direction=curve.direction,
+        a=curve.a,
+        b=curve.b,
+        centerX=curve.centerX,
+        centerY=curve.centerY,
+        rotation=curve.rotation,
+        kc=law.kc,
+        k=law.k,
+        delta=law.delta,
+        speed=law.speed,
+        uMax=law.uMax,
+        rateHz=law.rateHz,
+        nAgents=law.nAgents,
+        harmonics=law.harmonics,
+        peerTimeoutS=law.peerTimeoutS,
+        sampledCorrection=law.sampledCorrection,
+        height=out.height,
+        agentIndex=out.agentIndex,
+        headingMode=out.headingMode,
+        arenaMin=list(out.arenaMin),
+        arenaMax=list(out.arenaMax),
+        mocapTimeoutMs=out.mocapTimeoutMs,
+        heartbeatTimeoutMs=out.heartbeatTimeoutMs,
+        tubeMargin=out.tubeMargin,
+        batteryMinV=out.batteryMinV,
+        startX=out.startX,
+        startY=out.startY,
+        startHeading=out.startHeading,
+    )
+    assert got == want
+
+
+def testThatTheMissionConfigStructMirrorMatchesC():
+    assert ctypes.sizeof(MissionConfig) == c_wire.LIB.pbWireHostSizeof(4)
