@@ -5,7 +5,7 @@
   the numpy oracle of the same law and plant (tests/oracle_law.py),
   vectorised over agents, measured in the same process.
 - Turning a MoCap frame of 50 bodies (positions + rotation matrices) into
-  50 EXT_POSE CRTP packets (benchmarks/extpose_packets.py).
+  50 EXT_POSE CRTP packets (the ground station's phasebal.mocap path).
 
 Timings are reported, never asserted: they depend on the machine.
 """
@@ -24,10 +24,13 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
 sys.path.insert(0, str(ROOT / "benchmarks"))
 
-from extpose_packets import frame_to_extpose_packets  # noqa: E402
 from oracle_law import OracleLaw  # noqa: E402
 from oracle_law import simulate as oracle_simulate  # noqa: E402
 from phasebal import core  # noqa: E402
+from phasebal.mocap.frame import Frame  # noqa: E402
+from phasebal.mocap.qtm import pose_from_qtm  # noqa: E402
+from phasebal.mocap.rotation import matrix_from_quaternion  # noqa: E402
+from phasebal.mocap.streaming import frame_packets  # noqa: E402
 
 SWARM_SIZES = (3, 10, 50)
 
@@ -80,32 +83,39 @@ def sim_throughput(c_steps: int = 2000, numpy_steps: int = 100) -> dict:
 
 
 def extpose_frame_cost(bodies: int = 50, frames: int = 400) -> dict:
-    """Microseconds to turn one MoCap frame into EXT_POSE packets."""
+    """Microseconds for the ground station to turn one QTM 6D frame into EXT_POSE packets.
+
+    Times the ground station's own path: ``pose_from_qtm`` (mm and a
+    column-major rotation matrix to m and a quaternion) for every body, then
+    ``frame_packets`` (one cflib CRTP packet per drone).
+    """
     rng = np.random.default_rng(0)
-    positions = rng.uniform(-2.0, 2.0, (frames, bodies, 3))
+    positions_mm = rng.uniform(-2000.0, 2000.0, (frames, bodies, 3))
     q = rng.standard_normal((frames, bodies, 4))
     q /= np.linalg.norm(q, axis=2, keepdims=True)
-    x, y, z, w = np.moveaxis(q, 2, 0)
-    rot = np.stack(
-        [
-            np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)], -1),
-            np.stack([2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)], -1),
-            np.stack([2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)], -1),
-        ],
-        -2,
-    )
+    raw = []
+    for f in range(frames):
+        row = []
+        for b in range(bodies):
+            m = matrix_from_quaternion(*q[f, b])
+            column_major = [m[r][c] for c in range(3) for r in range(3)]
+            row.append((positions_mm[f, b].tolist(), column_major))
+        raw.append(row)
+    names = [f"cf{b + 1}" for b in range(bodies)]
+    body_to_drone = {name: name for name in names}
     best = math.inf
     for _ in range(3):
         t0 = time.perf_counter()
         for f in range(frames):
-            frame_to_extpose_packets(positions[f], rot[f])
+            poses = {name: pose_from_qtm(*raw[f][b]) for b, name in enumerate(names)}
+            frame_packets(Frame(timestamp=f / 100.0, poses=poses), body_to_drone)
         best = min(best, time.perf_counter() - t0)
     per_frame = best / frames
     return {
         "bodies": bodies,
         "us_per_frame": per_frame * 1e6,
         "us_per_body": per_frame * 1e6 / bodies,
-        "packetizer": "benchmarks/extpose_packets.py:frame_to_extpose_packets",
+        "packetizer": "phasebal.mocap: qtm.pose_from_qtm + streaming.frame_packets",
     }
 
 
