@@ -1,14 +1,19 @@
 """The ``phasebal`` command: simulate a mission and report on it.
 
 ``phasebal sim MISSION.toml --out DIR`` flies the mission's agents in the
-simulator (the C law) and writes DIR/telemetry.csv, DIR/summary.json and the
-plots; ``phasebal demo`` does the same for the paper's circle experiment.
+simulator and writes DIR/telemetry.csv, DIR/summary.json and the plots:
+``--stack law`` (the default) runs the bare C law on unicycles, ``--stack
+app`` the whole Crazyflie app in the host swarm simulation (take-off from
+scattered pads, go-to-start, maneuver, landing; telemetry gains a ``state``
+column and the analysis covers the RUN state). ``phasebal demo`` simulates
+the paper's circle experiment.
 User errors (a bad mission, a missing file, an unwritable directory) print
 one paragraph naming the cause and exit with code 2.
 """
 
 from __future__ import annotations
 
+import enum
 import importlib.resources
 from pathlib import Path
 from typing import Annotated, Any, NoReturn
@@ -23,7 +28,20 @@ from .analysis import analyze
 from .core import CoreError
 from .mission import Mission, MissionError, load_mission, parse_mission
 from .sim import simulate
-from .telemetry import TelemetryError, telemetry_from_sim, write_telemetry_csv
+from .telemetry import (
+    BASE_COLUMNS,
+    Telemetry,
+    TelemetryError,
+    telemetry_from_sim,
+    write_telemetry_csv,
+)
+
+
+class Stack(str, enum.Enum):
+    """What ``phasebal sim`` puts in the loop."""
+
+    law = "law"
+    app = "app"
 
 #: Exit code of a user error (bad mission, missing file, unwritable output).
 EXIT_USER_ERROR = 2
@@ -95,6 +113,45 @@ def run_sim(mission: Mission, out_dir: Path, show_progress: bool = True) -> dict
     return analyze(telemetry, mission, out_dir)
 
 
+def run_app_sim(mission: Mission, out_dir: Path, show_progress: bool = True) -> dict[str, Any]:
+    """Fly ``mission`` with the Crazyflie app in the loop and report on its RUN state.
+
+    telemetry.csv holds every row of the flight (take-off to landing) with the
+    onboard ``state`` and the height ``z``; the summary and plots cover the
+    rows in RUN, where the law flies.
+    """
+    import numpy as np
+
+    from .swarm import AppSettings, run_app_mission
+
+    settings = AppSettings(heading_mode=mission.values["law"]["heading_mode"])
+    if show_progress:
+        columns = (TextColumn("flying"), BarColumn(), TextColumn("{task.percentage:>3.0f}%"))
+        with Progress(*columns, console=_err, transient=True) as bar:
+            task = bar.add_task("app", total=1)
+            result = run_app_mission(
+                mission,
+                settings=settings,
+                progress=lambda done, total: bar.update(task, completed=done, total=total),
+            )
+    else:
+        result = run_app_mission(mission, settings=settings)
+    names = [*BASE_COLUMNS, "z", "state"]
+    columns = {name: np.array([row[name] for row in result.rows]) for name in names}
+    write_telemetry_csv(Telemetry(columns), out_dir / TELEMETRY_FILE)
+    in_run = columns["state"] == "RUN"
+    if not np.any(in_run):
+        raise TelemetryError(f"the swarm never reached RUN; ground events: {result.events[-6:]}")
+    summary = analyze(Telemetry({k: v[in_run] for k, v in columns.items()}), mission, out_dir)
+    summary["stack"] = "app"
+    summary["heading_mode"] = settings.heading_mode
+    summary["ground_events"] = [list(event) for event in result.events]
+    import json
+
+    (out_dir / "summary.json").write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
+    return summary
+
+
 def _fmt(value: float | None, unit: str = "", digits: int = 3) -> str:
     if value is None:
         return "never"
@@ -130,14 +187,14 @@ def _print_summary(summary: dict[str, Any], out_dir: Path) -> None:
     _out.print(Text(f"Report written to {out_dir}/ ({files})"), soft_wrap=True)
 
 
-def _run(mission_loader, out_dir: Path) -> None:
+def _run(mission_loader, out_dir: Path, stack: Stack = Stack.law) -> None:
     try:
         mission = mission_loader()
     except MissionError as exc:
         _fail(f"{exc}")
     _prepare_out_dir(out_dir)
     try:
-        summary = run_sim(mission, out_dir)
+        summary = run_sim(mission, out_dir) if stack is Stack.law else run_app_sim(mission, out_dir)
     except CoreError as exc:
         _fail(f"the C core refused the mission: {exc}")
     except (OSError, TelemetryError) as exc:
@@ -151,9 +208,17 @@ def sim(
     out: Annotated[
         Path, typer.Option("--out", help="Run directory to write (created if missing).")
     ],
+    stack: Annotated[
+        Stack,
+        typer.Option(
+            "--stack",
+            help="law: the bare C law on unicycles; app: the whole Crazyflie app in the "
+            "loop (take-off, go-to-start, maneuver, landing) with a state column.",
+        ),
+    ] = Stack.law,
 ) -> None:
     """Simulate MISSION and write telemetry.csv, summary.json and plots into --out."""
-    _run(lambda: load_mission(mission), out)
+    _run(lambda: load_mission(mission), out, stack)
 
 
 @app.command()

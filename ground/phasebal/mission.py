@@ -256,6 +256,10 @@ LAW = Section(
         Key("sampled_correction", BOOLEAN, "",
             "evaluate the law half a control period ahead (cuts the ellipse residual)",
             default=True),
+        Key("heading_mode", _choice("yaw", "virtual"), "",
+            "how a Crazyflie realises the heading (app stack and flight): \"yaw\" = body-frame "
+            "speed and yaw rate u (the paper's), \"virtual\" = heading integrated onboard, "
+            "world-frame velocity, yaw held", default="yaw"),
     ),
 )
 

@@ -105,6 +105,8 @@ static float yawHoldDeg;     /* deg */
 static float uApplied;       /* rad/s */
 static bool inTube;
 static bool saturated;
+static uint32_t lawTick;     /* tick of the last law step */
+static float lawZeta;        /* zeta of the last law step */
 
 /* --- logs and params (the user-facing API, see the bottom) ----------------- */
 static float logPsi;
@@ -118,6 +120,8 @@ static uint8_t logLoss;
 static uint32_t statusRecord;
 static uint16_t logMissionId;
 static uint8_t abortRequest;
+/* s, time constant of the velocity loop the lead term compensates (PID: ~0.2 s). */
+static float velocityLagS = 0.2f;
 
 /* P2P callback, syslink task: copy and return. */
 static void p2pReceive(P2PPacket* p) {
@@ -177,7 +181,14 @@ static uint8_t agentFlags(const pbFsmInput_t* in) {
 static void sendBeacon(uint8_t flags) {
   static P2PPacket packet;
   pbLinkBeacon_t beacon;
-  beacon.phase = logPsi;
+  /* Report the phase at the send instant: the slot comes up to one control
+   * period after the law step, and the receiver only knows the age from here. */
+  float phase = logPsi;
+  if (fsm.state == PB_FSM_RUN) {
+    const float since = (float)(xTaskGetTickCount() - lawTick) * 0.001f;
+    phase = pbWrapTwoPi(logPsi + law.omegaNominal * (1.0f + lawZeta) * since);
+  }
+  beacon.phase = phase;
   beacon.missionId = mission.missionId;
   beacon.sender = (uint8_t)mission.agentIndex;
   beacon.state = (uint8_t)fsm.state;
@@ -390,6 +401,8 @@ static void streamLaw(const pbFsmInput_t* in) {
     return;
   }
   uApplied = out.u;
+  lawTick = xTaskGetTickCount();
+  lawZeta = out.zeta;
   logPsi = out.phase;
   logU = out.u;
   logE = out.eNorm;
@@ -406,16 +419,19 @@ static void streamLaw(const pbFsmInput_t* in) {
   if (mission.headingMode == HEADING_MODE_YAW) {
     sp.mode.yaw = modeVelocity;
     sp.attitudeRate.yaw = out.u * RAD_TO_DEG; /* + = CCW */
+    /* A first-order velocity loop turns v e^{i theta} into v e^{i theta} / (1 + i u tau):
+     * commanding v e^{i theta} (1 + i u tau) makes the velocity follow the heading. */
     sp.velocity.x = v;
-    sp.velocity.y = 0.0f;
+    sp.velocity.y = v * out.u * velocityLagS;
     sp.velocity_body = true;
   } else {
     float s, c;
     pbSinCos(pose.theta, &s, &c);
     sp.mode.yaw = modeAbs;
     sp.attitude.yaw = yawHoldDeg;
-    sp.velocity.x = v * c;
-    sp.velocity.y = v * s;
+    const float lead = out.u * velocityLagS;
+    sp.velocity.x = v * (c - lead * s);
+    sp.velocity.y = v * (s + lead * c);
     sp.velocity_body = false;
     virtualTheta = pbWrapPi(virtualTheta + out.u * law.period);
   }
@@ -578,6 +594,8 @@ LOG_ADD(LOG_UINT8, lastErr, &logLastErr)
 LOG_ADD(LOG_UINT8, loss, &logLoss)
 /** @brief Status record: state | lastErr << 8 | npeers << 16 | loss << 24 */
 LOG_ADD(LOG_UINT32, status, &statusRecord)
+/** @brief Tick of the law step psi, u, e, theta belong to (ms), to align telemetry */
+LOG_ADD(LOG_UINT32, lawTick, &lawTick)
 LOG_GROUP_STOP(phasebal)
 
 /**
@@ -590,4 +608,6 @@ PARAM_ADD(PARAM_UINT32 | PARAM_RONLY, status, &statusRecord)
 PARAM_ADD(PARAM_UINT16 | PARAM_RONLY, missionId, &logMissionId)
 /** @brief Write 1 to abort: land from any state (the ground's fallback to PB_CMD_ABORT) */
 PARAM_ADD_WITH_CALLBACK(PARAM_UINT8, abort, &abortRequest, abortRequested)
+/** @brief Velocity-loop lag the lead term compensates (s); 0 streams the plain v e^{i theta} */
+PARAM_ADD(PARAM_FLOAT | PARAM_PERSISTENT, velLag, &velocityLagS)
 PARAM_GROUP_STOP(phasebal)

@@ -128,7 +128,8 @@ size_t pbLinkEncodeBeacon(pbMissionLink_t* link, const pbLinkBeacon_t* b, uint8_
   beacon.state = b->state;
   beacon.flags = b->flags;
   size_t len = 0;
-  return finish(pbWireEncodeBeacon(&link->beaconTx, &beacon, buf, PB_LINK_MAX_FRAME, &len), len);
+  const int32_t reason = pbWireEncodeBeacon(&link->beaconTx, &beacon, buf, PB_LINK_MAX_FRAME, &len);
+  return finish(reason, len);
 }
 
 size_t pbLinkEncodeStatus(pbMissionLink_t* link, const pbLinkStatus_t* s, uint8_t* buf) {
@@ -148,7 +149,8 @@ size_t pbLinkEncodeStatus(pbMissionLink_t* link, const pbLinkStatus_t* s, uint8_
   st.last_error = s->lastError;
   st.flags = s->flags;
   size_t len = 0;
-  return finish(pbWireEncodeStatus(&link->appTx, &st, buf, PB_LINK_MAX_FRAME, &len), len);
+  const int32_t reason = pbWireEncodeStatus(&link->appTx, &st, buf, PB_LINK_MAX_FRAME, &len);
+  return finish(reason, len);
 }
 
 size_t pbLinkEncodeCommandAck(pbMissionLink_t* link, uint16_t missionId, uint8_t command, uint8_t result,
@@ -165,7 +167,8 @@ size_t pbLinkEncodeCommandAck(pbMissionLink_t* link, uint16_t missionId, uint8_t
   ack.state = state;
   ack.command_seq = commandSeq;
   size_t len = 0;
-  return finish(pbWireEncodeCommandAck(&link->appTx, &ack, buf, PB_LINK_MAX_FRAME, &len), len);
+  const int32_t reason = pbWireEncodeCommandAck(&link->appTx, &ack, buf, PB_LINK_MAX_FRAME, &len);
+  return finish(reason, len);
 }
 
 size_t pbLinkEncodeConfigAck(pbMissionLink_t* link, uint32_t crc, uint16_t missionId, uint8_t result,
@@ -180,7 +183,8 @@ size_t pbLinkEncodeConfigAck(pbMissionLink_t* link, uint32_t crc, uint16_t missi
   ack.result = result;
   ack.detail = detail;
   size_t len = 0;
-  return finish(pbWireEncodeConfigAck(&link->appTx, &ack, buf, PB_LINK_MAX_FRAME, &len), len);
+  const int32_t reason = pbWireEncodeConfigAck(&link->appTx, &ack, buf, PB_LINK_MAX_FRAME, &len);
+  return finish(reason, len);
 }
 
 size_t pbLinkEncodeHelloReply(pbMissionLink_t* link, uint8_t groundVersion, uint8_t* buf) {
@@ -188,5 +192,6 @@ size_t pbLinkEncodeHelloReply(pbMissionLink_t* link, uint8_t groundVersion, uint
     return 0;
   }
   size_t len = 0;
-  return finish(pbWireEncodeHelloReply(&link->appTx, groundVersion, buf, PB_LINK_MAX_FRAME, &len), len);
+  const int32_t reason = pbWireEncodeHelloReply(&link->appTx, groundVersion, buf, PB_LINK_MAX_FRAME, &len);
+  return finish(reason, len);
 }

@@ -13,9 +13,13 @@
 /* First transmit tick >= nowMs in own slot, given the frame origin. */
 static uint32_t nextSlot(const pbPeerTable_t* t, uint32_t nowMs) {
   const uint32_t offset = (uint32_t)t->self * t->slotMs;
-  /* Ticks wrap at 2^32: unsigned differences stay right. */
-  const uint32_t sinceOrigin = (nowMs - t->origin - offset) % t->frameMs;
-  return (sinceOrigin == 0u) ? nowMs : nowMs + (t->frameMs - sinceOrigin);
+  /* Signed difference (ticks wrap at 2^32, which is not a multiple of the
+   * frame), then a non-negative remainder. */
+  int32_t since = (int32_t)(nowMs - t->origin - offset) % (int32_t)t->frameMs;
+  if (since < 0) {
+    since += (int32_t)t->frameMs;
+  }
+  return (since == 0) ? nowMs : nowMs + (t->frameMs - (uint32_t)since);
 }
 
 bool pbPeerTableInit(pbPeerTable_t* t, int32_t nAgents, int32_t self, uint32_t nowMs) {
@@ -36,6 +40,8 @@ bool pbPeerTableInit(pbPeerTable_t* t, int32_t nAgents, int32_t self, uint32_t n
   t->slotMs = t->frameMs / (uint32_t)nAgents;
   t->origin = nowMs;
   t->windowStart = nowMs;
+  t->jitterState = ((uint32_t)self + 1u) * 2654435761u ^ nowMs;
+  t->unalignedSince = nowMs;
   t->nextTx = nextSlot(t, nowMs);
   return true;
 }
@@ -64,7 +70,8 @@ bool pbPeerTableRecord(pbPeerTable_t* t, int32_t sender, float phase, bool runni
     t->heard[sender] = 1;
   }
 
-  /* Align to the lowest-index agent heard recently (only agents below self). */
+  /* Align to the lowest-index agent below self heard recently (alignment
+   * is one-way, so two agents never chase each other's frames). */
   const bool refStale = t->reference < 0 || (rxMs - t->referenceTick) > PB_BEACON_REF_TIMEOUT_MS;
   if (sender < t->self && (refStale || sender <= t->reference)) {
     t->reference = sender;
@@ -110,6 +117,17 @@ bool pbPeerTableTxDue(pbPeerTable_t* t, uint32_t nowMs) {
   }
   if ((int32_t)(nowMs - t->nextTx) < 0) {
     return false;
+  }
+  const bool aligned = t->reference >= 0 && (nowMs - t->referenceTick) <= PB_BEACON_REF_TIMEOUT_MS;
+  if (aligned) {
+    t->unalignedSince = nowMs;
+  }
+  /* Unaligned: slotted-ALOHA jitter, for a time growing with the index; after
+   * it the agent free-runs and becomes the reference of those above it. */
+  if (!aligned && t->self > 0 &&
+      (nowMs - t->unalignedSince) < PB_BEACON_REF_TIMEOUT_MS * (uint32_t)t->self) {
+    t->jitterState = t->jitterState * 1664525u + 1013904223u;
+    t->origin += (t->jitterState >> 16) % t->frameMs;
   }
   t->nextTx = nextSlot(t, nowMs + 1u);
   return true;

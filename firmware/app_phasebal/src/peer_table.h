@@ -13,8 +13,12 @@
  * boot at different times, so the frame origin is aligned to the beacons
  * heard: the lowest-index agent heard within the last second is the time
  * reference (its slot position in its own frame is known from its index),
- * corrected by the nominal P2P latency. Agent 0 (or the lowest one flying)
- * free-runs. No two agents share a slot once aligned.
+ * corrected by the nominal P2P latency; only lower indices are references,
+ * so agent 0 free-runs. An agent k > 0 that hears no lower agent moves its
+ * slot by a pseudo-random offset every frame (slotted ALOHA, so that agent
+ * 0's beacons get through) for up to k seconds, then free-runs as the
+ * reference of the agents above it (agent 0 silent). No two agents share a
+ * slot once aligned.
  */
 #ifndef PEER_TABLE_H
 #define PEER_TABLE_H
@@ -52,6 +56,8 @@ typedef struct {
   int32_t reference;                /**< index of the agent aligned to, -1 if none */
   uint32_t referenceTick;           /**< ms, last beacon from the reference */
   uint32_t nextTx;                  /**< ms, next transmit tick */
+  uint32_t jitterState;             /**< LCG state for the unaligned slot jitter */
+  uint32_t unalignedSince;          /**< ms, last tick the schedule was aligned */
 } pbPeerTable_t;
 
 /**

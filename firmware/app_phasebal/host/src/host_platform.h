@@ -58,6 +58,7 @@ void pbHostExtPose(float x, float y, float z, float qx, float qy, float qz, floa
 void pbHostSetBattery(float volts);
 
 int32_t pbHostP2PPop(uint8_t* raw, uint32_t* tick);
+int32_t pbHostP2POutCount(void);
 int32_t pbHostP2PDeliver(const uint8_t* raw, int32_t len, uint8_t rssi, uint32_t atTick);
 int32_t pbHostAppPush(const uint8_t* data, int32_t len);
 int32_t pbHostAppPop(uint8_t* data);

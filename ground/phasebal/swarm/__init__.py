@@ -1,0 +1,35 @@
+"""App-in-the-loop swarm simulation: app_phasebal's own sources on the host.
+
+:mod:`.backend` is one virtual Crazyflie (the backend of the virtual CRTP
+server); :mod:`.driver` flies N of them with simulated MoCap, P2P medium and
+ground station, and :func:`run_app_mission` is ``phasebal sim --stack app``.
+"""
+
+from .backend import BackendError, ResponseModel, Setpoint, VirtualCrazyflie
+from .driver import (
+    COLUMNS,
+    AppResult,
+    AppSettings,
+    MocapSettings,
+    P2PSettings,
+    SwarmSim,
+    gap_error,
+    run_app_mission,
+    state_name,
+)
+
+__all__ = [
+    "AppResult",
+    "AppSettings",
+    "BackendError",
+    "COLUMNS",
+    "MocapSettings",
+    "P2PSettings",
+    "ResponseModel",
+    "Setpoint",
+    "SwarmSim",
+    "VirtualCrazyflie",
+    "gap_error",
+    "run_app_mission",
+    "state_name",
+]

@@ -1,0 +1,236 @@
+"""Unit tests of the pure state machine (src/mission_fsm.c) through ctypes."""
+
+from __future__ import annotations
+
+import ctypes
+
+import pytest
+from phasebal.swarm.backend import library_path
+
+F = ctypes.c_float
+
+
+class Limits(ctypes.Structure):
+    _fields_ = (
+        [(n, F) for n in ("height", "startX", "startY", "startHeading", "delta", "tubeMargin")]
+        + [("arenaMin", F * 3), ("arenaMax", F * 3)]
+        + [
+            (n, F)
+            for n in (
+                "mocapTimeoutS",
+                "heartbeatTimeoutS",
+                "batteryMinV",
+                "takeoffDurationS",
+                "gotoSpeed",
+                "landDurationS",
+            )
+        ]
+    )
+
+
+class Input(ctypes.Structure):
+    _fields_ = [
+        (n, F) for n in ("nowS", "x", "y", "z", "mocapAgeS", "heartbeatAgeS", "eNorm", "vbat")
+    ] + [(n, ctypes.c_bool) for n in ("batteryLow", "trajectoryFinished", "flying", "tumbled")]
+
+
+class Output(ctypes.Structure):
+    _fields_ = [("action", ctypes.c_int), ("stream", ctypes.c_int), ("gotoDurationS", F)]
+
+
+class Fsm(ctypes.Structure):
+    _fields_ = [
+        ("state", ctypes.c_int),
+        ("limits", Limits),
+        ("configured", ctypes.c_bool),
+        ("pendingAction", ctypes.c_bool),
+        ("action", ctypes.c_int),
+        ("enteredS", F),
+        ("lastNowS", F),
+        ("lastError", ctypes.c_int32),
+    ]
+
+
+IDLE, CONFIGURED, TAKEOFF, HOVER, GOTO_START, HOLD, RUN, LANDING, ABORT = 0, 1, 2, 3, 4, 5, 6, 7, 9
+CMD_TAKEOFF, CMD_GO_TO_START, CMD_START, CMD_LAND, CMD_ABORT = 1, 2, 3, 4, 5
+ACT_NONE, ACT_TAKEOFF, ACT_GOTO, ACT_LAND = 0, 1, 2, 3
+STREAM_NONE, STREAM_LAW, STREAM_HOVER = 0, 1, 2
+
+
+@pytest.fixture(scope="module")
+def lib():
+    lib = ctypes.CDLL(str(library_path()))
+    lib.pbFsmCommand.restype = ctypes.c_int32
+    lib.pbFsmConfigure.argtypes = [ctypes.POINTER(Fsm), ctypes.POINTER(Limits), F]
+    lib.pbFsmCheckLimits.restype = ctypes.c_int32
+    return lib
+
+
+def limits(**kw) -> Limits:
+    lim = Limits(
+        height=0.6,
+        startX=1.0,
+        startY=0.0,
+        startHeading=1.57,
+        delta=1.0,
+        tubeMargin=0.1,
+        arenaMin=(F * 3)(-3, -3, -0.5),
+        arenaMax=(F * 3)(3, 3, 2),
+        mocapTimeoutS=0.3,
+        heartbeatTimeoutS=1.0,
+        batteryMinV=3.3,
+        takeoffDurationS=2.0,
+        gotoSpeed=0.5,
+        landDurationS=2.5,
+    )
+    for k, v in kw.items():
+        setattr(lim, k, v)
+    return lim
+
+
+def inputs(t: float, **kw) -> Input:
+    i = Input(
+        nowS=t,
+        x=1.0,
+        y=0.0,
+        z=0.6,
+        mocapAgeS=0.01,
+        heartbeatAgeS=0.1,
+        eNorm=0.1,
+        vbat=4.0,
+        batteryLow=False,
+        trajectoryFinished=True,
+        flying=True,
+        tumbled=False,
+    )
+    for k, v in kw.items():
+        setattr(i, k, v)
+    return i
+
+
+class Machine:
+    def __init__(self, lib):
+        self.lib, self.fsm, self.t = lib, Fsm(), 0.0
+        lib.pbFsmInit(ctypes.byref(self.fsm))
+
+    def configure(self, lim=None) -> int:
+        return self.lib.pbFsmConfigure(
+            ctypes.byref(self.fsm), ctypes.byref(lim or limits()), F(self.t)
+        )
+
+    def command(self, cmd: int, **kw) -> tuple[int, int]:
+        detail = ctypes.c_int32()
+        r = self.lib.pbFsmCommand(
+            ctypes.byref(self.fsm), cmd, ctypes.byref(inputs(self.t, **kw)), ctypes.byref(detail)
+        )
+        return r, detail.value
+
+    def step(self, dt: float = 0.02, **kw) -> Output:
+        self.t += dt
+        out = Output()
+        self.lib.pbFsmStep(
+            ctypes.byref(self.fsm), ctypes.byref(inputs(self.t, **kw)), ctypes.byref(out)
+        )
+        return out
+
+    def to_run(self) -> None:
+        assert self.configure() == 0
+        assert self.command(CMD_TAKEOFF, z=0.0, flying=False) == (0, 0)
+        assert self.step().action == ACT_TAKEOFF
+        self.step(0.2)
+        assert self.fsm.state == HOVER
+        self.command(CMD_GO_TO_START)
+        assert self.step().action == ACT_GOTO
+        self.step(0.2)
+        assert self.fsm.state == HOLD
+        self.command(CMD_START)
+        assert self.fsm.state == RUN
+
+
+def test_that_a_new_machine_is_idle_and_refuses_takeoff(lib):
+    m = Machine(lib)
+    assert m.fsm.state == IDLE
+    assert m.command(CMD_TAKEOFF)[0] == 6  # NOT_CONFIGURED
+
+
+def test_that_the_mission_runs_through_every_state_in_order(lib):
+    m = Machine(lib)
+    m.to_run()
+    assert m.step().stream == STREAM_LAW
+    assert m.command(CMD_LAND) == (0, 0)
+    out = m.step()
+    assert (m.fsm.state, out.action, out.stream) == (LANDING, ACT_LAND, STREAM_NONE)
+    m.step(0.5, z=0.0, flying=False)
+    assert m.fsm.state == IDLE and m.fsm.lastError == 0
+
+
+def test_that_takeoff_is_refused_on_a_low_battery(lib):
+    m = Machine(lib)
+    m.configure()
+    assert m.command(CMD_TAKEOFF, vbat=3.2, z=0.0) == (8, 84)
+    assert m.fsm.state == CONFIGURED
+
+
+def test_that_start_is_refused_before_the_start_pose_is_reached(lib):
+    m = Machine(lib)
+    m.configure()
+    m.command(CMD_TAKEOFF, z=0.0)
+    assert m.command(CMD_START)[0] == 7  # WRONG_STATE
+
+
+def test_that_stale_mocap_holds_before_it_lands(lib):
+    m = Machine(lib)
+    m.to_run()
+    assert m.step(mocapAgeS=0.4).stream == STREAM_HOVER
+    assert m.fsm.state == RUN
+    out = m.step(mocapAgeS=0.7)
+    assert (m.fsm.state, out.action, m.fsm.lastError) == (ABORT, ACT_LAND, 80)
+
+
+@pytest.mark.parametrize(
+    "condition, error",
+    [
+        (dict(heartbeatAgeS=1.5), 81),
+        (dict(eNorm=1.1), 82),
+        (dict(x=3.5), 83),
+        (dict(batteryLow=True), 84),
+        (dict(tumbled=True), 87),
+    ],
+)
+def test_that_each_failsafe_lands_with_its_reason(lib, condition, error):
+    m = Machine(lib)
+    m.to_run()
+    out = m.step(**condition)
+    assert (m.fsm.state, out.action, m.fsm.lastError) == (ABORT, ACT_LAND, error)
+
+
+def test_that_abort_lands_from_any_airborne_state(lib):
+    for steps in range(4):
+        m = Machine(lib)
+        m.configure()
+        m.command(CMD_TAKEOFF, z=0.0)
+        for _ in range(steps):
+            m.step(0.2)
+        m.command(CMD_ABORT)
+        assert m.step().action == ACT_LAND
+        assert m.fsm.state == ABORT and m.fsm.lastError == 85
+
+
+def test_that_abort_on_the_ground_drops_the_mission(lib):
+    m = Machine(lib)
+    m.configure()
+    m.command(CMD_ABORT)
+    assert m.fsm.state == IDLE and not m.fsm.configured
+
+
+def test_that_configuration_is_refused_in_flight(lib):
+    m = Machine(lib)
+    m.to_run()
+    assert m.configure() == 7
+
+
+def test_that_limits_outside_the_arena_are_refused(lib):
+    assert lib.pbFsmCheckLimits(ctypes.byref(limits(startX=5.0))) == 69
+    assert lib.pbFsmCheckLimits(ctypes.byref(limits(height=3.0))) == 66
+    assert lib.pbFsmCheckLimits(ctypes.byref(limits(mocapTimeoutS=0.0))) == 71
+    assert lib.pbFsmCheckLimits(ctypes.byref(limits())) == 0
