@@ -13,21 +13,6 @@ from phasebal.protocol.generated import phasebal as gen
 
 REPO = Path(__file__).resolve().parents[2]
 P2P_MESSAGES = {"PB_BEACON"}
-ARM_FLAGS = [
-    "-mcpu=cortex-m4",
-    "-mthumb",
-    "-mfloat-abi=hard",
-    "-mfpu=fpv4-sp-d16",
-    "-fno-math-errno",
-    "-Os",
-    "-Werror",
-    "-Wall",
-    "-Wextra",
-    "-Wdouble-promotion",
-    "-std=gnu11",
-    "-ffunction-sections",
-    "-fdata-sections",
-]
 INCLUDES = [
     REPO / "protocol" / "c",
     REPO / "protocol" / "generated" / "c",
@@ -182,28 +167,20 @@ def testThatTheDefinitionValidatesAgainstTheMavlinkSchema():
 
 @pytest.mark.skipif(shutil.which("arm-none-eabi-gcc") is None, reason="arm-none-eabi-gcc missing")
 def testThatTheCodecBuildsForTheCrazyflieWithoutDoubleMath(tmp_path):
+    # The firmware's flags and the forbidden symbols live once, in tools/arm_check.py.
+    sys.path.insert(0, str(REPO / "tools"))
+    import arm_check
+
+    source = REPO / "protocol" / "c" / "pb_wire.c"
+    assert arm_check.check([source], INCLUDES) == []
     obj = tmp_path / "pb_wire.o"
     subprocess.run(
-        [
-            "arm-none-eabi-gcc",
-            *ARM_FLAGS,
-            *[f"-I{p}" for p in INCLUDES],
-            "-c",
-            str(REPO / "protocol" / "c" / "pb_wire.c"),
-            "-o",
-            str(obj),
-        ],
+        ["arm-none-eabi-gcc", *arm_check.FIRMWARE_FLAGS, *[f"-I{p}" for p in INCLUDES],
+         "-c", str(source), "-o", str(obj)],
         check=True,
     )
     undefined = subprocess.run(
         ["arm-none-eabi-nm", "-u", str(obj)], capture_output=True, text=True, check=True
     ).stdout.split()
-    banned = [
-        s
-        for s in undefined
-        if s.startswith("__aeabi_d")
-        or s == "__aeabi_f2d"
-        or s in {"sin", "cos", "atan2", "sqrt", "fabs", "floor", "isfinite", "__isfinite"}
-    ]
-    assert banned == []
+    # No static state and no library beyond the two the app links anyway.
     assert set(undefined) - {"U"} <= {"memcpy", "memset"}
