@@ -10,14 +10,14 @@ from app_flights import make_sim
 from phasebal.swarm import gap_error
 
 RUN_S = 40.0
-#: Final gap error bound (rad). In yaw mode on the ellipse the yaw-rate lag of
-#: the response model (0.1 s) meets a turn rate that varies along the curve
-#: (0.64..1.25 rad/s): a steady residual of about 0.05 rad remains (virtual
-#: mode, where the heading is exact, ends below 0.005 rad).
+#: Final gap error bound (rad), every mission and heading mode. (In yaw mode
+#: on the ellipse, the yaw-rate lag of the response model (0.1 s) against a
+#: turn rate that varies along the curve left 0.05 rad until the app's
+#: yaw-rate lead, phasebal.yawLag; now all end below 0.004 rad.)
 GAP_BOUND = {
     ("circle", "yaw"): 0.02,
     ("circle", "virtual"): 0.02,
-    ("ellipse", "yaw"): 0.08,
+    ("ellipse", "yaw"): 0.02,
     ("ellipse", "virtual"): 0.02,
 }
 

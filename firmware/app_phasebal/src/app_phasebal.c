@@ -122,6 +122,10 @@ static uint16_t logMissionId;
 static uint8_t abortRequest;
 /* s, time constant of the velocity loop the lead term compensates (PID: ~0.2 s). */
 static float velocityLagS = 0.2f;
+/* s, time constant of the yaw-rate response the yaw-mode lead compensates. */
+static float yawRateLagS = 0.1f;
+/* 1 until the first law step of a RUN: no turn-rate derivative yet. */
+static uint8_t firstLawStep;
 
 /* P2P callback, syslink task: copy and return. */
 static void p2pReceive(P2PPacket* p) {
@@ -393,6 +397,7 @@ static void streamLaw(const pbFsmInput_t* in) {
   const pbPose_t pose = {in->x, in->y, pbWrapPi(theta)};
   const int32_t nPeers = pbPeerTableFill(&peerTable, xTaskGetTickCount(), peerList);
   pbLawOutput_t out;
+  const float uBefore = uApplied;
   const int32_t status = pbLawStep(&law, &pose, uApplied, peerList, nPeers, &out);
   if (status != PB_OK) {
     pbFsmFailsafe(&fsm, PB_APP_ERR_LAW_STEP, in->nowS);
@@ -417,8 +422,16 @@ static void streamLaw(const pbFsmInput_t* in) {
   sp.mode.z = modeAbs;
   sp.position.z = fsm.limits.height;
   if (mission.headingMode == HEADING_MODE_YAW) {
+    /* The heading is the estimated yaw, which follows the commanded yaw rate
+     * through a first-order lag: commanding u + tau du/dt makes the yaw rate
+     * itself follow u (on an ellipse u varies, and the lag would otherwise
+     * leave a phase residual). The lead is bounded by u_max, and absent on
+     * the first step of a run, where u jumps from the hover's 0. */
+    float lead = firstLawStep ? 0.0f : yawRateLagS * (out.u - uBefore) / law.period;
+    const float leadMax = law.config.uMax;
+    lead = (lead > leadMax) ? leadMax : ((lead < -leadMax) ? -leadMax : lead);
     sp.mode.yaw = modeVelocity;
-    sp.attitudeRate.yaw = out.u * RAD_TO_DEG; /* + = CCW */
+    sp.attitudeRate.yaw = (out.u + lead) * RAD_TO_DEG; /* + = CCW */
     /* A first-order velocity loop turns v e^{i theta} into v e^{i theta} / (1 + i u tau):
      * commanding v e^{i theta} (1 + i u tau) makes the velocity follow the heading. */
     sp.velocity.x = v;
@@ -435,6 +448,7 @@ static void streamLaw(const pbFsmInput_t* in) {
     sp.velocity_body = false;
     virtualTheta = pbWrapPi(virtualTheta + out.u * law.period);
   }
+  firstLawStep = 0;
   commanderSetSetpoint(&sp, COMMANDER_PRIORITY_EXTRX);
 }
 
@@ -453,6 +467,7 @@ static void controlStep(uint32_t now) {
     virtualTheta = mission.startHeading;
     yawHoldDeg = logGetFloat(idYaw);
     uApplied = 0.0f;
+    firstLawStep = 1;
   }
   switch (out.action) {
     case PB_FSM_ACT_TAKEOFF:
@@ -610,4 +625,6 @@ PARAM_ADD(PARAM_UINT16 | PARAM_RONLY, missionId, &logMissionId)
 PARAM_ADD_WITH_CALLBACK(PARAM_UINT8, abort, &abortRequest, abortRequested)
 /** @brief Velocity-loop lag the lead term compensates (s); 0 streams the plain v e^{i theta} */
 PARAM_ADD(PARAM_FLOAT | PARAM_PERSISTENT, velLag, &velocityLagS)
+/** @brief Yaw-rate lag the yaw-mode lead compensates (s); 0 commands the plain u */
+PARAM_ADD(PARAM_FLOAT | PARAM_PERSISTENT, yawLag, &yawRateLagS)
 PARAM_GROUP_STOP(phasebal)
