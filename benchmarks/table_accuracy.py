@@ -7,8 +7,9 @@ Two measurements:
   psi = 2 pi b E(t | 1 - a^2/b^2) / perimeter from scipy.special.ellipeinc,
   evaluated in float64 at the very (float32) heading the C code received.
 - ``model_table_error``: a float64 numpy **model** of the same construction
-  (quarter turn in the eccentric angle t, nodes P(t_i) and exact slopes
-  P'(t_i), cubic Hermite) for other table sizes, which the compiled core
+  (quarter turn of the eccentric angle t, nodes uniform in the diamond angle
+  d = sin t / (sin t + cos t), values P(t(d_i)) and exact slopes dP/dd, cubic
+  Hermite in d) for other table sizes, which the compiled core
   cannot be asked for. It isolates the interpolation error; the C table adds
   float rounding (~1e-6 rad) on top, which the first measurement shows.
 """
@@ -61,11 +62,13 @@ def model_table_error(ratio: float, intervals: int, samples_per_interval: int = 
     """Max |phase error| (rad) of the float64 model table with ``intervals`` over a quarter turn."""
     a, b = 1.0, ratio
     gamma = _perimeter(a, b)
-    step = 0.5 * np.pi / intervals
+    step = 1.0 / intervals
     nodes = np.arange(intervals + 1) * step
-    p = exact_phase_of_eccentric(a, b, nodes)
+    angle = np.arctan2(nodes, 1.0 - nodes)
+    p = exact_phase_of_eccentric(a, b, angle)
     p[-1] = 0.5 * np.pi
-    slope = TWO_PI / gamma * np.sqrt(a * a * np.sin(nodes) ** 2 + b * b * np.cos(nodes) ** 2)
+    arc_speed = np.sqrt(a * a * np.sin(angle) ** 2 + b * b * np.cos(angle) ** 2)
+    slope = TWO_PI / gamma * arc_speed / ((1.0 - nodes) ** 2 + nodes**2)
     s = (np.arange(samples_per_interval) + 0.5) / samples_per_interval
     i = np.repeat(np.arange(intervals), samples_per_interval)
     s = np.tile(s, intervals)
@@ -76,7 +79,8 @@ def model_table_error(ratio: float, intervals: int, samples_per_interval: int = 
         + (-2 * s3 + 3 * s2) * p[i + 1]
         + (s3 - s2) * step * slope[i + 1]
     )
-    exact = exact_phase_of_eccentric(a, b, (i + s) * step)
+    d = (i + s) * step
+    exact = exact_phase_of_eccentric(a, b, np.arctan2(d, 1.0 - d))
     return float(np.abs(interp - exact).max())
 
 

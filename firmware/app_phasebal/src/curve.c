@@ -17,7 +17,10 @@
 #define LIMIT_CENTER 1000.0f
 #define LIMIT_ROTATION 1000.0f
 
-#define TABLE_STEP (PB_HALF_PI / (float)PB_PHASE_TABLE_INTERVALS)
+/* Table nodes are uniform in the "diamond angle" d = sin a / (sin a + cos a)
+ * of the in-quadrant eccentric angle a: d needs one division where a needs
+ * an arctangent, and P is as smooth in d as in a. */
+#define TABLE_STEP (1.0f / (float)PB_PHASE_TABLE_INTERVALS)
 
 /* 5-point Gauss-Legendre on [-1, 1]: the arc-length integrand is analytic,
  * so per-interval error is far below float resolution. */
@@ -64,21 +67,28 @@ static int32_t checkParams(const pbCurveParams_t* p) {
 }
 
 /* Quarter-turn arc length by compensated summation of per-interval
- * quadratures, then normalised so that P(pi/2) = pi/2 exactly. */
+ * quadratures between the eccentric angles of the nodes, then normalised so
+ * that P = pi/2 exactly at the end of the quarter. */
 static void buildPhaseTable(pbCurve_t* curve) {
   const float a = curve->params.a;
   const float b = curve->params.b;
   float sigma[PB_PHASE_TABLE_INTERVALS + 1];
+  float angle[PB_PHASE_TABLE_INTERVALS + 1];
+  for (int i = 0; i <= PB_PHASE_TABLE_INTERVALS; i++) {
+    const float d = (float)i * TABLE_STEP;
+    angle[i] = pbAtan2(d, 1.0f - d);
+  }
   float sum = 0.0f;
   float carry = 0.0f;
   sigma[0] = 0.0f;
   for (int i = 0; i < PB_PHASE_TABLE_INTERVALS; i++) {
-    const float mid = ((float)i + 0.5f) * TABLE_STEP;
+    const float mid = 0.5f * (angle[i] + angle[i + 1]);
+    const float half = 0.5f * (angle[i + 1] - angle[i]);
     float piece = 0.0f;
     for (int q = 0; q < 5; q++) {
-      piece += GL_WEIGHT[q] * arcSpeed(a, b, mid + 0.5f * TABLE_STEP * GL_NODE[q]);
+      piece += GL_WEIGHT[q] * arcSpeed(a, b, mid + half * GL_NODE[q]);
     }
-    piece *= 0.5f * TABLE_STEP;
+    piece *= half;
     /* Kahan summation: 64 pieces would otherwise lose ~1e-5 relative. */
     const float y = piece - carry;
     const float t = sum + y;
@@ -90,8 +100,11 @@ static void buildPhaseTable(pbCurve_t* curve) {
   curve->perimeter = 4.0f * quarter;
   const float toPhase = PB_HALF_PI / quarter;
   for (int i = 0; i <= PB_PHASE_TABLE_INTERVALS; i++) {
+    const float d = (float)i * TABLE_STEP;
+    /* dP/dd = dP/da * da/dd, da/dd = 1 / ((1 - d)^2 + d^2). */
+    const float angleRate = 1.0f / ((1.0f - d) * (1.0f - d) + d * d);
     curve->phase[i] = sigma[i] * toPhase;
-    curve->phaseSlope[i] = arcSpeed(a, b, (float)i * TABLE_STEP) * toPhase * TABLE_STEP;
+    curve->phaseSlope[i] = arcSpeed(a, b, angle[i]) * toPhase * angleRate * TABLE_STEP;
   }
   curve->phase[PB_PHASE_TABLE_INTERVALS] = PB_HALF_PI;
 }
@@ -126,9 +139,9 @@ static float hermite(float y0, float d0, float y1, float d1, float s) {
   return y0 + s * (d0 + s * ((3.0f * rise - 2.0f * d0 - d1) + s * (d0 + d1 - 2.0f * rise)));
 }
 
-/* P(alpha) for alpha in [0, pi/2], from the quarter-turn table. */
-static float quarterPhase(const pbCurve_t* curve, float alpha) {
-  const float x = alpha * (1.0f / TABLE_STEP);
+/* P at the in-quadrant point (x, y), x, y >= 0 not both 0, from the table. */
+static float quarterPhase(const pbCurve_t* curve, float x0, float y0) {
+  const float x = (y0 / (x0 + y0)) * (float)PB_PHASE_TABLE_INTERVALS;
   int32_t i = (int32_t)x;
   if (i < 0) {
     i = 0;
@@ -142,10 +155,10 @@ static float quarterPhase(const pbCurve_t* curve, float alpha) {
 /* Curve phase of the contact point (a cos t, b sin t) given as the signed
  * pair (X, Y) = (a sin theta, -b cos theta) ~ (cos t, sin t). By the
  * ellipse's quarter-wave symmetry, P(pi - t) = pi - P(t) and
- * P(t + pi) = P(t) + pi, every quadrant reads the table at
- * alpha = atan2(|Y|, |X|) in [0, pi/2]: no wrap, no branch jump. */
+ * P(t + pi) = P(t) + pi, every quadrant reads the table at (|X|, |Y|):
+ * no wrap, no branch jump. */
 static float ellipsePhase(const pbCurve_t* curve, float x, float y) {
-  const float p = quarterPhase(curve, pbAtan2(fabsf(y), fabsf(x)));
+  const float p = quarterPhase(curve, fabsf(x), fabsf(y));
   if (y >= 0.0f) {
     return (x >= 0.0f) ? p : PB_PI - p;
   }

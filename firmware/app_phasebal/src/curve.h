@@ -6,10 +6,12 @@
  * is the arc length from the +a vertex, scaled to [0, 2 pi).
  *
  * The arc length of an ellipse is an incomplete elliptic integral. It is
- * tabulated once, in pbCurveInit, as a function of the eccentric angle t
- * (where it is smooth for any b/a), over one quarter turn (the rest follows
- * by symmetry), with exact slopes for cubic Hermite interpolation: no
- * elliptic integral is evaluated in the control step.
+ * tabulated once, in pbCurveInit, over one quarter turn of the eccentric
+ * angle t (where it is smooth for any b/a; the rest follows by symmetry),
+ * at nodes uniform in the "diamond angle" d = sin t / (sin t + cos t), which
+ * the control step gets with one division instead of an arctangent; exact
+ * slopes make the cubic Hermite interpolation accurate to float resolution.
+ * No elliptic integral is evaluated in the control step.
  *
  * Clockwise travel is the mirror image of counter-clockwise travel about the
  * curve's own x axis; every query mirrors in, evaluates the CCW geometry, and
@@ -51,9 +53,9 @@ typedef struct {
   float perimeter;        /**< m, exact (complete elliptic integral) */
   float kappaMax;         /**< 1/m, largest curvature */
   float kappaMin;         /**< 1/m, smallest curvature */
-  /** Quarter-turn table of P(t) = 2 pi sigma(t) / perimeter, t = k pi/2 / INTERVALS. */
+  /** Quarter-turn table of P = 2 pi sigma / perimeter at diamond angles d = k / INTERVALS. */
   float phase[PB_PHASE_TABLE_INTERVALS + 1];
-  /** dP/dt at the same nodes, exact, times the node step pi/2 / INTERVALS. */
+  /** dP/dd at the same nodes, exact, times the node step 1 / INTERVALS. */
   float phaseSlope[PB_PHASE_TABLE_INTERVALS + 1];
 } pbCurve_t;
 
