@@ -28,6 +28,7 @@ from .analysis import analyze
 from .core import CoreError
 from .mission import Mission, MissionError, load_mission, parse_mission
 from .sim import simulate
+from .sitl.cli import sitl_app
 from .telemetry import (
     BASE_COLUMNS,
     Telemetry,
@@ -59,6 +60,7 @@ app = typer.Typer(
     pretty_exceptions_show_locals=False,
     help="Phase-balanced Crazyflie formations on closed curves: simulate and report.",
 )
+app.add_typer(sitl_app, name="sitl")
 _out = Console(highlight=False)
 _err = Console(stderr=True, highlight=False)
 

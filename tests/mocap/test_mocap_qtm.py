@@ -16,7 +16,7 @@ from phasebal.mocap import (  # noqa: E402
     open_mocap,
     parse_6d_body_names,
 )
-from qtm_server import IDENTITY, QtmTestServer, ServedBody  # noqa: E402
+from phasebal.sitl.qtm_rt_server import IDENTITY, QtmRtServer, ServedBody  # noqa: E402
 
 RZ90 = ((0.0, -1.0, 0.0), (1.0, 0.0, 0.0), (0.0, 0.0, 1.0))  # +90 deg about z
 RX180 = ((1.0, 0.0, 0.0), (0.0, -1.0, 0.0), (0.0, 0.0, -1.0))
@@ -44,7 +44,7 @@ def test_that_qtm_poses_arrive_in_metres_with_the_right_quaternions():
     bodies = [ServedBody("cf1", (1000.0, 2000.0, 500.0), RZ90),
               ServedBody("cf2", (-250.0, 0.0, 1250.0), RX180),
               ServedBody("cf3", (1.5, -2.5, 3.5), matrix_from_quaternion(*general_q))]
-    with QtmTestServer(bodies) as server:
+    with QtmRtServer(bodies) as server:
         # act
         with open_mocap(f"qtm:127.0.0.1:{server.port}") as mocap:
             frame = mocap.next_frame(timeout=2.0)
@@ -65,7 +65,7 @@ def test_that_qtm_poses_arrive_in_metres_with_the_right_quaternions():
 
 def test_that_a_body_qtm_does_not_track_is_reported_missing():
     bodies = [ServedBody("cf1", (0.0, 0.0, 0.0)), ServedBody("cf2", None)]
-    with QtmTestServer(bodies) as server, QtmMocap("127.0.0.1", server.port) as mocap:
+    with QtmRtServer(bodies) as server, QtmMocap("127.0.0.1", server.port) as mocap:
         frame = mocap.next_frame(timeout=2.0)
         assert frame.poses["cf2"] is None
         assert frame.missing() == ["cf2"]
@@ -87,7 +87,7 @@ def test_that_disabled_qtm_bodies_are_not_streamed_and_names_stay_aligned():
     bodies = [ServedBody("cf1", (1000.0, 0.0, 0.0)), ServedBody("spare", (0.0, 0.0, 0.0),
                                                                  enabled=False),
               ServedBody("cf2", (2000.0, 0.0, 0.0))]
-    with QtmTestServer(bodies) as server, QtmMocap("127.0.0.1", server.port) as mocap:
+    with QtmRtServer(bodies) as server, QtmMocap("127.0.0.1", server.port) as mocap:
         frame = mocap.next_frame(timeout=2.0)
     assert set(frame.poses) == {"cf1", "cf2"}
     assert frame.poses["cf2"].x == pytest.approx(2.0)
@@ -104,7 +104,7 @@ def test_that_an_unreachable_qtm_host_is_a_clear_error_within_seconds():
 
 
 def test_that_a_silent_qtm_host_times_out_with_a_clear_error():
-    with QtmTestServer([ServedBody("cf1", (0, 0, 0))], silent=True) as server:
+    with QtmRtServer([ServedBody("cf1", (0, 0, 0))], silent=True) as server:
         start = time.monotonic()
         with pytest.raises(MocapConnectError) as err:
             QtmMocap("127.0.0.1", server.port, connect_timeout=0.5).open()
@@ -113,7 +113,7 @@ def test_that_a_silent_qtm_host_times_out_with_a_clear_error():
 
 
 def test_that_qtm_stream_statistics_see_the_rate():
-    with QtmTestServer([ServedBody("cf1", (0, 0, 0))], rate_hz=200) as server, \
+    with QtmRtServer([ServedBody("cf1", (0, 0, 0))], rate_hz=200) as server, \
             QtmMocap("127.0.0.1", server.port) as mocap:
         for _ in range(10):
             mocap.next_frame(timeout=2.0)

@@ -1,4 +1,4 @@
-"""Helpers for the SITL tests: free UDP port ranges, bounded cflib connects."""
+"""Helpers for the SITL tests: free UDP port ranges, bounded cflib connects, datagram storms."""
 
 from __future__ import annotations
 
@@ -85,3 +85,49 @@ def wait_until(predicate, timeout: float = 3.0, interval: float = 0.02) -> bool:
 def backend_state(server, i: int = 0):
     """(position, yaw, flying) of drone ``i``, read in the server's thread."""
     return server.call(lambda b=server.backends[i]: (list(b.pos), b.yaw, b.flying))
+
+
+#: Datagrams in one storm.
+STORM_SIZE = 10_000
+
+
+def stops_a_real_crazyflie(datagram: bytes) -> bool:
+    """Well-formed-looking commands that would stop the motors of a real Crazyflie too.
+
+    The storm redraws these: an emergency stop is an emergency stop, garbage
+    or not. Everything else stays in, including setpoints and high-level
+    commands with random values.
+    """
+    if len(datagram) < 2:
+        return False
+    port, channel, first = datagram[0] >> 4, datagram[0] & 3, datagram[1]
+    return (port == 3  # RPYT: thrust 0 stops the motors
+            or (port == 7 and (channel == 1 or first == 0))  # notify-stop, stop setpoint
+            or (port == 8 and first in (3, 8))  # high-level stop, land
+            or (port == 9 and channel == 1)  # emergency stop, disarm
+            or (port == 6 and channel == 1 and first in (3, 4))  # legacy emergency stop
+            or (port == 13 and channel == 0 and first == 1)  # legacy disarm
+            or (port == 2 and channel in (2, 3)))  # param writes (stabilizer.stop)
+
+
+def random_storm(rng: random.Random, count: int, keep_flying: bool) -> list[bytes]:
+    """``count`` random datagrams of 0..40 bytes; ``keep_flying`` redraws motor stoppers."""
+    storm = []
+    while len(storm) < count:
+        datagram = rng.randbytes(rng.randrange(0, 41))
+        if keep_flying and stops_a_real_crazyflie(datagram):
+            continue
+        storm.append(datagram)
+    return storm
+
+
+def send_storm(port: int, storm: list[bytes]) -> None:
+    """Send ``storm`` to 127.0.0.1:``port``, pausing so the socket buffers keep up."""
+    sender = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    try:
+        for i, datagram in enumerate(storm):
+            sender.sendto(datagram, ("127.0.0.1", port))
+            if i % 100 == 99:
+                time.sleep(0.002)  # stay inside the socket buffers: count what arrives
+    finally:
+        sender.close()

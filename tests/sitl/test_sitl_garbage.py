@@ -4,52 +4,15 @@ from __future__ import annotations
 
 import math
 import random
-import socket
-import time
 
-from sitl_helpers import backend_state, connected, wait_until
-
-STORM_SIZE = 10_000
-
-
-def stops_a_real_crazyflie(datagram: bytes) -> bool:
-    """Well-formed-looking commands that would stop the motors of a real Crazyflie too.
-
-    The storm redraws these: an emergency stop is an emergency stop, garbage
-    or not. Everything else stays in, including setpoints and high-level
-    commands with random values.
-    """
-    if len(datagram) < 2:
-        return False
-    port, channel, first = datagram[0] >> 4, datagram[0] & 3, datagram[1]
-    return (port == 3  # RPYT: thrust 0 stops the motors
-            or (port == 7 and (channel == 1 or first == 0))  # notify-stop, stop setpoint
-            or (port == 8 and first in (3, 8))  # high-level stop, land
-            or (port == 9 and channel == 1)  # emergency stop, disarm
-            or (port == 6 and channel == 1 and first in (3, 4))  # legacy emergency stop
-            or (port == 13 and channel == 0 and first == 1)  # legacy disarm
-            or (port == 2 and channel in (2, 3)))  # param writes (stabilizer.stop)
-
-
-def random_storm(rng: random.Random, count: int, keep_flying: bool) -> list[bytes]:
-    storm = []
-    while len(storm) < count:
-        datagram = rng.randbytes(rng.randrange(0, 41))
-        if keep_flying and stops_a_real_crazyflie(datagram):
-            continue
-        storm.append(datagram)
-    return storm
-
-
-def send_storm(port: int, storm: list[bytes]) -> None:
-    sender = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-    try:
-        for i, datagram in enumerate(storm):
-            sender.sendto(datagram, ("127.0.0.1", port))
-            if i % 100 == 99:
-                time.sleep(0.002)  # stay inside the socket buffers: count what arrives
-    finally:
-        sender.close()
+from sitl_helpers import (
+    STORM_SIZE,
+    backend_state,
+    connected,
+    random_storm,
+    send_storm,
+    wait_until,
+)
 
 
 def test_that_ten_thousand_random_datagrams_leave_the_drone_in_flight(drones):

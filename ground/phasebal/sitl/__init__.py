@@ -7,11 +7,19 @@ Layers, from the wire in:
 - :mod:`.virtual_crazyflie` - the firmware's CRTP services for one drone;
 - :mod:`.log_blocks` - the log-block table (``log.c``);
 - :mod:`.backend` - the interface to the drone behind the link;
-- :mod:`.kinematic` - a point-mass test backend (not the app).
+- :mod:`.kinematic` - a point-mass test backend (not the app);
+- :mod:`.app_backend` - the app (one :class:`phasebal.swarm.VirtualCrazyflie`) as a backend;
+- :mod:`.virtual_swarm` - a mission's swarm simulation behind the links, in lock-step;
+- :mod:`.qtm_rt_server` - the simulation's MoCap as a QTM real-time stream;
+- :mod:`.cli` - ``phasebal sitl serve``.
 
+``AppBackend``, ``VirtualSwarm`` and ``QtmRtServer`` are importable from here
+too; they load on first use (they need the app library and numpy).
 See docs/SITL.md for what a virtual drone answers and how it differs from a
 real Crazyflie.
 """
+
+from typing import Any
 
 from .backend import (
     BadValueError,
@@ -50,3 +58,18 @@ __all__ = [
     "serve",
     "serve_forever",
 ]
+
+_LAZY = {
+    "AppBackend": "app_backend",
+    "VirtualSwarm": "virtual_swarm",
+    "QtmRtServer": "qtm_rt_server",
+}
+
+
+def __getattr__(name: str) -> Any:
+    """Load the app-backed parts on first use (``from phasebal.sitl import VirtualSwarm``)."""
+    if name in _LAZY:
+        import importlib
+
+        return getattr(importlib.import_module(f".{_LAZY[name]}", __name__), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -1,12 +1,12 @@
 """What a virtual Crazyflie needs from the drone behind it: the backend interface.
 
 The CRTP server (:mod:`phasebal.sitl.virtual_crazyflie`) speaks the radio
-protocol; a *backend* is the drone itself. Two backends exist or are planned:
+protocol; a *backend* is the drone itself. Two backends exist:
 
 - :class:`phasebal.sitl.kinematic.KinematicCrazyflie`, a pure-Python point
   mass for tests and development (not the app);
-- the Crazyflie app (C) running in the host swarm simulation, adapted by a
-  thin shim.
+- :class:`phasebal.sitl.app_backend.AppBackend`, the Crazyflie app (C)
+  running in the host swarm simulation, adapted by a thin shim.
 
 The interface is deliberately close to the firmware's own seams, so the shim
 is thin: the param and log registries are tables of :class:`ParamSpec` /
@@ -241,7 +241,7 @@ class DroneBackend(Protocol):
 
     # --- simulated time ----------------------------------------------------
     def advance(self, dt: float) -> None:
-        """Advance simulated time by ``dt`` (s)."""
+        """Advance simulated time by ``dt`` (s) (not called when the server has a ``clock``)."""
         ...
 
     def time_ms(self) -> int:

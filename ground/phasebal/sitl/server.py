@@ -8,7 +8,10 @@ scan probes only 19850..19859, so drones must sit there to be found by
 One thread runs the event loop. It receives datagrams, answers them through
 each drone's :class:`~phasebal.sitl.virtual_crazyflie.VirtualCrazyflie`, and
 every ``step_s`` advances every backend by ``step_s`` of simulated time and
-sends the streams that came due (log data, console, app channel). Simulated
+sends the streams that came due (log data, console, app channel). With a
+``clock`` (a swarm in lock-step: drones, P2P medium and MoCap together, see
+:class:`~phasebal.sitl.virtual_swarm.VirtualSwarm`) the server calls
+``clock(step_s)`` once per step instead of each backend's ``advance``. Simulated
 time runs at wall-clock rate; if the loop falls more than ``max_lag_s``
 behind, the missed steps are dropped (counted in ``late_steps``) rather than
 replayed in a burst. Backends are only ever touched from the loop thread;
@@ -81,11 +84,14 @@ class SitlServer:
     Use as a context manager (``with SitlServer(backends) as server:``) or
     call :meth:`start` / :meth:`stop`. ``step_s`` is the simulation step (s);
     ``client_timeout_s`` the silence (s) after which a client's link is lost.
+    ``clock(dt_s)``, if given, advances the whole simulation by ``dt_s`` (s)
+    each step, in the loop thread, and replaces the backends' ``advance``.
     """
 
     def __init__(self, backends: Sequence[DroneBackend], base_port: int = DEFAULT_BASE_PORT,
                  host: str = DEFAULT_HOST, *, step_s: float = 0.01,
-                 client_timeout_s: float = 2.0, max_lag_s: float = 0.1):
+                 client_timeout_s: float = 2.0, max_lag_s: float = 0.1,
+                 clock: Callable[[float], None] | None = None):
         if not backends:
             raise ValueError("a SITL server needs at least one backend")
         if step_s <= 0.0:
@@ -96,8 +102,11 @@ class SitlServer:
         self.max_lag_s = max_lag_s
         self.drones = [VirtualCrazyflie(backend, f"cf{i}", client_timeout_s=client_timeout_s)
                        for i, backend in enumerate(backends)]
+        self.clock = clock
         #: Simulation steps dropped because the loop fell behind.
         self.late_steps = 0
+        #: Steps whose ``clock`` call raised (logged once).
+        self.clock_errors = 0
         self._protocols: list[_DroneProtocol] = []
         self._loop: asyncio.AbstractEventLoop | None = None
         self._thread: threading.Thread | None = None
@@ -240,14 +249,22 @@ class SitlServer:
 
     def _step(self) -> None:
         now = time.monotonic()
+        if self.clock is not None:
+            try:
+                self.clock(self.step_s)
+            except Exception:
+                if not self.clock_errors:
+                    logger.exception("SITL: simulation clock step failed")
+                self.clock_errors += 1
         for protocol in self._protocols:
             drone = protocol.drone
-            try:
-                drone.backend.advance(self.step_s)
-            except Exception:
-                if not drone.bad_packets["internal error in backend step"]:
-                    logger.exception("%s: backend step failed", drone.name)
-                drone.bad_packets["internal error in backend step"] += 1
+            if self.clock is None:
+                try:
+                    drone.backend.advance(self.step_s)
+                except Exception:
+                    if not drone.bad_packets["internal error in backend step"]:
+                        logger.exception("%s: backend step failed", drone.name)
+                    drone.bad_packets["internal error in backend step"] += 1
             protocol.send(drone.poll(now))
 
 
@@ -255,7 +272,7 @@ def serve(backends: Sequence[DroneBackend], base_port: int = DEFAULT_BASE_PORT,
           host: str = DEFAULT_HOST, **options: Any) -> SitlServer:
     """Start virtual Crazyflies for ``backends``; use the result as a context manager.
 
-    ``options`` go to :class:`SitlServer` (``step_s``, ``client_timeout_s``).
+    ``options`` go to :class:`SitlServer` (``step_s``, ``client_timeout_s``, ``clock``).
     """
     return SitlServer(backends, base_port, host, **options).start()
 

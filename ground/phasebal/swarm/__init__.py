@@ -8,6 +8,8 @@ ground station, and :func:`run_app_mission` is ``phasebal sim --stack app``.
 from .backend import BackendError, ResponseModel, Setpoint, VirtualCrazyflie
 from .driver import (
     COLUMNS,
+    MOCAP_EXTERNAL,
+    MOCAP_INTERNAL,
     AppResult,
     AppSettings,
     MocapSettings,
@@ -23,6 +25,8 @@ __all__ = [
     "AppSettings",
     "BackendError",
     "COLUMNS",
+    "MOCAP_EXTERNAL",
+    "MOCAP_INTERNAL",
     "MocapSettings",
     "P2PSettings",
     "ResponseModel",

@@ -187,6 +187,11 @@ def _bind(lib: ctypes.CDLL) -> None:
         ),
         "pbHostLogRead": (c.c_int32, [c.c_int32, c.c_char_p]),
         "pbHostSizeofSetpoint": (c.c_int32, []),
+        # Firmware API the host platform implements for the app, used by the CRTP services.
+        "commanderRelaxPriority": (None, []),
+        "commanderGetInactivityTime": (c.c_uint32, []),
+        "crtpCommanderHighLevelTakeoffYaw": (c.c_int, [c.c_float] * 3),
+        "crtpCommanderHighLevelLandYaw": (c.c_int, [c.c_float] * 3),
     }
     for name, (res, args) in sig.items():
         fn = getattr(lib, name)
@@ -371,13 +376,21 @@ class VirtualCrazyflie:
         """cflib's hover setpoint: body-frame velocity (m/s), yaw rate (deg/s), height (m)."""
         self._lib.pbHostHover(vx, vy, yawrate_deg_s, z)
 
-    def hl_takeoff(self, height: float, duration_s: float) -> int:
-        """High-level takeoff (keeps yaw); 0 on success."""
-        return int(self._lib.pbHostHlTakeoff(height, duration_s))
+    def hl_takeoff(self, height: float, duration_s: float, yaw_rad: float | None = None) -> int:
+        """High-level takeoff to absolute ``height`` (m); yaw (rad), None keeps it; 0 on success."""
+        if yaw_rad is None:
+            return int(self._lib.pbHostHlTakeoff(height, duration_s))
+        return int(self._lib.crtpCommanderHighLevelTakeoffYaw(height, duration_s, yaw_rad))
 
-    def hl_land(self, height: float, duration_s: float) -> int:
-        """High-level land; 0 on success."""
-        return int(self._lib.pbHostHlLand(height, duration_s))
+    def hl_land(self, height: float, duration_s: float, yaw_rad: float | None = None) -> int:
+        """High-level land to absolute ``height`` (m); yaw (rad), None keeps it; 0 on success."""
+        if yaw_rad is None:
+            return int(self._lib.pbHostHlLand(height, duration_s))
+        return int(self._lib.crtpCommanderHighLevelLandYaw(height, duration_s, yaw_rad))
+
+    def relax_priority(self) -> None:
+        """``commanderRelaxPriority``: what CRTP notify-setpoint-stop does (HL may take over)."""
+        self._lib.commanderRelaxPriority()
 
     def hl_go_to(
         self,

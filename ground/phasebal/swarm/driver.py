@@ -13,6 +13,13 @@ the world around them, advanced 1 ms at a time:
   wire protocol (:mod:`phasebal.protocol`), sends the commands (takeoff,
   go to start, start, land) when every drone is ready, and a heartbeat.
 
+For the virtual Crazyflies of the SITL (:mod:`phasebal.sitl.virtual_swarm`)
+the real ground station does the ground side over cflib, so it can be
+switched off (``ground_station=False``), and the MoCap can be published
+instead of injected (``mocap_mode="external"``): the estimator then gets only
+the poses that arrive over CRTP, and the noisy, late, gappy MoCap frames go
+to :attr:`SwarmSim.mocap_listeners`.
+
 Deterministic under ``seed``: one random generator, lock-step time, exactly
 one thread running at a time.
 """
@@ -35,6 +42,11 @@ from .backend import ResponseModel, VirtualCrazyflie
 
 #: P2P port of the phase beacons (app_phasebal.c BEACON_P2P_PORT).
 BEACON_PORT = 5
+#: How the simulated MoCap reaches the estimators: injected by the simulation,
+#: or only published (the ground station streams it over CRTP).
+MOCAP_INTERNAL, MOCAP_EXTERNAL = "internal", "external"
+#: A published MoCap pose: (x, y, z m, qx, qy, qz, qw), or None (not tracked).
+MocapPose = tuple[float, float, float, float, float, float, float] | None
 #: Telemetry columns of :class:`AppResult`.
 COLUMNS = ("t", "agent", "x", "y", "z", "theta", "psi", "u", "e", "state")
 _STATE_NAMES = {
@@ -165,6 +177,16 @@ class SwarmSim:
     ``law`` and ``starts`` ((x, y, heading rad) per agent) define the mission.
     ``hooks`` are ``(t_s, callable(sim))`` run once when time passes t_s
     (failsafe tests: stop MoCap, silence a peer, drain a battery, ...).
+
+    ``mocap_mode``: :data:`MOCAP_INTERNAL` injects the simulated MoCap into
+    the estimators; :data:`MOCAP_EXTERNAL` does not (poses come over CRTP).
+    Either way every MoCap frame, as released after its latency, goes to each
+    of :attr:`mocap_listeners` as ``listener(t_capture_s, poses)`` with one
+    :data:`MocapPose` per agent (None: dropped out or MoCap stopped).
+    ``ground_station=False`` switches the ground side off (no heartbeat, no
+    reading of the drones' app-channel replies; :meth:`fly` refuses), for a
+    real ground station on the app channel. ``record=False`` keeps no
+    telemetry rows (a server running for hours).
     """
 
     def __init__(
@@ -177,7 +199,19 @@ class SwarmSim:
         p2p: P2PSettings | None = None,
         model: ResponseModel | None = None,
         seed: int = 0,
+        mocap_mode: str = MOCAP_INTERNAL,
+        ground_station: bool = True,
+        record: bool = True,
     ):
+        if mocap_mode not in (MOCAP_INTERNAL, MOCAP_EXTERNAL):
+            raise ValueError(
+                f"mocap_mode must be {MOCAP_INTERNAL!r} or {MOCAP_EXTERNAL!r}, not {mocap_mode!r}"
+            )
+        self.mocap_mode = mocap_mode
+        self.ground_station = ground_station
+        self.record = record
+        #: Called with (t_capture_s, [MocapPose per agent]) for each released MoCap frame.
+        self.mocap_listeners: list[Callable[[float, list[MocapPose]], None]] = []
         self.law = law
         self.n = len(starts)
         if self.n != law.n_agents:
@@ -212,7 +246,9 @@ class SwarmSim:
         self.events: list[tuple[float, str, str]] = []
         self.received: list[list[Any]] = [[] for _ in range(self.n)]
         self.rows: list[dict[str, Any]] = []
-        self._pose_queue: list[list[tuple[int, tuple]]] = [[] for _ in range(self.n)]
+        self._pose_queue: list[list[tuple[int, int, MocapPose]]] = [[] for _ in range(self.n)]
+        self._released: list[MocapPose] = [None] * self.n
+        self._released_at: int | None = None
         self._p2p_queue: list[tuple[int, int, int, bytes]] = []
         self._ids = {
             "psi": "phasebal.psi",
@@ -262,23 +298,30 @@ class SwarmSim:
     def _mocap(self, k: int, now: int) -> None:
         m = self.mocap
         period = max(1, int(round(1000.0 / m.rate_hz)))
-        if now % period == 0 and self.mocap_enabled[k] and self.rng.random() >= m.dropout:
-            tr = self.drones[k].truth()
-            nx, ny, nz = self.rng.normal(0.0, m.position_noise_m, 3)
-            yaw = tr["yaw"] + self.rng.normal(0.0, m.yaw_noise_rad)
-            pose = (
-                tr["x"] + nx,
-                tr["y"] + ny,
-                tr["z"] + nz,
-                0.0,
-                0.0,
-                math.sin(yaw / 2),
-                math.cos(yaw / 2),
-            )
-            self._pose_queue[k].append((now + m.latency_ms, pose))
+        if now % period == 0:
+            pose: MocapPose = None
+            if self.mocap_enabled[k] and self.rng.random() >= m.dropout:
+                tr = self.drones[k].truth()
+                nx, ny, nz = self.rng.normal(0.0, m.position_noise_m, 3)
+                yaw = tr["yaw"] + self.rng.normal(0.0, m.yaw_noise_rad)
+                pose = (
+                    tr["x"] + nx,
+                    tr["y"] + ny,
+                    tr["z"] + nz,
+                    0.0,
+                    0.0,
+                    math.sin(yaw / 2),
+                    math.cos(yaw / 2),
+                )
+            # A frame without this body is queued too: the published frame marks it untracked.
+            self._pose_queue[k].append((now + m.latency_ms, now, pose))
         q = self._pose_queue[k]
         while q and q[0][0] <= now:
-            self.drones[k].send_extpose(*q.pop(0)[1])
+            _, captured, pose = q.pop(0)
+            if pose is not None and self.mocap_mode == MOCAP_INTERNAL:
+                self.drones[k].send_extpose(*pose)
+            self._released[k] = pose
+            self._released_at = captured
 
     def _medium(self, sent: list[tuple[int, int, int, bytes]]) -> None:
         """sent: (sim ms, sender, port, data) of this millisecond."""
@@ -319,10 +362,19 @@ class SwarmSim:
                         sent.append((tick - self.boot[k], k, port, data))
             if sent:
                 self._medium(sent)
-            if now % 20 == 0:
+            if self._released_at is not None:
+                self._publish_mocap()
+            if self.record and now % 20 == 0:
                 self._record(now)
-            if now % 200 == 0:
+            if self.ground_station and now % 200 == 0:
                 self._ground_tick()
+
+    def _publish_mocap(self) -> None:
+        captured, self._released_at = self._released_at, None
+        if self.mocap_listeners:
+            poses = list(self._released)
+            for listener in self.mocap_listeners:
+                listener(captured / 1000.0, poses)
 
     def _ground_tick(self) -> None:
         if self.heartbeat_enabled:
@@ -403,6 +455,8 @@ class SwarmSim:
     # ---- the mission ----------------------------------------------------------------------------
     def fly(self, run_s: float, progress: Callable[[int, int], None] | None = None) -> AppResult:
         """Upload, take off, go to start, run ``run_s`` seconds, land; return the telemetry."""
+        if not self.ground_station:
+            raise RuntimeError("fly() needs the simulated ground station (ground_station=True)")
         self.advance(100)
         for k in range(self.n):
             self.send(k, self.ground[k].hello())
@@ -489,6 +543,9 @@ __all__ = [
     "AppResult",
     "AppSettings",
     "COLUMNS",
+    "MOCAP_EXTERNAL",
+    "MOCAP_INTERNAL",
+    "MocapPose",
     "MocapSettings",
     "P2PSettings",
     "ResponseModel",

@@ -8,9 +8,11 @@
  * file is firmware code; behaviour follows CRAZYFLIE.md:
  *  - commander: the highest priority wins; a setpoint at priority > HIGHLEVEL
  *    stops the HL planner; commanderRelaxPriority drops to LOWEST; a stopped
- *    planner outputs "motors off"; streamed setpoints older than 500 ms level
- *    the drone (x/y velocity 0, z held), older than 2000 ms stop the motors
- *    and lock the supervisor.
+ *    planner outputs "motors off"; a streamed setpoint older than 500 ms
+ *    loses its priority (as the firmware's commander overwrites the priority
+ *    with DISABLE) and levels the drone (x/y velocity 0, z held) until a new
+ *    stream or an HL command takes over; older than 2000 ms it stops the
+ *    motors, and the supervisor locks if the drone was flying.
  *  - HL commander: smooth (minimum-jerk) takeoff / go-to / land segments
  *    planned from the current state; a finished landing stops the motors.
  *  - response model: velocity and yaw-rate tracking with first-order lags,
@@ -602,6 +604,8 @@ static hlPlan_t plan;
 static setpoint_t streamSp;
 static int priority = COMMANDER_PRIORITY_LOWEST;
 static uint32_t streamTick;
+/* The watchdog dropped the stream's priority; its levelled setpoint holds. */
+static bool streamStale;
 static float batteryOverride = -1.0f;
 static double flightSeconds;
 static double model[PB_MODEL_FIELDS] = {
@@ -677,6 +681,7 @@ void commanderSetSetpoint(setpoint_t* setpoint, int prio) {
   streamSp = *setpoint;
   streamSp.timestamp = simTick;
   streamTick = simTick;
+  streamStale = false;
   priority = prio;
   if (prio > COMMANDER_PRIORITY_HIGHLEVEL) {
     plan.active = false; /* streaming stops the HL planner */
@@ -689,6 +694,7 @@ int commanderGetActivePriority(void) {
 
 void commanderRelaxPriority(void) {
   priority = COMMANDER_PRIORITY_LOWEST;
+  streamStale = false;
 }
 
 uint32_t commanderGetInactivityTime(void) {
@@ -828,10 +834,17 @@ static void currentReference(reference_t* r) {
     r->motorsOff = true;
     return;
   }
-  if (priority > COMMANDER_PRIORITY_HIGHLEVEL) {
-    const uint32_t age = simTick - streamTick;
+  const uint32_t age = simTick - streamTick;
+  if (priority > COMMANDER_PRIORITY_HIGHLEVEL && age > WATCHDOG_LEVEL_MS) {
+    priority = COMMANDER_PRIORITY_LOWEST;
+    streamStale = true;
+  }
+  if (priority > COMMANDER_PRIORITY_HIGHLEVEL || (streamStale && !plan.active)) {
     if (age > WATCHDOG_SHUTDOWN_MS) {
-      quad.locked = true; /* supervisor locks until reboot */
+      if (quad.motorsOn) {
+        quad.locked = true; /* in flight: the supervisor locks until reboot */
+      }
+      streamStale = false;
       r->motorsOff = true;
       return;
     }
