@@ -97,16 +97,37 @@ def test_that_the_paper_results_hold(paper_run):
     assert "law.u_max" in params["defaults_applied"]
 
 
-def test_that_demo_runs_the_paper_circle_in_the_current_directory(tmp_path, monkeypatch):
-    monkeypatch.chdir(tmp_path)
-    result = run("demo")
+def test_that_sim_paper_circle_is_the_bare_law_demo(tmp_path):
+    out = tmp_path / "run"
+    result = run("sim", "--paper", "circle", "--out", str(out))
     assert result.exit_code == 0, result.output
-    out = tmp_path / "phasebal-demo"
     summary = json.loads((out / "summary.json").read_text())
     assert summary["parameters"]["curve"]["kind"] == "circle"
     assert summary["max_gap_error_final"] < 1e-3
     assert (out / "trajectories.png").read_bytes().startswith(PNG_MAGIC)
-    assert "phasebal-demo" in result.output
+
+
+def test_that_sim_needs_exactly_one_of_a_mission_and_paper(tmp_path):
+    result = run("sim", "--out", str(tmp_path / "run"))
+    assert result.exit_code == 2 and "--paper" in result.output
+
+
+def test_that_demo_flies_three_virtual_crazyflies_through_cflib_and_reports(tmp_path,
+                                                                           monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    # The demo's default maneuver is 35 s (wall-clock SITL); a shorter one tests the same path.
+    result = run("demo", "--maneuver-s", "15")
+    assert result.exit_code == 0, result.output
+    out = tmp_path / "phasebal-demo"
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["parameters"]["curve"]["kind"] == "circle"
+    assert summary["stack"] == "flight" and summary["flight"]["outcome"] == "completed"
+    assert summary["max_e_over_delta"] < 1.0
+    assert summary["max_gap_error_final"] < 0.1
+    assert (out / "trajectories.png").read_bytes().startswith(PNG_MAGIC)
+    assert (out / "metadata.json").exists() and (out / "mocap.csv").exists()
+    assert "phasebal-demo" in result.output and "virtual Crazyflies" in result.output
 
 
 def _bad_mission(tmp_path: Path) -> Path:

@@ -5,8 +5,11 @@ simulator and writes DIR/telemetry.csv, DIR/summary.json and the plots:
 ``--stack law`` (the default) runs the bare C law on unicycles, ``--stack
 app`` the whole Crazyflie app in the host swarm simulation (take-off from
 scattered pads, go-to-start, maneuver, landing; telemetry gains a ``state``
-column and the analysis covers the RUN state). ``phasebal demo`` simulates
-the paper's circle experiment.
+column and the analysis covers the RUN state); ``phasebal sim --paper
+circle`` runs a packaged paper mission. ``phasebal fly``, ``report``,
+``stop`` and ``flash`` are the ground station (:mod:`phasebal.flight`);
+``phasebal demo`` is the whole system: 3 virtual Crazyflies running the app,
+flown through cflib with simulated MoCap, and the report.
 User errors (a bad mission, a missing file, an unwritable directory) print
 one paragraph naming the cause and exit with code 2.
 """
@@ -48,8 +51,6 @@ class Stack(str, enum.Enum):
 EXIT_USER_ERROR = 2
 #: Runs of more agent-steps than this show a progress bar (smaller ones finish in well under 1 s).
 PROGRESS_MIN_AGENT_STEPS = 300_000
-#: Where ``phasebal demo`` writes its run, relative to the current directory.
-DEMO_DIR = "phasebal-demo"
 #: The paper missions shipped in the package (identical to examples/).
 PAPER_MISSIONS = ("circle_paper.toml", "ellipse_paper.toml")
 TELEMETRY_FILE = "telemetry.csv"
@@ -124,9 +125,11 @@ def run_app_sim(mission: Mission, out_dir: Path, show_progress: bool = True) -> 
     """
     import numpy as np
 
-    from .swarm import AppSettings, run_app_mission
+    from .flight.config import app_settings, flight_plan
+    from .swarm import run_app_mission
 
-    settings = AppSettings(heading_mode=mission.values["law"]["heading_mode"])
+    settings = app_settings(mission)
+    run_s = flight_plan(mission).maneuver_s
     if show_progress:
         columns = (TextColumn("flying"), BarColumn(), TextColumn("{task.percentage:>3.0f}%"))
         with Progress(*columns, console=_err, transient=True) as bar:
@@ -134,10 +137,11 @@ def run_app_sim(mission: Mission, out_dir: Path, show_progress: bool = True) -> 
             result = run_app_mission(
                 mission,
                 settings=settings,
+                run_s=run_s,
                 progress=lambda done, total: bar.update(task, completed=done, total=total),
             )
     else:
-        result = run_app_mission(mission, settings=settings)
+        result = run_app_mission(mission, settings=settings, run_s=run_s)
     names = [*BASE_COLUMNS, "z", "state"]
     columns = {name: np.array([row[name] for row in result.rows]) for name in names}
     write_telemetry_csv(Telemetry(columns), out_dir / TELEMETRY_FILE)
@@ -204,12 +208,21 @@ def _run(mission_loader, out_dir: Path, stack: Stack = Stack.law) -> None:
     _print_summary(summary, out_dir)
 
 
+class Paper(str, enum.Enum):
+    """The paper's experiments, shipped in the package."""
+
+    circle = "circle"
+    ellipse = "ellipse"
+
+
 @app.command()
 def sim(
-    mission: Annotated[Path, typer.Argument(help="Mission TOML file (docs/MISSION.md).")],
+    mission: Annotated[
+        Path | None, typer.Argument(help="Mission TOML file (docs/MISSION.md).")
+    ] = None,
     out: Annotated[
-        Path, typer.Option("--out", help="Run directory to write (created if missing).")
-    ],
+        Path | None, typer.Option("--out", help="Run directory to write (created if missing).")
+    ] = None,
     stack: Annotated[
         Stack,
         typer.Option(
@@ -218,15 +231,46 @@ def sim(
             "loop (take-off, go-to-start, maneuver, landing) with a state column.",
         ),
     ] = Stack.law,
+    paper: Annotated[
+        Paper | None,
+        typer.Option("--paper", help="Simulate a packaged paper mission instead of MISSION "
+                     "(the former bare-law demo is: phasebal sim --paper circle --out DIR)."),
+    ] = None,
 ) -> None:
     """Simulate MISSION and write telemetry.csv, summary.json and plots into --out."""
-    _run(lambda: load_mission(mission), out, stack)
+    if (mission is None) == (paper is None):
+        _fail("give either a MISSION file or --paper circle|ellipse (not both)")
+    if out is None:
+        _fail("give the run directory to write with --out DIR")
+    if paper is not None:
+        name = PAPER_MISSIONS[0] if paper is Paper.circle else PAPER_MISSIONS[1]
+        _run(lambda: packaged_mission(name), out, stack)
+    else:
+        _run(lambda: load_mission(mission), out, stack)
 
 
 @app.command()
-def demo() -> None:
-    """Simulate the paper's circle experiment into ./phasebal-demo/ and print the report."""
-    _run(lambda: packaged_mission(PAPER_MISSIONS[0]), Path.cwd() / DEMO_DIR)
+def demo(
+    maneuver_s: Annotated[float, typer.Option("--maneuver-s", hidden=True, min=1.0)] = 35.0,
+) -> None:
+    """The whole system, no hardware: 3 virtual Crazyflies fly the paper's circle through cflib.
+
+    Starts virtual Crazyflies running the app, flies them with simulated
+    MoCap as `phasebal fly` would (take-off, go-to-start, a 35 s maneuver,
+    landing), writes the report into ./phasebal-demo/ and prints where it is.
+    """
+    from .flight.cli import demo_command
+
+    demo_command(maneuver_s)
+
+
+def _register_ground_station() -> None:
+    from .flight.cli import register
+
+    register(app)
+
+
+_register_ground_station()
 
 
 if __name__ == "__main__":

@@ -111,6 +111,12 @@ def _point(value: Any) -> tuple[float, float]:
     return (_number(value[0]), _number(value[1]))
 
 
+def _point3(value: Any) -> tuple[float, float, float]:
+    if not isinstance(value, list) or len(value) != 3:
+        raise _WrongValue(f"got {_toml_repr(value)}")
+    return (_number(value[0]), _number(value[1]), _number(value[2]))
+
+
 def _harmonics(value: Any) -> int | str:
     if value == "splay":
         return "splay"
@@ -169,6 +175,7 @@ NON_NEGATIVE = ValueKind("a number >= 0", "0.0", _non_negative(_number))
 SEED = ValueKind("an integer >= 0", "0", _non_negative(_integer))
 BOOLEAN = ValueKind("true or false", "true", _boolean)
 POINT = ValueKind("a list of two numbers [x, y]", "[0.0, 0.0]", _point)
+POINT3 = ValueKind("a list of three numbers [x, y, z]", "[-2.0, -2.0, 0.0]", _point3)
 HARMONICS = ValueKind('"splay" or an integer 0..32', '"splay"', _harmonics)
 NAME = ValueKind(
     "a name of 1 to 32 letters, digits, '_', '.' or '-'", '"cf1"', _name
@@ -216,6 +223,7 @@ class Section:
     doc: str
     keys: tuple[Key, ...]
     array: bool = False
+    optional: bool = False
 
 
 CURVE = Section(
@@ -287,14 +295,100 @@ AGENTS = Section(
             example="180"),
         Key("uri", TEXT, "", "Crazyflie radio URI (flight only)", default=None,
             labels_only=True),
-        Key("body", TEXT, "", "motion-capture rigid-body name (flight only)",
+        Key("body", TEXT, "", "motion-capture rigid-body name (flight only; none = the agent name)",
             default=None, labels_only=True),
     ),
     array=True,
 )
 
+#: What app_phasebal (protocol v1) flies with fixed values: (key, value, firmware constant).
+#: The wire configuration has no field for them, so the mission may only restate them.
+APP_FIXED_FLIGHT = (
+    ("takeoff_s", 2.0, "TAKEOFF_DURATION_S"),
+    ("goto_speed", 0.5, "GOTO_SPEED_M_S"),
+    ("land_s", 2.5, "LAND_DURATION_S"),
+)
+
+FLIGHT = Section(
+    "flight",
+    "How `phasebal fly` (and `phasebal sim --stack app`) flies the mission: heights, "
+    "durations, pose and telemetry rates. Optional: a missing section takes every default.",
+    (
+        Key("height_m", POSITIVE, "m", "flight height: take-off, go-to-start and the maneuver",
+            default=0.6, example="0.6"),
+        Key("takeoff_s", POSITIVE, "s",
+            "take-off duration (app_phasebal flies a fixed 2.0 s; other values are refused)",
+            default=2.0, example="2.0"),
+        Key("goto_speed", POSITIVE, "m/s",
+            "go-to-start speed, duration = distance / speed, at least 1 s (the app's fixed "
+            "0.5 m/s; other values are refused)", default=0.5, example="0.5"),
+        Key("land_s", POSITIVE, "s",
+            "landing duration (app_phasebal lands in a fixed 2.5 s; other values are refused)",
+            default=2.5, example="2.5"),
+        Key("maneuver_s", POSITIVE, "s",
+            "how long the law runs (RUN state) before the swarm lands; the upper limit when "
+            "balanced_hold_s is given", default=None, example="40"),
+        Key("balanced_hold_s", POSITIVE, "s",
+            "land early once the phase-gap error has stayed below balanced_gap_rad this long",
+            default=None, example="5"),
+        Key("balanced_gap_rad", POSITIVE, "rad",
+            "gap error that counts as balanced for balanced_hold_s (from the live phases)",
+            default=0.05, example="0.05"),
+        Key("pose_rate_hz", POSITIVE, "Hz",
+            "MoCap poses sent to each drone per second (cflib send_extpose)", default=100.0,
+            example="100"),
+        Key("telemetry_hz", POSITIVE, "Hz",
+            "rate of the logged telemetry (the app's log group and the estimate), 10..100",
+            default=20.0, example="20"),
+        Key("radio", _choice("crazyradio-pa", "crazyradio-2"), "",
+            "radio the airtime budget is computed for", default="crazyradio-pa"),
+    ),
+    optional=True,
+)
+
+SAFETY = Section(
+    "safety",
+    "Limits every drone enforces onboard (app failsafes) and the ground checks before take-off. "
+    "Optional: a missing section takes every default, but `phasebal fly` requires the arena.",
+    (
+        Key("arena_min", POINT3, "m",
+            "lower corner [x, y, z] of the arena box, world frame (required to fly; the "
+            "simulation takes the curve's box grown by delta + 1 m)", default=None,
+            example="[-3.0, -3.0, -0.5]"),
+        Key("arena_max", POINT3, "m", "upper corner [x, y, z] of the arena box, world frame",
+            default=None, example="[3.0, 3.0, 2.0]"),
+        Key("mocap_timeout_s", POSITIVE, "s",
+            "pose age at which a drone holds its hover (RUN); at twice this it lands",
+            default=0.3, example="0.3"),
+        Key("heartbeat_timeout_s", POSITIVE, "s",
+            "ground heartbeat age at which a drone lands by itself", default=1.0,
+            example="1.0"),
+        Key("tube_margin_m", NON_NEGATIVE, "m",
+            "a drone lands when its tube error reaches delta + this in RUN", default=0.1,
+            example="0.1"),
+        Key("battery_min_v", NON_NEGATIVE, "V",
+            "battery voltage below which a drone refuses take-off or lands", default=3.3,
+            example="3.3"),
+    ),
+    optional=True,
+)
+
+MOCAP = Section(
+    "mocap",
+    "The motion-capture system `phasebal fly` streams poses from (`--mocap KIND:ADDRESS` "
+    "overrides it). Optional.",
+    (
+        Key("kind", _choice("qtm", "vicon", "optitrack", "vrpn", "mock", "replay",
+                            "motioncapture-qualisys"), "",
+            "MoCap system (docs/GROUND.md)", default=None, labels_only=True),
+        Key("address", TEXT, "", "its address: host, host:port, mock bodies or a run directory",
+            default=None, example='"192.168.1.10"', labels_only=True),
+    ),
+    optional=True,
+)
+
 #: Every section a mission may hold, in file order.
-SCHEMA: tuple[Section, ...] = (CURVE, LAW, SIM, AGENTS)
+SCHEMA: tuple[Section, ...] = (CURVE, LAW, SIM, FLIGHT, SAFETY, MOCAP, AGENTS)
 
 
 def _default_text(key: Key) -> str:
@@ -302,6 +396,12 @@ def _default_text(key: Key) -> str:
         return "required"
     if key.name == "u_max" and key.default is None:
         return "1.5 * speed * kappa_max"
+    if key.name == "maneuver_s" and key.default is None:
+        return "sim.duration_s"
+    if key.name == "balanced_hold_s" and key.default is None:
+        return "none (fly maneuver_s)"
+    if key.name in ("arena_min", "arena_max") and key.default is None:
+        return "none (required to fly)"
     if key.default is None:
         return "none"
     if isinstance(key.default, bool):
@@ -384,6 +484,9 @@ class Mission:
             "curve": dict(self.values["curve"]),
             "law": dict(self.values["law"]),
             "sim": dict(self.values["sim"]),
+            "flight": dict(self.values["flight"]),
+            "safety": dict(self.values["safety"]),
+            "mocap": dict(self.values["mocap"]),
             "defaults_applied": list(self.defaults_applied),
             "n_agents": len(self.agents),
             "u_max_effective": law.u_max,
@@ -492,8 +595,9 @@ def _check_schema(raw: dict[str, Any]) -> tuple[dict[str, Any], list[str]]:
     for section in SCHEMA:
         if section.name not in raw:
             shape = f"[[{section.name}]]" if section.array else f"[{section.name}]"
-            raise MissionError(section.name, f"missing: add a {shape} table (docs/MISSION.md)")
-        table = raw[section.name]
+            if not section.optional:
+                raise MissionError(section.name, f"missing: add a {shape} table (docs/MISSION.md)")
+        table = raw.get(section.name, {})
         if section.array:
             if not isinstance(table, list) or not all(isinstance(t, dict) for t in table):
                 raise MissionError(
@@ -601,6 +705,8 @@ def _build(values: dict[str, Any], defaults: list[str], text: str, path: Path | 
             )
         initial_e.append(e)
 
+    _check_flight(values)
+
     s = values["sim"]
     sim = SimSettings(
         duration_s=s["duration_s"],
@@ -637,3 +743,51 @@ def _start_fix(curve: Curve, agent: AgentStart, delta: float) -> str:
         f"No heading works here (nearest |e| = {dist[best]:.2f} m): move the agent to within "
         f"law.delta of the curve, or raise law.delta."
     )
+
+
+def _check_flight(values: dict[str, Any]) -> None:
+    """Rules of [flight], [safety] and [mocap] that involve more than one key."""
+    flight, safety, mocap = values["flight"], values["safety"], values["mocap"]
+    for name, fixed, constant in APP_FIXED_FLIGHT:
+        if not math.isclose(flight[name], fixed, rel_tol=1e-9):
+            raise MissionError(
+                f"flight.{name}",
+                f"app_phasebal (protocol v1) flies this with the fixed value {fixed:g} "
+                f"({constant} in app_phasebal.c) and the configuration it receives has no field "
+                f"for it, so {flight[name]:g} would be ignored: remove the key or write {fixed:g}",
+            )
+    if not 10.0 <= flight["telemetry_hz"] <= 100.0:
+        raise MissionError(
+            "flight.telemetry_hz",
+            f"must be between 10 and 100 Hz (log blocks run in 10 ms steps), "
+            f"got {flight['telemetry_hz']:g}",
+        )
+    if flight["pose_rate_hz"] > 500.0:
+        raise MissionError(
+            "flight.pose_rate_hz",
+            f"{flight['pose_rate_hz']:g} Hz per drone is more than a radio carries: use at most "
+            "500 (100 is usual)",
+        )
+    lo, hi = safety["arena_min"], safety["arena_max"]
+    if (lo is None) != (hi is None):
+        given, other = ("arena_min", "arena_max") if lo is not None else ("arena_max", "arena_min")
+        raise MissionError(f"safety.{other}", f"missing: safety.{given} is given, so give both "
+                                              "corners of the arena box")
+    if lo is not None and hi is not None:
+        for axis, a, b in zip("xyz", lo, hi, strict=True):
+            if not a < b:
+                raise MissionError(
+                    "safety.arena_max",
+                    f"the arena's {axis} range is empty: arena_min {axis} = {a:g} m is not below "
+                    f"arena_max {axis} = {b:g} m",
+                )
+        height = flight["height_m"]
+        if not lo[2] < height < hi[2]:
+            raise MissionError(
+                "flight.height_m",
+                f"{height:g} m is outside the arena's z range {lo[2]:g}..{hi[2]:g} m",
+            )
+    if (mocap["kind"] is None) != (mocap["address"] is None):
+        missing = "address" if mocap["address"] is None else "kind"
+        raise MissionError(f"mocap.{missing}", "missing: give both mocap.kind and mocap.address "
+                                               '(e.g. kind = "qtm", address = "192.168.1.10")')

@@ -293,3 +293,34 @@ def test_that_whoever_connects_configures_the_app_and_p2p_goes_through_the_mediu
                                                   for k in range(n)), timeout=8.0)
         assert swarm.server.bad_packets() == [{}] * n
         assert swarm.server.clock_errors == 0
+
+
+def test_that_cflib_reset_estimator_settles_only_while_poses_arrive(swarm10):
+    from cflib.utils.reset_estimator import reset_estimator
+
+    with connected(swarm10.uris[7]) as scf:
+        streaming = threading.Event()
+        stop = threading.Event()
+
+        def stream_poses():
+            while not stop.is_set():
+                if streaming.is_set():
+                    scf.cf.extpos.send_extpose(0.5, -2.0, 0.0, 0.0, 0.0, 0.0, 1.0)
+                time.sleep(0.05)
+
+        sender = threading.Thread(target=stream_poses, daemon=True)
+        sender.start()
+        try:
+            # Without MoCap the position variance keeps growing: the estimator is not ready.
+            assert log_value(swarm10, 7, "kalman.varPX") > 1.0
+            streaming.set()
+            done = threading.Event()
+            waiter = threading.Thread(target=lambda: (reset_estimator(scf), done.set()),
+                                      daemon=True)
+            waiter.start()
+            assert done.wait(15.0), "reset_estimator did not settle with poses at 20 Hz"
+            assert log_value(swarm10, 7, "kalman.varPX") < 1e-3
+            assert abs(log_value(swarm10, 7, "stateEstimate.x") - 0.5) < 0.05
+        finally:
+            stop.set()
+            sender.join(1.0)

@@ -579,6 +579,11 @@ static uint8_t resetEstimation;
 static float extPosStdDev = 0.01f;
 static float extQuatStdDev = 4.5e-3f;
 static uint16_t tickOfLastPacket;
+/* Position variance the Kalman estimator would report (m^2), per axis: small
+ * while poses arrive, growing without them; cflib's reset_estimators waits
+ * for it to settle. */
+static float kalmanVarLog[3];
+static uint32_t poseTick;
 static float estLog[13];            /* x y z vx vy vz roll pitch yaw(deg) qx qy qz qw */
 static float vbatLog = 4.1f;
 static uint16_t supervisorInfo;
@@ -964,6 +969,11 @@ static void physicsStep(double dt) {
   }
   estYaw = wrapPi(estYaw + quad.yawRate * dt);
 
+  const double sincePoseS = poseEver ? (double)(simTick - poseTick) * 0.001 : 1e3;
+  const double variance = fmin(1e-4 + 1e-2 * sincePoseS, 100.0);
+  for (int i = 0; i < 3; i++) {
+    kalmanVarLog[i] = (float)variance;
+  }
   estLog[0] = (float)est[0];
   estLog[1] = (float)est[1];
   estLog[2] = (float)est[2];
@@ -1112,6 +1122,7 @@ void pbHostExtPose(float x, float y, float z, float qx, float qy, float qz, floa
   }
   memcpy(lastPose, meas, sizeof(lastPose));
   poseEver = true;
+  poseTick = simTick;
   tickOfLastPacket = (uint16_t)simTick;
 }
 
@@ -1191,6 +1202,12 @@ LOG_ADD_CORE(LOG_FLOAT, qy, &estLog[10])
 LOG_ADD_CORE(LOG_FLOAT, qz, &estLog[11])
 LOG_ADD_CORE(LOG_FLOAT, qw, &estLog[12])
 LOG_GROUP_STOP(stateEstimate)
+
+LOG_GROUP_START(kalman)
+LOG_ADD_CORE(LOG_FLOAT, varPX, &kalmanVarLog[0])
+LOG_ADD_CORE(LOG_FLOAT, varPY, &kalmanVarLog[1])
+LOG_ADD_CORE(LOG_FLOAT, varPZ, &kalmanVarLog[2])
+LOG_GROUP_STOP(kalman)
 
 LOG_GROUP_START(pm)
 LOG_ADD_CORE(LOG_FLOAT, vbat, &vbatLog)

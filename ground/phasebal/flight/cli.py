@@ -1,0 +1,285 @@
+"""The flight commands: ``phasebal fly``, ``report``, ``stop``, ``flash``, and the system demo.
+
+Registered on the main ``phasebal`` app by :func:`register`. Exit codes: 0
+done; 1 the flight was aborted in the air (every drone landed, the report
+says why); 2 a user error or a refusal before take-off (one paragraph naming
+the cause, nothing flew); 130 Ctrl-C (every drone landed).
+"""
+
+from __future__ import annotations
+
+import signal
+import socket
+import time
+from pathlib import Path
+from typing import Annotated, Any, NoReturn
+
+import typer
+from rich.console import Console
+from rich.text import Text
+
+from ..mission import Mission, MissionError, load_mission, parse_mission
+from ..mocap import MocapError, MocapSource, open_mocap
+from .config import FlightConfigError
+from .flash import FlashError, emergency_stop, flash
+from .preflight import DroneSpec, PreflightError, check_geometry, resolve_drones, resolve_mocap
+from .report import ReportError, failsafe_lines, make_report
+
+EXIT_USER_ERROR = 2
+EXIT_ABORTED = 1
+EXIT_INTERRUPTED = 130
+#: Demo: maneuver (s), arena (m) and run directory.
+DEMO_MANEUVER_S = 35.0
+DEMO_ARENA = ([-3.5, -3.5, -0.5], [3.5, 3.5, 2.0])
+DEMO_DIR = "phasebal-demo"
+
+_out = Console(highlight=False)
+_err = Console(stderr=True, highlight=False)
+
+
+def _fail(message: str, code: int = EXIT_USER_ERROR) -> NoReturn:
+    _err.print(Text(f"error: {message}"), soft_wrap=True)
+    raise typer.Exit(code)
+
+
+def _run_dir(out: Path | None, prefix: str) -> Path:
+    path = out or Path.cwd() / "runs" / time.strftime(f"{prefix}-%Y%m%d-%H%M%S")
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+        probe = path / ".phasebal-write-test"
+        probe.write_bytes(b"")
+        probe.unlink()
+    except OSError as exc:
+        _fail(f"cannot write the run directory {path}: {exc.strerror or exc}. Choose another "
+              "--out directory, or fix its permissions.")
+    return path
+
+
+def print_report(summary: dict[str, Any], run_dir: Path) -> None:
+    """The summary table (as ``phasebal sim``), the flight's outcome and failsafes."""
+    from ..cli import _print_summary
+
+    if summary.get("analysis", True) is not None and "max_gap_error_final" in summary:
+        _print_summary(summary, run_dir)
+    else:
+        _out.print(Text(f"No analysis: {summary.get('note')}. Report written to {run_dir}/"))
+    flight = summary.get("flight")
+    if flight:
+        _out.print(Text(f"Flight {flight['outcome']}: {flight['reason']}"), soft_wrap=True)
+        for line in failsafe_lines(summary):
+            _out.print(Text(f"failsafe - {line}"), soft_wrap=True)
+        mocap = summary.get("mocap") or {}
+        if "frame_rate_hz" in mocap:
+            worst = max((b["longest_gap_s"] for b in mocap["bodies"].values()), default=0.0)
+            _out.print(Text(f"MoCap: {mocap['frame_rate_hz']:.0f} Hz, longest body gap "
+                            f"{1000 * worst:.0f} ms"))
+        counters = summary.get("links", {}).get("counters", {})
+        if counters:
+            _out.print(Text("Links: " + ", ".join(
+                f"{n} {c['law_samples_per_s']:.1f} samples/s, longest gap "
+                f"{1000 * c['longest_log_gap_s']:.0f} ms" for n, c in counters.items())),
+                soft_wrap=True)
+
+
+def fly_mission(mission: Mission, drones: list[DroneSpec], mocap: MocapSource, mocap_spec: str,
+                run_dir: Path, factory: Any = None, live: bool = True,
+                on_phase: Any = None) -> int:
+    """Fly, write the report, print it; returns the exit code (raises PreflightError)."""
+    from .link import default_factory
+    from .sequencer import Flight
+
+    flight = Flight(mission, drones, mocap, mocap_spec, factory or default_factory(), run_dir,
+                    console=_err, live=live, on_phase=on_phase)
+    result = flight.run()
+    try:
+        summary = make_report(run_dir)
+    except ReportError as err:
+        _err.print(Text(f"warning: no report: {err}"))
+        summary = {}
+    print_report(summary, run_dir)
+    if result.outcome == "completed":
+        return 0
+    return EXIT_INTERRUPTED if result.outcome == "interrupted" else EXIT_ABORTED
+
+
+def _sigterm_as_interrupt() -> Any:
+    """Make SIGTERM land the swarm like Ctrl-C; returns the previous handler (or None)."""
+
+    def handler(signum, frame):  # noqa: ARG001
+        raise KeyboardInterrupt
+
+    try:
+        return signal.signal(signal.SIGTERM, handler)
+    except ValueError:  # not the main thread: Ctrl-C handling is enough
+        return None
+
+
+def fly(
+    mission: Annotated[Path, typer.Argument(help="Mission TOML (docs/MISSION.md).")],
+    swarm: Annotated[Path | None, typer.Option(
+        "--swarm", help="Crazyswarm2 crazyflies.yaml: enabled robots matched to the agents by "
+        "name (default: uri and body of each [[agents]] table).")] = None,
+    mocap: Annotated[str | None, typer.Option(
+        "--mocap", help="MoCap KIND:ADDRESS, e.g. qtm:192.168.1.10, vicon:HOST, "
+        "mock:cf1(0,0,0,1,0,0,0) (default: the mission's [mocap]).")] = None,
+    out: Annotated[Path | None, typer.Option(
+        "--out", help="Run directory (default runs/fly-YYYYmmdd-HHMMSS).")] = None,
+    live: Annotated[bool, typer.Option(
+        "--live/--no-live", help="Live terminal view (only on a terminal).")] = True,
+) -> None:
+    """Fly MISSION with real (or virtual) Crazyflies: check, take off, maneuver, land, report."""
+    try:
+        m = load_mission(mission)
+        drones = resolve_drones(m, swarm)
+        spec = resolve_mocap(m, mocap)
+        from .config import flight_plan
+
+        check_geometry(m, flight_plan(m))
+    except (MissionError, PreflightError, FlightConfigError) as err:
+        _fail(str(err))
+    run_dir = _run_dir(out, "fly")
+    previous = _sigterm_as_interrupt()
+    try:
+        try:
+            source = open_mocap(spec, expected=[d.body for d in drones])
+        except MocapError as err:
+            _fail(f"{err} (nothing took off)")
+        try:
+            code = fly_mission(m, drones, source, spec, run_dir, live=live)
+        except PreflightError as err:
+            _fail(f"refused before take-off: {err}")
+        except KeyboardInterrupt:
+            _fail("interrupted before take-off; nothing flew", EXIT_INTERRUPTED)
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
+    raise typer.Exit(code)
+
+
+def report(run_dir: Annotated[Path, typer.Argument(help="A run directory of fly or sim.")]
+           ) -> None:
+    """Summary, plots, link and MoCap statistics of a flown (or simulated) run."""
+    try:
+        summary = make_report(run_dir)
+    except ReportError as err:
+        _fail(str(err))
+    print_report(summary, run_dir)
+
+
+def _uris(mission: Path | None, swarm: Path | None, uri: list[str] | None) -> list[str]:
+    if uri:
+        return list(uri)
+    try:
+        if swarm is not None and mission is None:
+            from ..swarmfile import SwarmFileError, load_swarm_file
+
+            try:
+                return [m.uri for m in load_swarm_file(swarm)]
+            except SwarmFileError as err:
+                raise PreflightError(f"bad swarm file: {err}") from None
+        if mission is not None:
+            return [d.uri for d in resolve_drones(load_mission(mission), swarm)]
+    except (MissionError, PreflightError) as err:
+        _fail(str(err))
+    _fail("name the drones: --uri URI (repeatable), --swarm crazyflies.yaml, or a MISSION")
+
+
+def stop(
+    mission: Annotated[Path | None, typer.Argument(help="Mission whose agents to stop.")] = None,
+    swarm: Annotated[Path | None, typer.Option("--swarm", help="crazyflies.yaml.")] = None,
+    uri: Annotated[list[str] | None, typer.Option("--uri", help="A drone URI (repeatable).")
+                   ] = None,
+) -> None:
+    """Emergency stop: motors off NOW on every drone (they fall). Use Ctrl-C in fly to land."""
+    uris = _uris(mission, swarm, uri)
+    failed = emergency_stop(uris)
+    sent = [u for u in uris if u not in failed]
+    if sent:
+        _out.print(Text(f"emergency stop sent to {', '.join(sent)}"))
+    if failed:
+        _fail(f"could not open {', '.join(failed)}: is the radio plugged in (and not held by a "
+              "running phasebal fly: stop that with Ctrl-C, which lands)?", 1)
+
+
+def flash_command(
+    binary: Annotated[Path, typer.Argument(help="cf2.bin (make -C firmware/app_phasebal) or "
+                                                "a release .zip.")],
+    uri: Annotated[list[str] | None, typer.Option("--uri", help="A drone URI (repeatable).")
+                   ] = None,
+    swarm: Annotated[Path | None, typer.Option("--swarm", help="crazyflies.yaml.")] = None,
+) -> None:
+    """Flash BINARY through cflib's bootloader to --uri drones or every enabled robot of --swarm."""
+    uris = _uris(None, swarm, uri)
+    try:
+        flash(binary, uris, progress=lambda u, msg, pct: _err.print(Text(f"{u}: {pct:3d}% {msg}")))
+    except FlashError as err:
+        _fail(str(err))
+    _out.print(Text(f"flashed {binary} to {', '.join(uris)}"))
+
+
+# ---- the demo: the whole system, no hardware -------------------------------------------------
+
+
+def _free_base_port(count: int, start: int = 19850) -> int:
+    for base in range(start, start + 2000, 10):
+        socks = []
+        try:
+            for i in range(count):
+                s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+                socks.append(s)
+                s.bind(("127.0.0.1", base + i))
+            return base
+        except OSError:
+            continue
+        finally:
+            for s in socks:
+                s.close()
+    raise PreflightError("no free UDP ports for the virtual Crazyflies near 19850")
+
+
+def demo_mission(maneuver_s: float = DEMO_MANEUVER_S) -> Mission:
+    """The packaged paper circle with an arena and a demo-length maneuver."""
+    from ..cli import PAPER_MISSIONS, packaged_mission
+
+    base = packaged_mission(PAPER_MISSIONS[0])
+    text = base.text + (
+        "\n# Added by phasebal demo: a flight needs an arena, and the demo is short.\n"
+        f"[flight]\nmaneuver_s = {maneuver_s:g}\n\n"
+        f"[safety]\narena_min = {DEMO_ARENA[0]}\narena_max = {DEMO_ARENA[1]}\n")
+    return parse_mission(text, path=base.path)
+
+
+def run_demo(out_dir: Path, maneuver_s: float = DEMO_MANEUVER_S, live: bool = True) -> int:
+    """Start 3 virtual Crazyflies, fly the circle through cflib, report; returns the exit code."""
+    from ..sitl.virtual_swarm import VirtualSwarm
+
+    mission = demo_mission(maneuver_s)
+    with VirtualSwarm(mission) as swarm:
+        base = _free_base_port(len(mission.agents))
+        swarm.serve(base_port=base)
+        _err.print(Text(f"3 virtual Crazyflies running the app on {', '.join(swarm.uris)}; "
+                        "simulated MoCap"))
+        drones = [DroneSpec(n, u, n) for n, u in zip(swarm.names, swarm.uris, strict=True)]
+        return fly_mission(mission, drones, swarm.mocap_source(), "sitl (simulated MoCap)",
+                           out_dir, live=live)
+
+
+def demo_command(maneuver_s: float = DEMO_MANEUVER_S) -> None:
+    """Body of ``phasebal demo`` (see the main CLI)."""
+    out_dir = _run_dir(Path.cwd() / DEMO_DIR, "demo")
+    try:
+        code = run_demo(out_dir, maneuver_s)
+    except PreflightError as err:
+        _fail(f"the demo could not start: {err}")
+    except KeyboardInterrupt:
+        _fail("interrupted before take-off", EXIT_INTERRUPTED)
+    _out.print(Text(f"Demo report: {out_dir}/summary.json (plots next to it)"))
+    raise typer.Exit(code)
+
+
+def register(app: typer.Typer) -> None:
+    """Add fly, report, stop and flash to the main app."""
+    app.command("fly")(fly)
+    app.command("report")(report)
+    app.command("stop")(stop)
+    app.command("flash")(flash_command)

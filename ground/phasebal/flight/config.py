@@ -1,0 +1,137 @@
+"""One mapping from a mission's [flight], [safety] and [law] keys to what the drones get.
+
+``phasebal fly`` sends :func:`mission_configs` over the app channel;
+``phasebal sim --stack app`` builds its :class:`~phasebal.swarm.AppSettings`
+with :func:`app_settings` from the same keys, so a simulated and a flown run
+of one mission file configure the app identically (the arena aside: the
+simulation derives one when the mission gives none, a flight refuses).
+"""
+
+from __future__ import annotations
+
+import hashlib
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+from ..protocol import MissionConfig
+
+if TYPE_CHECKING:
+    from ..mission import Mission
+    from ..swarm import AppSettings
+
+
+class FlightConfigError(ValueError):
+    """The mission lacks something a flight needs; the message names the key and the fix."""
+
+
+@dataclass(frozen=True)
+class FlightPlan:
+    """The [flight] and [safety] values of a mission, in SI units (m, s, Hz, V, rad)."""
+
+    height: float
+    takeoff_s: float
+    goto_speed: float
+    land_s: float
+    maneuver_s: float
+    balanced_hold_s: float | None
+    balanced_gap_rad: float
+    pose_rate_hz: float
+    telemetry_hz: float
+    radio: str
+    heading_mode: str
+    arena_min: tuple[float, float, float] | None
+    arena_max: tuple[float, float, float] | None
+    mocap_timeout_s: float
+    heartbeat_timeout_s: float
+    tube_margin: float
+    battery_min_v: float
+
+    @property
+    def heartbeat_period_s(self) -> float:
+        """Ground heartbeat period (s): four per heartbeat timeout, at most 0.2 s apart."""
+        return min(0.2, self.heartbeat_timeout_s / 4.0)
+
+
+def flight_plan(mission: Mission) -> FlightPlan:
+    """The flight values of ``mission`` (maneuver_s defaults to sim.duration_s)."""
+    f, s = mission.values["flight"], mission.values["safety"]
+    maneuver = f["maneuver_s"] if f["maneuver_s"] is not None else mission.sim.duration_s
+    return FlightPlan(
+        height=f["height_m"],
+        takeoff_s=f["takeoff_s"],
+        goto_speed=f["goto_speed"],
+        land_s=f["land_s"],
+        maneuver_s=float(maneuver),
+        balanced_hold_s=f["balanced_hold_s"],
+        balanced_gap_rad=f["balanced_gap_rad"],
+        pose_rate_hz=f["pose_rate_hz"],
+        telemetry_hz=f["telemetry_hz"],
+        radio=f["radio"],
+        heading_mode=mission.values["law"]["heading_mode"],
+        arena_min=s["arena_min"],
+        arena_max=s["arena_max"],
+        mocap_timeout_s=s["mocap_timeout_s"],
+        heartbeat_timeout_s=s["heartbeat_timeout_s"],
+        tube_margin=s["tube_margin_m"],
+        battery_min_v=s["battery_min_v"],
+    )
+
+
+def mission_id_for(mission: Mission, salt: str = "") -> int:
+    """A nonzero 16-bit mission id from the mission text (and ``salt``, e.g. the run start)."""
+    digest = hashlib.sha256((mission.sha256 + salt).encode()).digest()
+    return int.from_bytes(digest[:2], "little") or 1
+
+
+def mission_configs(mission: Mission, mission_id: int) -> list[MissionConfig]:
+    """The wire configuration of every agent, in swarm order.
+
+    Raises :class:`FlightConfigError` when the mission has no arena box.
+    """
+    plan = flight_plan(mission)
+    if plan.arena_min is None or plan.arena_max is None:
+        raise FlightConfigError(
+            "safety.arena_min / safety.arena_max: a flight needs the arena box the drones must "
+            "stay in (every drone lands by itself if it leaves it). Add to the mission e.g.\n"
+            "  [safety]\n  arena_min = [-3.0, -3.0, -0.5]\n  arena_max = [3.0, 3.0, 2.0]"
+        )
+    return [
+        MissionConfig(
+            mission_id=mission_id,
+            law=mission.law,
+            agent_index=k,
+            height=plan.height,
+            start=(agent.x, agent.y, agent.theta),
+            arena_min=plan.arena_min,
+            arena_max=plan.arena_max,
+            heading_mode=plan.heading_mode,  # type: ignore[arg-type]
+            mocap_timeout_s=plan.mocap_timeout_s,
+            heartbeat_timeout_s=plan.heartbeat_timeout_s,
+            tube_margin=plan.tube_margin,
+            battery_min_v=plan.battery_min_v,
+        )
+        for k, agent in enumerate(mission.agents)
+    ]
+
+
+def app_settings(mission: Mission, mission_id: int = 1, **overrides: Any) -> AppSettings:
+    """The swarm simulation's :class:`~phasebal.swarm.AppSettings` from the same keys.
+
+    ``overrides`` replace fields (e.g. ``pads=``), for tests.
+    """
+    from ..swarm import AppSettings
+
+    plan = flight_plan(mission)
+    values: dict[str, Any] = dict(
+        height=plan.height,
+        heading_mode=plan.heading_mode,
+        arena_min=plan.arena_min,
+        arena_max=plan.arena_max,
+        mocap_timeout_s=plan.mocap_timeout_s,
+        heartbeat_timeout_s=plan.heartbeat_timeout_s,
+        tube_margin=plan.tube_margin,
+        battery_min_v=plan.battery_min_v,
+        mission_id=mission_id,
+    )
+    values.update(overrides)
+    return AppSettings(**values)

@@ -1,0 +1,167 @@
+"""``phasebal report RUN_DIR``: the summary and plots of a run, plus link and MoCap statistics.
+
+The analysis is :func:`phasebal.analysis.analyze`, the one ``phasebal sim``
+uses, over the telemetry rows in RUN (where the law flies). A flight's run
+directory holds:
+
+- ``metadata.json``: format ``phasebal-run/1``; outcome and reason; the
+  mission text, path and hash; mission id; versions (phasebal, cflib,
+  protocol, python, per-drone firmware); drones (name, uri, body); MoCap
+  source; the flight plan; timings (s since start, per phase); events;
+  failsafes; per-link counters; airtime budget;
+- ``telemetry.csv``: ``t,agent,x,y,theta,psi,u,e`` then
+  ``z,yaw,vbat,state,npeers,last_err,loss,t_recv``, one row per drone per
+  law-block sample;
+- ``mocap.csv``: every MoCap frame read (``t,body,x,y,z,qx,qy,qz,qw``);
+- ``status.csv``: every PB_STATUS frame; ``cflib.log``: cflib's own log;
+- ``summary.json`` and the plots: written by this report.
+
+A ``phasebal sim`` run directory (no metadata.json) is re-analysed from its
+summary's mission path.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..analysis import SUMMARY_FILE, analyze
+from ..mission import Mission, MissionError, load_mission, parse_mission
+from ..mocap import MocapError, ReplayMocap
+from ..telemetry import Telemetry, TelemetryError, read_telemetry_csv
+from .link import error_text
+
+METADATA_FILE = "metadata.json"
+TELEMETRY_FILE = "telemetry.csv"
+
+
+class ReportError(RuntimeError):
+    """The run directory cannot be reported on; the message says what is missing."""
+
+
+def _mission(run_dir: Path, meta: dict[str, Any] | None) -> Mission:
+    try:
+        if meta is not None:
+            path = meta.get("mission_path")
+            return parse_mission(meta["mission_text"], path=Path(path) if path else None)
+        summary = json.loads((run_dir / SUMMARY_FILE).read_text(encoding="utf-8"))
+        path = summary["parameters"]["mission"]
+    except (OSError, KeyError, ValueError) as err:
+        raise ReportError(
+            f"{run_dir} is not a phasebal run directory: it has no {METADATA_FILE} (a flight) "
+            f"and no readable {SUMMARY_FILE} naming its mission (a simulation): {err}"
+        ) from None
+    except MissionError as err:
+        raise ReportError(f"the mission recorded in {run_dir} no longer loads: {err}") from None
+    try:
+        return load_mission(path)
+    except MissionError as err:
+        raise ReportError(f"the mission of this simulated run does not load: {err}") from None
+
+
+def mocap_statistics(run_dir: Path) -> dict[str, Any] | None:
+    """Per-body rate, dropouts and longest gap of the recorded MoCap, or None."""
+    path = run_dir / "mocap.csv"
+    if not path.exists():
+        return None
+    try:
+        with ReplayMocap(path, realtime=False) as replay:
+            for _ in replay.frames(timeout=0.1):
+                pass
+            stats = replay.stats
+    except MocapError as err:
+        return {"error": str(err)}
+    bodies = {}
+    for name, s in stats.bodies().items():
+        bodies[name] = {"frames_tracked": s.frames_seen, "frames_missing": s.frames_missing,
+                        "dropout_fraction": s.dropout_fraction, "rate_hz": s.rate_hz,
+                        "longest_gap_s": s.longest_gap_s}
+    return {"frames": stats.frames, "frame_rate_hz": stats.frame_rate_hz(), "bodies": bodies}
+
+
+def status_statistics(run_dir: Path) -> dict[str, Any]:
+    """Beacon loss and peers heard in RUN, per drone, from status.csv."""
+    path = run_dir / "status.csv"
+    out: dict[str, Any] = {}
+    if not path.exists():
+        return out
+    with path.open(encoding="utf-8", newline="") as f:
+        rows = [r for r in csv.DictReader(f) if r["state"] == "6"]
+    for name in sorted({r["agent"] for r in rows}):
+        mine = [r for r in rows if r["agent"] == name]
+        loss = np.array([float(r["beacon_loss"]) for r in mine])
+        peers = np.array([float(r["fresh_peers"]) for r in mine])
+        out[name] = {"beacon_loss_pct_mean": float(loss.mean()),
+                     "beacon_loss_pct_max": float(loss.max()),
+                     "fresh_peers_min": int(peers.min())}
+    return out
+
+
+def make_report(run_dir: str | Path) -> dict[str, Any]:
+    """Analyse ``run_dir`` and write summary.json and the plots there; returns the summary."""
+    run_dir = Path(run_dir)
+    if not run_dir.is_dir():
+        raise ReportError(f"run directory {run_dir} does not exist")
+    meta_path = run_dir / METADATA_FILE
+    meta = None
+    if meta_path.exists():
+        try:
+            meta = json.loads(meta_path.read_text(encoding="utf-8"))
+        except ValueError as err:
+            raise ReportError(f"{meta_path} is not valid JSON: {err}") from None
+    mission = _mission(run_dir, meta)
+    try:
+        telemetry = read_telemetry_csv(run_dir / TELEMETRY_FILE)
+    except FileNotFoundError:
+        telemetry = None
+    except TelemetryError as err:
+        raise ReportError(str(err)) from None
+
+    summary: dict[str, Any]
+    run_rows = None
+    if telemetry is not None and len(telemetry):
+        if "state" in telemetry.columns:
+            mask = telemetry["state"] == "RUN"
+            run_rows = Telemetry({k: v[mask] for k, v in telemetry.columns.items()}) \
+                if np.any(mask) else None
+        else:
+            run_rows = telemetry
+    if run_rows is not None and len(run_rows.names) == len(mission.agents):
+        summary = analyze(run_rows, mission, run_dir)
+    else:
+        summary = {"analysis": None, "files": [],
+                   "note": "the swarm never flew the law (no telemetry rows in RUN)"}
+    if meta is not None:
+        summary["stack"] = "flight"
+        summary["flight"] = {
+            "outcome": meta.get("outcome"), "reason": meta.get("reason"),
+            "mission_id": meta.get("mission_id"), "timings_s": meta.get("timings_s"),
+            "failsafes": meta.get("failsafes", []), "mocap_source": meta.get("mocap"),
+            "heading_mode": meta.get("plan", {}).get("heading_mode"),
+        }
+        summary["links"] = {"counters": meta.get("links", {}),
+                            "in_run": status_statistics(run_dir)}
+        summary["mocap"] = mocap_statistics(run_dir)
+    (run_dir / SUMMARY_FILE).write_text(json.dumps(summary, indent=2, default=_json) + "\n",
+                                        encoding="utf-8")
+    return summary
+
+
+def _json(value: Any) -> Any:
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return str(value)
+
+
+def failsafe_lines(summary: dict[str, Any]) -> list[str]:
+    """One line per failsafe recorded in a flight summary."""
+    lines = []
+    for f in (summary.get("flight") or {}).get("failsafes", []):
+        lines.append(f"{f['drone']}: {f.get('failsafe') or error_text(f['code'])} "
+                     f"(error {f['code']}) at {f['t']:.1f} s, {f['how']}")
+    return lines

@@ -1,0 +1,723 @@
+"""The flight: connect, check, configure, and fly the paper's sequence; land on any failure.
+
+Sequence (the app's state machine, firmware/app_phasebal/README.md):
+
+    connect all (parallel)  ->  app present, PB_HELLO version  ->  Kalman + PID
+    -> telemetry logs  ->  MoCap bodies tracked, poses streaming  ->  reset
+    estimators, estimate == MoCap  ->  preflight (battery, arena, |e| < delta)
+    -> upload + verify (CRC-32, CONFIGURED)  ->  heartbeats
+    -> TAKEOFF (wait HOVER) -> GO_TO_START (wait HOLD) -> START (RUN)
+    -> maneuver for maneuver_s, or until balanced for balanced_hold_s
+    -> LAND (wait IDLE)
+
+Everything before TAKEOFF is refused as a :class:`PreflightError` (nothing
+flies). From TAKEOFF on, the whole flight sits in ``try/finally``: Ctrl-C,
+an exception, a drone's failsafe, a silent link or lost MoCap lands every
+drone that can still hear us (LAND, else ABORT, else the param
+``phasebal.abort``), with poses and heartbeats streaming until they are all
+down. A drone whose link is gone lands by its own heartbeat failsafe; the
+flight waits for its link to come back to read which failsafe it took.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import platform
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from rich.console import Console
+
+from ..analysis import gaps_ahead
+from ..mission import Mission
+from ..mocap import MissingBodyError, MocapError, MocapRecorder, MocapSource, MocapTimeoutError
+from ..mocap.streaming import airtime_budget
+from ..protocol import PROTOCOL_VERSION, Command, Result, State
+from ..swarm import state_name
+from .config import FlightPlan, flight_plan, mission_configs, mission_id_for
+from .link import (
+    CONTROLLER_PID,
+    ESTIMATOR_KALMAN,
+    FAILSAFE_ERRORS,
+    DroneLink,
+    LinkError,
+    SwarmLinks,
+    check_app,
+    connect_swarm,
+    error_text,
+)
+from .live import DroneRow, LiveView, render
+from .preflight import (
+    DroneSpec,
+    PreflightError,
+    check_battery,
+    check_converged,
+    check_geometry,
+    check_standing,
+    describe_far,
+)
+from .streams import Heartbeat, PoseStream
+from .telemetry_log import TelemetryLog, start_logging
+
+AIRBORNE = {State.TAKING_OFF, State.HOVERING, State.GOING_TO_START, State.AT_START, State.FLYING,
+            State.LANDING, State.ABORTED}
+#: States in which a LAND command is accepted.
+LANDABLE = {State.TAKING_OFF, State.HOVERING, State.GOING_TO_START, State.AT_START, State.FLYING}
+#: A link with nothing received for this long (s) counts as lost.
+LINK_TIMEOUT_S = 1.0
+#: Estimate within this distance (m) of the MoCap pose counts as converged.
+CONVERGED_M = 0.1
+
+
+def _capture_cflib_log(path: Path) -> logging.Handler:
+    """Send cflib's log (warnings with embedded tracebacks) to the run's cflib.log, not the user."""
+    handler = logging.FileHandler(path, encoding="utf-8")
+    handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(name)s: %(message)s"))
+    logger = logging.getLogger("cflib")
+    logger.addHandler(handler)
+    logger.propagate = False
+    return handler
+
+
+def _release_cflib_log(handler: logging.Handler) -> None:
+    logger = logging.getLogger("cflib")
+    logger.removeHandler(handler)
+    logger.propagate = True
+    handler.close()
+
+
+class FlightInterrupted(Exception):
+    """The flight stopped early (Ctrl-C or a failure) and the drones were landed."""
+
+
+@dataclass
+class FlightResult:
+    """How the flight ended: ``outcome`` completed | aborted | interrupted, and why."""
+
+    outcome: str
+    reason: str
+    run_dir: Path
+    metadata: dict[str, Any] = field(default_factory=dict)
+
+
+class Flight:
+    """One flight of ``mission`` with ``drones`` (see the module docstring).
+
+    Hardware boundaries are arguments: ``factory`` is a cflib ``Swarm``
+    factory (``construct(uri) -> SyncCrazyflie``), ``mocap`` an open-able
+    :class:`~phasebal.mocap.MocapSource`. ``on_phase(name)`` is called at
+    every phase change (tests use it to inject faults).
+    """
+
+    def __init__(self, mission: Mission, drones: Sequence[DroneSpec], mocap: MocapSource,
+                 mocap_spec: str, factory: Any, run_dir: Path, console: Console | None = None,
+                 live: bool = True, on_phase: Callable[[str], None] | None = None,
+                 connect_timeout_s: float = 20.0):
+        self.mission = mission
+        self.plan: FlightPlan = flight_plan(mission)
+        self.drones = list(drones)
+        self.mocap = mocap
+        self.mocap_spec = mocap_spec
+        self.factory = factory
+        self.run_dir = Path(run_dir)
+        self.console = console or Console(stderr=True, highlight=False)
+        self.live = LiveView(self.console, enabled=live)
+        self.on_phase = on_phase
+        self.connect_timeout_s = connect_timeout_s
+        self.t0 = time.monotonic()
+        self.started_wall = time.time()
+        self.mission_id = mission_id_for(mission, salt=repr(self.started_wall))
+        self.phase = "init"
+        self.timings: dict[str, float] = {}
+        self.events: list[dict[str, Any]] = []
+        self.failsafes: list[dict[str, Any]] = []
+        self.lost: dict[str, float] = {}
+        self.links: SwarmLinks | None = None
+        self.telemetry = TelemetryLog([d.name for d in self.drones])
+        self.poses: PoseStream | None = None
+        self.heartbeat: Heartbeat | None = None
+        self.recorder: MocapRecorder | None = None
+        self.crcs: dict[str, int] = {}
+        self.budget: dict[str, Any] = {}
+        self.firmware: dict[str, dict[str, str]] = {}
+        self._last_draw = 0.0
+        self._note = ""
+
+    # ---- bookkeeping --------------------------------------------------------------------------
+    def now(self) -> float:
+        """Seconds since the flight object was made (the run's clock)."""
+        return time.monotonic() - self.t0
+
+    def event(self, text: str, drone: str = "") -> None:
+        """Record (and print) one event."""
+        self.events.append({"t": round(self.now(), 3), "drone": drone, "text": text})
+        if not self.live.enabled:
+            self.console.print(f"[{self.now():6.1f} s] {drone + ': ' if drone else ''}{text}",
+                               highlight=False, markup=False)
+
+    def _phase(self, name: str) -> None:
+        self.phase = name
+        self.timings[name] = round(self.now(), 3)
+        self.event(f"phase {name}")
+        if self.on_phase is not None:
+            self.on_phase(name)
+
+    @property
+    def link_list(self) -> list[DroneLink]:
+        """Open links in swarm order (empty before connecting)."""
+        return self.links.links if self.links else []
+
+    # ---- state ----------------------------------------------------------------------------------
+    def drone_state(self, link: DroneLink) -> State | None:
+        """Latest state: from the 20 Hz log block, else the 4 Hz status."""
+        law, _ = self.telemetry.snapshot(link.name)
+        candidates = []
+        if law is not None:
+            candidates.append((law[0], State(int(law[1]["phasebal.state"]))))
+        if link.status is not None:
+            candidates.append((link.status_time, State(link.status["state"])))
+        if not candidates:
+            return None
+        return max(candidates, key=lambda c: c[0])[1]
+
+    def last_error(self, link: DroneLink) -> int:
+        """Latest onboard last error (log block, else status)."""
+        law, _ = self.telemetry.snapshot(link.name)
+        if law is not None:
+            return int(law[1]["phasebal.lastErr"])
+        return int(link.status["last_error"]) if link.status is not None else 0
+
+    def live_phases(self) -> dict[str, float]:
+        """Each drone's curve phase carried to now at the nominal rate (rad), RUN drones only."""
+        from ..core import Law
+
+        omega = getattr(self, "_omega", None)
+        if omega is None:
+            omega = self._omega = Law(self.mission.law).omega_nominal
+        now = time.monotonic()
+        out = {}
+        for link in self.link_list:
+            law, _ = self.telemetry.snapshot(link.name)
+            if law is None or int(law[1]["phasebal.state"]) != State.FLYING:
+                continue
+            t, values = law
+            out[link.name] = (values["phasebal.psi"] + omega * (now - t)) % (2 * math.pi)
+        return out
+
+    def gap_error(self) -> float:
+        """Current largest phase-gap error (rad), NaN unless every drone is in RUN."""
+        phases = self.live_phases()
+        if len(phases) != len(self.drones) or not phases:
+            return math.nan
+        n = len(phases)
+        gaps = gaps_ahead([list(phases.values())])[0]
+        return float(max(abs(g - 2 * math.pi / n) for g in gaps))
+
+    def draw(self, force: bool = False) -> None:
+        """Redraw the live view (at most 5 Hz)."""
+        now = time.monotonic()
+        if not self.live.enabled or (not force and now - self._last_draw < 0.2):
+            return
+        self._last_draw = now
+        phases = self.live_phases()
+        gaps = {}
+        if len(phases) > 1:
+            names = list(phases)
+            for name, g in zip(names, gaps_ahead([list(phases.values())])[0], strict=True):
+                gaps[name] = float(g)
+        rates = self.telemetry.rates()
+        expected = self.plan.telemetry_hz
+        rows = []
+        for link in self.link_list:
+            law, pose = self.telemetry.snapshot(link.name)
+            state = self.drone_state(link)
+            in_run = law is not None and state == State.FLYING
+            e = law[1]["phasebal.e"] / self.mission.law.delta if in_run else math.nan
+            seen = self.poses.last_seen.get(link.name) if self.poses else None
+            rows.append(DroneRow(
+                name=link.name,
+                state="LOST" if link.name in self.lost
+                else (state_name(state) if state is not None else "?"),
+                battery_v=pose["pm.vbat"] if pose else math.nan,
+                e_over_delta=e,
+                gap_rad=gaps.get(link.name, math.nan),
+                link_pct=min(100.0, 100.0 * rates.get(link.name, 0.0) / expected),
+                pose_age_s=(now - seen) if seen else math.nan,
+                last_error=error_text(self.last_error(link)),
+            ))
+        self.live.update(render(self.phase, self.now(), rows, self._note))
+
+    # ---- failure detection --------------------------------------------------------------------
+    def _note_failsafe(self, link: DroneLink, code: int, confirmed: bool, how: str) -> None:
+        if any(f["drone"] == link.name and f["code"] == code for f in self.failsafes):
+            return
+        self.failsafes.append({
+            "drone": link.name, "code": code, "failsafe": error_text(code),
+            "t": round(self.now(), 3), "confirmed": confirmed, "how": how,
+        })
+        self.event(f"failsafe: {error_text(code)} (error {code}), {how}", link.name)
+
+    def check_failures(self) -> str | None:
+        """Why the flight must land now, or None. Records failsafes and lost links."""
+        reasons = []
+        for link in self.link_list:
+            if link.name in self.lost:
+                continue
+            silent = link.silent_for()
+            if silent > LINK_TIMEOUT_S:
+                self.lost[link.name] = self.now()
+                self.event(f"link lost: nothing received for {silent:.1f} s; the drone lands by "
+                           f"its heartbeat failsafe after {self.plan.heartbeat_timeout_s:g} s",
+                           link.name)
+                reasons.append(f"{link.name}: link lost")
+                continue
+            code = self.last_error(link)
+            if code in FAILSAFE_ERRORS:
+                self._note_failsafe(link, code, True, "reported by the drone")
+                reasons.append(f"{link.name}: failsafe {error_text(code)}")
+        if self.poses is not None and self.poses.error is not None:
+            if isinstance(self.poses.error, MocapTimeoutError) or not self.poses.is_alive():
+                reasons.append(f"MoCap: {self.poses.error}")
+        return "; ".join(reasons) if reasons else None
+
+    def wait_states(self, targets: set[State], timeout_s: float, what: str) -> None:
+        """Wait until every live drone is in ``targets``; raise FlightInterrupted on failure."""
+        deadline = time.monotonic() + timeout_s
+        while True:
+            reason = self.check_failures()
+            if reason:
+                raise FlightInterrupted(reason)
+            states = {link.name: self.drone_state(link) for link in self.link_list}
+            if all(s in targets for s in states.values()):
+                return
+            if time.monotonic() > deadline:
+                behind = ", ".join(f"{n} in {s.name if s else '?'}" for n, s in states.items()
+                                   if s not in targets)
+                raise FlightInterrupted(f"{what} did not finish within {timeout_s:.0f} s "
+                                        f"({behind})")
+            self.draw()
+            time.sleep(0.05)
+
+    def command_all(self, command: Command, ok_states: set[State]) -> None:
+        """Send ``command`` to every drone; a refusal (unless already done) interrupts."""
+        for link in self.link_list:
+            ack = link.command(self.mission_id, command)
+            if ack["result"] != Result.OK and State(ack["state"]) not in ok_states:
+                detail = ack["detail"]
+                raise FlightInterrupted(
+                    f"{link.name} refused {command.name}: {Result(ack['result']).name}"
+                    + (f" ({error_text(detail)})" if detail else "")
+                    + f", state {State(ack['state']).name}")
+        self.event(f"{command.name} acknowledged by all")
+
+    # ---- the flight ---------------------------------------------------------------------------
+    def run(self) -> FlightResult:
+        """Fly; returns the result (PreflightError and KeyboardInterrupt before take-off raise)."""
+        self.run_dir.mkdir(parents=True, exist_ok=True)
+        log_handler = _capture_cflib_log(self.run_dir / "cflib.log")
+        outcome, reason = "refused", ""
+        airborne = False
+        try:
+            with self.live:
+                self.prepare()
+                airborne = True
+                try:
+                    outcome, reason = self.fly()
+                except KeyboardInterrupt:
+                    outcome, reason = "interrupted", "Ctrl-C"
+                    self.event("Ctrl-C: landing everyone")
+                except FlightInterrupted as err:
+                    outcome, reason = "aborted", str(err)
+                    self.event(f"landing everyone: {err}")
+                except Exception as err:  # noqa: BLE001 - any failure in the air lands everyone
+                    outcome, reason = "aborted", f"{type(err).__name__}: {err}"
+                    self.event(f"landing everyone after an error: {reason}")
+                finally:
+                    try:
+                        self.land_all()
+                    except KeyboardInterrupt:
+                        self.event("second Ctrl-C: ABORT to every drone (each lands itself)")
+                        self.abort_all()
+        except PreflightError as err:
+            reason = str(err)
+            raise
+        except KeyboardInterrupt:
+            outcome, reason = "interrupted", "Ctrl-C before take-off"
+            raise
+        finally:
+            self.shutdown()
+            self.metadata = self.write_metadata(outcome, reason, airborne)
+            _release_cflib_log(log_handler)
+        return FlightResult(outcome, reason, self.run_dir, self.metadata)
+
+    def prepare(self) -> None:
+        """Everything before take-off; raises :class:`PreflightError`."""
+        plan = self.plan
+        check_geometry(self.mission, plan)
+        configs = mission_configs(self.mission, self.mission_id)
+        self._phase("mocap")
+        try:
+            self.mocap.open()
+            self.mocap.preflight([d.body for d in self.drones], timeout=3.0)
+        except MissingBodyError as err:
+            raise PreflightError(
+                f"{err} (bodies of this flight: "
+                + ", ".join(f"{d.name} -> {d.body}" for d in self.drones) + ")") from None
+        except MocapError as err:
+            raise PreflightError(f"MoCap {self.mocap_spec}: {err}") from None
+        self._phase("connect")
+        try:
+            self.links = connect_swarm([(d.name, d.uri, d.body) for d in self.drones],
+                                       self.factory, self.connect_timeout_s)
+        except LinkError as err:
+            raise PreflightError(str(err)) from None
+        self.timings["connected"] = round(self.now(), 3)
+        try:
+            for link in self.link_list:
+                check_app(link)
+                link.hello()
+                self.firmware[link.name] = {"uri": link.uri,
+                                            "protocol_version": str(PROTOCOL_VERSION)}
+                for name in ("firmware.revision0", "firmware.modified"):
+                    if link.has_param(name):
+                        self.firmware[link.name][name] = link.get_param(name)
+            self.event(f"all drones run app_phasebal, protocol version {PROTOCOL_VERSION}")
+            for link in self.link_list:
+                link.set_param("stabilizer.estimator", ESTIMATOR_KALMAN)
+                link.set_param("stabilizer.controller", CONTROLLER_PID)
+            self.event("Kalman estimator and PID controller set and read back")
+            period_ms = max(10, int(round(1000.0 / plan.telemetry_hz / 10.0)) * 10)
+            for link in self.link_list:
+                start_logging(link, self.telemetry, period_ms)
+        except LinkError as err:
+            raise PreflightError(str(err)) from None
+
+        self.print_budget()
+        self.recorder = MocapRecorder(self.run_dir / "mocap.csv")
+        self.poses = PoseStream(self.mocap, self.link_list, plan.pose_rate_hz, self.recorder)
+        self.poses.start()
+
+        self._phase("reset_estimators")
+        try:
+            for link in self.link_list:
+                link.set_param("kalman.resetEstimation", 1)
+            time.sleep(0.1)
+            for link in self.link_list:
+                link.set_param("kalman.resetEstimation", 0)
+        except LinkError as err:
+            raise PreflightError(str(err)) from None
+        self.wait_converged(timeout_s=10.0)
+
+        self._phase("preflight")
+        volts = {}
+        for link in self.link_list:
+            _, pose = self.telemetry.snapshot(link.name)
+            assert pose is not None
+            volts[link.name] = float(pose["pm.vbat"])
+        for note in check_battery(volts, plan, {d.name: d.voltage_warning for d in self.drones}):
+            self.event(f"warning: {note}")
+        check_standing(self.poses.positions(), plan)
+        self.event("preflight passed: battery " + ", ".join(f"{n} {v:.2f} V"
+                                                             for n, v in volts.items()))
+
+        self._phase("upload")
+        try:
+            for link, cfg in zip(self.link_list, configs, strict=True):
+                self.crcs[link.name] = link.upload(cfg)
+        except LinkError as err:
+            raise PreflightError(str(err)) from None
+        self.wait_configured()
+        self.event(f"mission {self.mission_id} configured on every drone (CRC-32 verified)")
+        self.heartbeat = Heartbeat(self.link_list, self.mission_id, plan.heartbeat_period_s)
+        self.heartbeat.start()
+
+    def wait_converged(self, timeout_s: float) -> None:
+        """Wait until every estimate sits on its MoCap pose; raises PreflightError."""
+        deadline = time.monotonic() + timeout_s
+        time.sleep(0.3)
+        while True:
+            est = {}
+            for link in self.link_list:
+                _, pose = self.telemetry.snapshot(link.name)
+                if pose is not None:
+                    est[link.name] = (pose["stateEstimate.x"], pose["stateEstimate.y"],
+                                      pose["stateEstimate.z"])
+            assert self.poses is not None
+            ref = self.poses.positions()
+            far = check_converged(est, ref, CONVERGED_M)
+            missing = [link.name for link in self.link_list if link.name not in est]
+            if not far and not missing:
+                self.event("estimators reset and converged to the MoCap poses")
+                return
+            if time.monotonic() > deadline:
+                if missing:
+                    raise PreflightError(f"no telemetry from {', '.join(missing)} within "
+                                         f"{timeout_s:g} s: the link is too weak or the drone "
+                                         "is busy")
+                raise PreflightError(
+                    f"the estimate does not converge to the MoCap pose: "
+                    f"{describe_far(far, est, ref)}. Check that each MoCap body is the "
+                    "drone's own (agent body names), that the MoCap frame is z-up in m, and "
+                    "that the drone receives the poses")
+            time.sleep(0.1)
+
+    def wait_configured(self, timeout_s: float = 3.0) -> None:
+        """Every drone reports CONFIGURED; raises PreflightError."""
+        deadline = time.monotonic() + timeout_s
+        while True:
+            states = {link.name: self.drone_state(link) for link in self.link_list}
+            if all(s == State.CONFIGURED for s in states.values()):
+                return
+            if time.monotonic() > deadline:
+                raise PreflightError(
+                    "the configuration was acknowledged but not every drone is CONFIGURED: "
+                    + ", ".join(f"{n} {s.name if s else '?'}" for n, s in states.items()))
+            time.sleep(0.05)
+
+    def print_budget(self) -> None:
+        """Print the radio airtime budget of the pose stream (and warn when over it)."""
+        groups: dict[str, list[str]] = {}
+        for d in self.drones:
+            groups.setdefault(d.radio, []).append(d.name)
+        other = {"heartbeats": 1.0 / self.plan.heartbeat_period_s}
+        for radio, names in groups.items():
+            b = airtime_budget(len(names), self.plan.pose_rate_hz, other, radio=self.plan.radio)
+            self.budget[radio] = {
+                "drones": names, "pose_rate_hz": b.pose_rate_hz, "total_pps": b.total_pps,
+                "capacity_pps": b.capacity_pps, "utilisation": b.utilisation,
+                "warning": b.warning,
+            }
+            self.console.print(
+                f"airtime {radio}: {len(names)} drone(s) x {b.pose_rate_hz:g} Hz poses + "
+                f"heartbeats = {b.total_pps:.0f} packets/s of ~{b.capacity_pps:.0f} "
+                f"({100 * b.utilisation:.0f} %, {self.plan.radio})", highlight=False,
+                markup=False)
+            if b.warning:
+                self.console.print(f"warning: {b.warning}", style="yellow", highlight=False,
+                                   markup=False)
+
+    def fly(self) -> tuple[str, str]:
+        """TAKEOFF .. LAND; returns (outcome, reason). Failures raise FlightInterrupted."""
+        plan = self.plan
+        self._phase("takeoff")
+        self.command_all(Command.TAKEOFF, {State.TAKING_OFF, State.HOVERING})
+        self.wait_states({State.HOVERING}, plan.takeoff_s + 6.0, "take-off")
+        self._phase("goto_start")
+        self.command_all(Command.GO_TO_START, {State.GOING_TO_START, State.AT_START})
+        farthest = 0.0
+        for link, agent in zip(self.link_list, self.mission.agents, strict=True):
+            _, pose = self.telemetry.snapshot(link.name)
+            if pose:
+                farthest = max(farthest, math.dist((pose["stateEstimate.x"],
+                                                     pose["stateEstimate.y"]),
+                                                    (agent.x, agent.y)))
+        self.wait_states({State.AT_START}, farthest / plan.goto_speed + 8.0, "go-to-start")
+        self._phase("run")
+        self.command_all(Command.START, {State.FLYING})
+        start = time.monotonic()
+        balanced_since: float | None = None
+        ended = f"maneuver of {plan.maneuver_s:g} s done"
+        while True:
+            reason = self.check_failures()
+            if reason:
+                raise FlightInterrupted(reason)
+            states = [self.drone_state(link) for link in self.link_list]
+            if any(s != State.FLYING for s in states) and time.monotonic() - start > 1.0:
+                raise FlightInterrupted("a drone left RUN: " + ", ".join(
+                    f"{link.name} {s.name if s else '?'}"
+                    for link, s in zip(self.link_list, states, strict=True)))
+            elapsed = time.monotonic() - start
+            err = self.gap_error()
+            self._note = f"gap error {err:.3f} rad" if math.isfinite(err) else ""
+            if plan.balanced_hold_s is not None:
+                if math.isfinite(err) and err < plan.balanced_gap_rad:
+                    balanced_since = balanced_since or time.monotonic()
+                    if time.monotonic() - balanced_since >= plan.balanced_hold_s:
+                        ended = (f"balanced (gap error < {plan.balanced_gap_rad:g} rad) for "
+                                 f"{plan.balanced_hold_s:g} s")
+                        break
+                else:
+                    balanced_since = None
+            if elapsed >= plan.maneuver_s:
+                break
+            self.draw()
+            time.sleep(0.05)
+        self.timings["run_end"] = round(self.now(), 3)
+        self.event(ended)
+        self._phase("land")
+        self.command_all(Command.LAND, {State.LANDING, State.IDLE})
+        self.wait_states({State.IDLE}, plan.land_s + 8.0, "landing")
+        self._phase("landed")
+        return "completed", ended
+
+    def land_all(self) -> None:
+        """Land every drone still flying (LAND, else ABORT, else phasebal.abort) and wait."""
+        pending = []
+        for link in self.link_list:
+            if link.name in self.lost:
+                continue
+            state = self.drone_state(link)
+            if state in LANDABLE:
+                pending.append(link)
+        if pending:
+            self._phase("emergency_land")
+        for link in pending:
+            try:
+                ack = link.command(self.mission_id, Command.LAND, timeout=0.5, tries=2)
+                if ack["result"] == Result.OK or State(ack["state"]) in (State.LANDING,
+                                                                          State.ABORTED,
+                                                                          State.IDLE):
+                    continue
+                link.command(self.mission_id, Command.ABORT, timeout=0.5, tries=2)
+            except LinkError:
+                try:
+                    link.set_param("phasebal.abort", 1, timeout=1.0)
+                except LinkError as err:
+                    self.event(f"could not command a landing: {err}", link.name)
+        deadline = time.monotonic() + self.plan.land_s + 8.0
+        while time.monotonic() < deadline:
+            self.check_failures()
+            flying = [link for link in self.link_list if link.name not in self.lost
+                      and self.drone_state(link) in AIRBORNE]
+            if not flying:
+                break
+            self.draw()
+            time.sleep(0.05)
+        else:
+            self.event("not every drone reported landing in time: "
+                       + ", ".join(link.name for link in self.link_list
+                                   if self.drone_state(link) in AIRBORNE))
+        self.await_lost()
+        for link in self.link_list:
+            code = self.last_error(link)
+            if code in FAILSAFE_ERRORS and link.name not in self.lost:
+                self._note_failsafe(link, code, True, "reported by the drone")
+        self.draw(force=True)
+
+    def abort_all(self) -> None:
+        """PB_CMD_ABORT to every drone without waiting (each lands by itself)."""
+        for link in self.link_list:
+            try:
+                link.command(self.mission_id, Command.ABORT, timeout=0.2, tries=1)
+            except LinkError:
+                pass
+
+    def await_lost(self) -> None:
+        """Wait for lost links to come back and read which failsafe landed each drone."""
+        if not self.lost:
+            return
+        grace = self.plan.heartbeat_timeout_s + self.plan.land_s + 6.0
+        deadline = time.monotonic() + grace
+        waiting = {link.name: link for link in self.link_list if link.name in self.lost}
+        while waiting and time.monotonic() < deadline:
+            for name, link in list(waiting.items()):
+                if link.silent_for() < 0.5 and link.status is not None \
+                        and link.status_time > self.t0 + self.lost[name]:
+                    code = int(link.status["last_error"])
+                    state = State(link.status["state"])
+                    if state in AIRBORNE - {State.LANDING, State.ABORTED}:
+                        continue
+                    if state in (State.LANDING, State.ABORTED):
+                        continue  # still coming down
+                    self._note_failsafe(link, code, True, "read back when the link returned")
+                    waiting.pop(name)
+            self.draw()
+            time.sleep(0.1)
+        for name in waiting:
+            self.failsafes.append({
+                "drone": name, "code": 81, "failsafe": error_text(81),
+                "t": round(self.lost[name] + self.plan.heartbeat_timeout_s, 3),
+                "confirmed": False,
+                "how": f"link lost at {self.lost[name]:.1f} s and not back within {grace:.0f} s",
+            })
+            self.event("link still lost: it lands by its heartbeat failsafe "
+                       f"(heartbeat_timeout_s = {self.plan.heartbeat_timeout_s:g}); unconfirmed",
+                       name)
+
+    def shutdown(self) -> None:
+        """Stop the streams, write the telemetry, close MoCap and links."""
+        if self.heartbeat is not None:
+            self.heartbeat.stop()
+        if self.poses is not None:
+            self.poses.stop()
+        if self.recorder is not None:
+            self.recorder.close()
+        try:
+            self.mocap.close()
+        except Exception:  # noqa: BLE001 - closing must not hide the flight's own outcome
+            pass
+        self.telemetry.write(self.run_dir / "telemetry.csv", self.t0)
+        self.write_status()
+        if self.links is not None:
+            self.links.close()
+
+    def write_status(self) -> None:
+        """status.csv: every PB_STATUS frame received (t, agent and its fields)."""
+        import csv
+
+        fields = ("state", "curve_phase", "u", "e_norm", "battery_mv", "fresh_peers",
+                  "beacon_loss", "last_error", "flags")
+        with (self.run_dir / "status.csv").open("w", newline="", encoding="utf-8") as f:
+            w = csv.writer(f, lineterminator="\n")
+            w.writerow(("t", "agent", *fields))
+            rows = []
+            for link in self.link_list:
+                for t, pkt in list(link.history):
+                    rows.append((round(t - self.t0, 4), link.name, *(pkt[k] for k in fields)))
+            w.writerows(sorted(rows, key=lambda r: r[0]))
+
+    def write_metadata(self, outcome: str, reason: str, airborne: bool) -> dict[str, Any]:
+        """metadata.json: mission, versions, drones, timings, events, failsafes, links."""
+        import json
+
+        import cflib
+
+        from .. import __version__ as phasebal_version
+
+        links = {}
+        rates = self.telemetry.rates()
+        for link in self.link_list:
+            c = link.counters
+            links[link.name] = {
+                "uri": link.uri, "log_packets": c.log_packets, "status_frames": c.status,
+                "acks": c.acks, "bad_frames": c.bad_frames, "extposes_sent": c.extposes,
+                "law_samples_per_s": round(rates.get(link.name, 0.0), 3),
+                "longest_log_gap_s": round(c.longest_log_gap_s, 3),
+                "lost_at_s": self.lost.get(link.name),
+            }
+        meta = {
+            "format": "phasebal-run/1",
+            "kind": "flight",
+            "outcome": outcome,
+            "reason": reason,
+            "airborne": airborne,
+            "started_unix": self.started_wall,
+            "mission_id": self.mission_id,
+            "mission_path": str(self.mission.path) if self.mission.path else None,
+            "mission_sha256": self.mission.sha256,
+            "mission_text": self.mission.text,
+            "versions": {
+                "phasebal": phasebal_version, "cflib": getattr(cflib, "__version__", "0.1.34"),
+                "protocol": PROTOCOL_VERSION, "python": platform.python_version(),
+                "firmware": self.firmware,
+            },
+            "drones": [{"name": d.name, "uri": d.uri, "body": d.body} for d in self.drones],
+            "mocap": self.mocap_spec,
+            "plan": {k: getattr(self.plan, k) for k in self.plan.__dataclass_fields__},
+            "config_crc": self.crcs,
+            "timings_s": self.timings,
+            "events": self.events,
+            "failsafes": self.failsafes,
+            "links": links,
+            "airtime": self.budget,
+            "pose_stream": {"frames": self.poses.frames, "sent": self.poses.sent}
+            if self.poses else None,
+        }
+        (self.run_dir / "metadata.json").write_text(json.dumps(meta, indent=2, default=str)
+                                                    + "\n", encoding="utf-8")
+        return meta
+

@@ -1,0 +1,98 @@
+"""Fixtures of the ground-station tests: flight missions and virtual Crazyflies running the app."""
+
+from __future__ import annotations
+
+import contextlib
+import itertools
+import os
+import socket
+from pathlib import Path
+
+import pytest
+from phasebal.mission import parse_mission
+
+ROOT = Path(__file__).resolve().parents[2]
+EXAMPLES = ROOT / "examples"
+ARENA = "[safety]\narena_min = [-3.5, -3.5, -0.5]\narena_max = [3.5, 3.5, 2.0]\n"
+#: Maneuver length of the flight tests (s): SITL runs at wall-clock rate.
+MANEUVER_S = 25
+_ports = itertools.count(21000 + 40 * (os.getpid() % 200), 10)
+
+
+def mission_text(name: str = "circle_paper", *, maneuver_s: float = MANEUVER_S,
+                 heading_mode: str | None = None, flight: str = "", safety: str = "",
+                 uris: list[str] | None = None) -> str:
+    """A paper mission made flyable: arena, a short maneuver, optional overrides."""
+    text = (EXAMPLES / f"{name}.toml").read_text()
+    if heading_mode:
+        text = text.replace("rate_hz = 50", f'rate_hz = 50\nheading_mode = "{heading_mode}"', 1)
+    if uris:
+        parts = text.split("[[agents]]")
+        text = parts[0] + "".join(
+            f"[[agents]]\nuri = \"{uri}\"{part}" for uri, part in zip(uris, parts[1:], strict=True))
+    text += f"\n[flight]\nmaneuver_s = {maneuver_s}\n{flight}\n{ARENA}{safety}"
+    return text
+
+
+def write_mission(tmp_path: Path, text: str, name: str = "mission.toml") -> Path:
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+def free_base_port(count: int = 3) -> int:
+    for base in _ports:
+        socks = []
+        try:
+            for i in range(count):
+                s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+                socks.append(s)
+                s.bind(("127.0.0.1", base + i))
+            return base
+        except OSError:
+            continue
+        finally:
+            for s in socks:
+                s.close()
+    raise RuntimeError("no free ports")
+
+
+@contextlib.contextmanager
+def virtual_swarm(text: str, *, qtm: bool = False):
+    """VirtualSwarm of the mission, served on free ports; with ``qtm`` also a QTM RT stream."""
+    from phasebal.sitl.qtm_rt_server import QtmRtServer, ServedBody
+    from phasebal.sitl.virtual_swarm import VirtualSwarm
+
+    mission = parse_mission(text)
+    with VirtualSwarm(mission) as swarm:
+        swarm.serve(base_port=free_base_port(len(mission.agents)))
+        server = None
+        if qtm:
+            server = QtmRtServer([ServedBody(n, None) for n in swarm.names], rate_hz=None).start()
+            swarm.add_frame_listener(server.publish)
+        try:
+            yield swarm, server
+        finally:
+            if server is not None:
+                server.stop()
+
+
+def swarm_yaml(uris: list[str], names: list[str]) -> str:
+    robots = "".join(f"  {n}:\n    enabled: true\n    uri: {u}\n    type: cf21\n"
+                     for n, u in zip(names, uris, strict=True))
+    return ("fileversion: 3\nrobots:\n" + robots + "robot_types:\n  cf21:\n"
+            "    battery: {voltage_warning: 3.8, voltage_critical: 3.7}\n")
+
+
+def truth(swarm) -> list[dict]:
+    """True state of every virtual drone (read in the server's loop thread)."""
+    return swarm.server.call(lambda: [d.truth() for d in swarm.sim.drones])
+
+
+def landed(swarm) -> bool:
+    return all(t["z"] < 0.05 for t in truth(swarm))
+
+
+@pytest.fixture
+def cache_dir(tmp_path_factory):
+    return str(tmp_path_factory.getbasetemp() / "cflib-toc")

@@ -1,0 +1,87 @@
+"""[flight], [safety], [mocap]: one mapping to the wire configuration and to the app simulation."""
+
+from __future__ import annotations
+
+import pytest
+from conftest import mission_text
+from phasebal.flight.config import (
+    FlightConfigError,
+    app_settings,
+    flight_plan,
+    mission_configs,
+)
+from phasebal.mission import MissionError, parse_mission
+from phasebal.protocol import config_parts
+
+
+def _mission(**kw):
+    return parse_mission(mission_text("circle_paper", **kw))
+
+
+def test_that_flight_and_safety_keys_reach_the_wire_configuration():
+    m = _mission(flight="height_m = 0.8\npose_rate_hz = 50",
+                 safety="heartbeat_timeout_s = 0.5\ntube_margin_m = 0.2\nbattery_min_v = 3.4\n"
+                        "mocap_timeout_s = 0.25")
+    cfgs = mission_configs(m, 77)
+    assert [c.agent_index for c in cfgs] == [0, 1, 2]
+    parts = dict(config_parts(cfgs[1]))
+    assert parts["PB_CFG_FLIGHT"]["height"] == 0.8
+    assert parts["PB_CFG_SAFETY"]["heartbeat_timeout_ms"] == 500
+    assert parts["PB_CFG_SAFETY"]["mocap_timeout_ms"] == 250
+    assert parts["PB_CFG_SAFETY"]["tube_margin_mm"] == 200
+    assert parts["PB_CFG_SAFETY"]["battery_min_mv"] == 3400
+    assert parts["PB_CFG_SAFETY"]["arena_min_x"] == -3500
+    assert parts["PB_CFG_START"]["start_x"] == pytest.approx(0.0)  # cf2 starts at (0, 1.2)
+    s = app_settings(m)
+    assert (s.height, s.heartbeat_timeout_s, s.tube_margin, s.battery_min_v,
+            s.mocap_timeout_s) == (0.8, 0.5, 0.2, 3.4, 0.25)
+    assert s.arena_min == (-3.5, -3.5, -0.5)
+    assert flight_plan(m).heartbeat_period_s == pytest.approx(0.125)
+
+
+def test_that_the_maneuver_defaults_to_the_simulated_duration():
+    m = parse_mission(mission_text("circle_paper").replace("maneuver_s = 25\n", ""))
+    assert flight_plan(m).maneuver_s == 60.0
+    assert "flight.maneuver_s" in m.defaults_applied
+
+
+def test_that_a_flight_needs_an_arena_but_the_simulation_derives_one():
+    m = parse_mission(mission_text("circle_paper").split("[safety]")[0])
+    with pytest.raises(FlightConfigError, match="arena"):
+        mission_configs(m, 1)
+    assert app_settings(m).arena_min is None  # SwarmSim derives its arena
+
+
+@pytest.mark.parametrize("key,value", [("takeoff_s", 3.0), ("land_s", 1.0), ("goto_speed", 1.0)])
+def test_that_values_the_app_cannot_take_are_refused(key, value):
+    with pytest.raises(MissionError, match=f"flight.{key}.*fixed value"):
+        _mission(flight=f"{key} = {value}")
+
+
+def test_that_cross_key_rules_name_the_key():
+    with pytest.raises(MissionError, match="flight.height_m"):
+        _mission(flight="height_m = 2.5")
+    with pytest.raises(MissionError, match="flight.telemetry_hz"):
+        _mission(flight="telemetry_hz = 5")
+    with pytest.raises(MissionError, match="mocap.address"):
+        parse_mission(mission_text("circle_paper") + '\n[mocap]\nkind = "qtm"\n')
+    with pytest.raises(MissionError, match="safety.arena_max"):
+        parse_mission(mission_text("circle_paper").replace("arena_max = [3.5, 3.5, 2.0]",
+                                                           "arena_max = [3.5, -4.0, 2.0]"))
+
+
+def test_that_sim_stack_app_takes_its_settings_from_the_same_keys(tmp_path, monkeypatch):
+    import phasebal.swarm as swarm
+    from phasebal import cli
+
+    seen = {}
+
+    def fake(mission, settings=None, run_s=None, **kw):
+        seen["settings"], seen["run_s"] = settings, run_s
+        raise RuntimeError("stop here")
+
+    monkeypatch.setattr(swarm, "run_app_mission", fake)
+    m = _mission(flight="height_m = 0.7", safety="heartbeat_timeout_s = 0.6")
+    with pytest.raises(RuntimeError, match="stop here"):
+        cli.run_app_sim(m, tmp_path, show_progress=False)
+    assert seen["settings"] == app_settings(m) and seen["run_s"] == 25
