@@ -312,7 +312,9 @@ def test_that_cflib_reset_estimator_settles_only_while_poses_arrive(swarm10):
         sender.start()
         try:
             # Without MoCap the position variance keeps growing: the estimator is not ready.
-            assert log_value(swarm10, 7, "kalman.varPX") > 1.0
+            before = log_value(swarm10, 7, "kalman.varPX")
+            time.sleep(1.0)
+            assert log_value(swarm10, 7, "kalman.varPX") - before > 0.005
             streaming.set()
             done = threading.Event()
             waiter = threading.Thread(target=lambda: (reset_estimator(scf), done.set()),
