@@ -14,8 +14,8 @@
   <enums>
     <enum name="PB_PROTOCOL">
       <description>Protocol version carried by PB_HELLO and PB_COMMAND.</description>
-      <entry value="1" name="PB_PROTOCOL_VERSION">
-        <description>Version of this definition; drone and ground must agree.</description>
+      <entry value="2" name="PB_PROTOCOL_VERSION">
+        <description>Version of this definition; drone and ground must agree. v2 added PB_CFG_TIMING.</description>
       </entry>
     </enum>
     <enum name="PB_ROLE">
@@ -133,7 +133,7 @@
       <field type="uint8_t" name="flags" enum="PB_AGENT_FLAG" display="bitmask">Condition bits.</field>
     </message>
     <message id="10" name="PB_CFG_CURVE">
-      <description>Mission configuration part 1/5: curve geometry.</description>
+      <description>Mission configuration part 1/6: curve geometry.</description>
       <field type="float" name="a" units="m">Semi-axis along the curve's x axis (circle: radius).</field>
       <field type="float" name="b" units="m">Semi-axis along the curve's y axis (circle: = a).</field>
       <field type="float" name="center_x" units="m">Curve centre, world frame.</field>
@@ -142,7 +142,7 @@
       <field type="uint16_t" name="mission_id">Mission this part belongs to (nonzero).</field>
     </message>
     <message id="11" name="PB_CFG_LAW">
-      <description>Mission configuration part 2/5: law gains.</description>
+      <description>Mission configuration part 2/6: law gains.</description>
       <field type="float" name="kc" units="m">Barrier gain Kc.</field>
       <field type="float" name="k">Phase coupling gain K (&gt; 0 balances, &lt; 0 synchronises).</field>
       <field type="float" name="delta" units="m">Tube half-width.</field>
@@ -151,7 +151,7 @@
       <field type="uint16_t" name="mission_id">Mission this part belongs to (nonzero).</field>
     </message>
     <message id="12" name="PB_CFG_FLIGHT">
-      <description>Mission configuration part 3/5: rates, swarm and modes.</description>
+      <description>Mission configuration part 3/6: rates, swarm and modes.</description>
       <field type="float" name="height" units="m">Flight height.</field>
       <field type="float" name="rate_hz" units="Hz">Control rate.</field>
       <field type="float" name="peer_timeout_s" units="s">Peers older than this leave the coupling sum.</field>
@@ -165,7 +165,7 @@
       <field type="uint8_t" name="sampled_correction">1: evaluate the law half a period ahead; 0: plain.</field>
     </message>
     <message id="13" name="PB_CFG_SAFETY">
-      <description>Mission configuration part 4/5: safety limits (integers: mm, ms, mV).</description>
+      <description>Mission configuration part 4/6: safety limits (integers: mm, ms, mV).</description>
       <field type="int16_t" name="arena_min_x" units="mm">Arena box minimum, world frame.</field>
       <field type="int16_t" name="arena_min_y" units="mm">Arena box minimum.</field>
       <field type="int16_t" name="arena_min_z" units="mm">Arena box minimum.</field>
@@ -179,15 +179,22 @@
       <field type="uint16_t" name="battery_min_mv" units="mV">Refuse takeoff / land below this voltage.</field>
     </message>
     <message id="14" name="PB_CFG_START">
-      <description>Mission configuration part 5/5: this agent's start pose.</description>
+      <description>Mission configuration part 5/6: this agent's start pose.</description>
       <field type="float" name="start_x" units="m">Start position, world frame.</field>
       <field type="float" name="start_y" units="m">Start position, world frame.</field>
       <field type="float" name="start_heading" units="rad">Start heading, CCW from the world x axis.</field>
       <field type="uint16_t" name="mission_id">Mission this part belongs to (nonzero).</field>
     </message>
+    <message id="17" name="PB_CFG_TIMING">
+      <description>Mission configuration part 6/6 (since v2): high-level commander durations and speed.</description>
+      <field type="float" name="takeoff_s" units="s">Take-off duration, 0.5..10.</field>
+      <field type="float" name="land_s" units="s">Landing duration, 0.5..10.</field>
+      <field type="float" name="goto_speed" units="m/s">Go-to-start speed, 0.1..2.0 (duration = distance / speed, at least 1 s).</field>
+      <field type="uint16_t" name="mission_id">Mission this part belongs to (nonzero).</field>
+    </message>
     <message id="15" name="PB_CFG_COMMIT">
       <description>Use the configuration: every part of mission_id must have arrived and their CRC-32 must match. Answered by PB_CONFIG_ACK.</description>
-      <field type="uint32_t" name="config_crc">CRC-32 (zlib) of the five part payloads in part order.</field>
+      <field type="uint32_t" name="config_crc">CRC-32 (zlib) of the six part payloads in part order.</field>
       <field type="uint16_t" name="mission_id">Mission to commit (nonzero).</field>
     </message>
     <message id="16" name="PB_CONFIG_ACK">

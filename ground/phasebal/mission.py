@@ -169,6 +169,16 @@ def _positive(parse: Callable[[Any], Any]) -> Callable[[Any], Any]:
     return checked
 
 
+def _between(lo: float, hi: float) -> ValueKind:
+    def parse(value: Any) -> float:
+        out = _number(value)
+        if not lo <= out <= hi:
+            raise _WrongValue(f"got {value!r}")
+        return out
+
+    return ValueKind(f"a number {lo}..{hi}", f"{lo}", parse)
+
+
 NUMBER = ValueKind("a number", "1.0", _number)
 POSITIVE = ValueKind("a number > 0", "60", _positive(_number))
 NON_NEGATIVE = ValueKind("a number >= 0", "0.0", _non_negative(_number))
@@ -301,13 +311,10 @@ AGENTS = Section(
     array=True,
 )
 
-#: What app_phasebal (protocol v1) flies with fixed values: (key, value, firmware constant).
-#: The wire configuration has no field for them, so the mission may only restate them.
-APP_FIXED_FLIGHT = (
-    ("takeoff_s", 2.0, "TAKEOFF_DURATION_S"),
-    ("goto_speed", 0.5, "GOTO_SPEED_M_S"),
-    ("land_s", 2.5, "LAND_DURATION_S"),
-)
+#: Ranges of the high-level commander timing keys, as the wire's PB_CFG_TIMING checks them
+#: (protocol/c/pb_wire.h): take-off and landing durations (s), go-to-start speed (m/s).
+HL_DURATION_RANGE_S = (0.5, 10.0)
+GOTO_SPEED_RANGE = (0.1, 2.0)
 
 FLIGHT = Section(
     "flight",
@@ -316,15 +323,15 @@ FLIGHT = Section(
     (
         Key("height_m", POSITIVE, "m", "flight height: take-off, go-to-start and the maneuver",
             default=0.6, example="0.6"),
-        Key("takeoff_s", POSITIVE, "s",
-            "take-off duration (app_phasebal flies a fixed 2.0 s; other values are refused)",
+        Key("takeoff_s", _between(*HL_DURATION_RANGE_S), "s",
+            "take-off duration of the high-level commander (sent in PB_CFG_TIMING)",
             default=2.0, example="2.0"),
-        Key("goto_speed", POSITIVE, "m/s",
-            "go-to-start speed, duration = distance / speed, at least 1 s (the app's fixed "
-            "0.5 m/s; other values are refused)", default=0.5, example="0.5"),
-        Key("land_s", POSITIVE, "s",
-            "landing duration (app_phasebal lands in a fixed 2.5 s; other values are refused)",
-            default=2.5, example="2.5"),
+        Key("goto_speed", _between(*GOTO_SPEED_RANGE), "m/s",
+            "go-to-start speed, duration = distance / speed, at least 1 s (PB_CFG_TIMING)",
+            default=0.5, example="0.5"),
+        Key("land_s", _between(*HL_DURATION_RANGE_S), "s",
+            "landing duration of the high-level commander (PB_CFG_TIMING); a landing overdue "
+            "by 3 s is declared complete", default=2.5, example="2.5"),
         Key("maneuver_s", POSITIVE, "s",
             "how long the law runs (RUN state) before the swarm lands; the upper limit when "
             "balanced_hold_s is given", default=None, example="40"),
@@ -748,14 +755,6 @@ def _start_fix(curve: Curve, agent: AgentStart, delta: float) -> str:
 def _check_flight(values: dict[str, Any]) -> None:
     """Rules of [flight], [safety] and [mocap] that involve more than one key."""
     flight, safety, mocap = values["flight"], values["safety"], values["mocap"]
-    for name, fixed, constant in APP_FIXED_FLIGHT:
-        if not math.isclose(flight[name], fixed, rel_tol=1e-9):
-            raise MissionError(
-                f"flight.{name}",
-                f"app_phasebal (protocol v1) flies this with the fixed value {fixed:g} "
-                f"({constant} in app_phasebal.c) and the configuration it receives has no field "
-                f"for it, so {flight[name]:g} would be ignored: remove the key or write {fixed:g}",
-            )
     if not 10.0 <= flight["telemetry_hz"] <= 100.0:
         raise MissionError(
             "flight.telemetry_hz",

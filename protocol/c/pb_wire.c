@@ -35,7 +35,8 @@ static const pbWireMessageInfo_t kMessages[] = {
     PB_WIRE_INFO(PB_HELLO),      PB_WIRE_INFO(PB_BEACON),     PB_WIRE_INFO(PB_COMMAND),
     PB_WIRE_INFO(PB_COMMAND_ACK), PB_WIRE_INFO(PB_STATUS),    PB_WIRE_INFO(PB_CFG_CURVE),
     PB_WIRE_INFO(PB_CFG_LAW),    PB_WIRE_INFO(PB_CFG_FLIGHT), PB_WIRE_INFO(PB_CFG_SAFETY),
-    PB_WIRE_INFO(PB_CFG_START),  PB_WIRE_INFO(PB_CFG_COMMIT), PB_WIRE_INFO(PB_CONFIG_ACK),
+    PB_WIRE_INFO(PB_CFG_START),  PB_WIRE_INFO(PB_CFG_TIMING), PB_WIRE_INFO(PB_CFG_COMMIT),
+    PB_WIRE_INFO(PB_CONFIG_ACK),
 };
 #define PB_WIRE_N_MESSAGES ((int32_t)(sizeof(kMessages) / sizeof(kMessages[0])))
 
@@ -174,6 +175,18 @@ static void checkCfgStart(const mavlink_pb_cfg_start_t* m, pbWireVerdict_t* verd
   CHECK_RANGE(m->mission_id != 0u, mission_id);
 }
 
+static void checkCfgTiming(const mavlink_pb_cfg_timing_t* m, pbWireVerdict_t* verdict) {
+  CHECK_FINITE(m, takeoff_s);
+  CHECK_FINITE(m, land_s);
+  CHECK_FINITE(m, goto_speed);
+  CHECK_RANGE(m->takeoff_s >= PB_WIRE_HL_DURATION_MIN_S && m->takeoff_s <= PB_WIRE_HL_DURATION_MAX_S,
+              takeoff_s);
+  CHECK_RANGE(m->land_s >= PB_WIRE_HL_DURATION_MIN_S && m->land_s <= PB_WIRE_HL_DURATION_MAX_S, land_s);
+  CHECK_RANGE(m->goto_speed >= PB_WIRE_GOTO_SPEED_MIN && m->goto_speed <= PB_WIRE_GOTO_SPEED_MAX,
+              goto_speed);
+  CHECK_RANGE(m->mission_id != 0u, mission_id);
+}
+
 static void checkCfgCommit(const mavlink_pb_cfg_commit_t* m, pbWireVerdict_t* verdict) {
   CHECK_RANGE(m->mission_id != 0u, mission_id);
 }
@@ -196,6 +209,7 @@ static pbWireVerdict_t checkFields(const pbWireMessage_t* msg) {
     case MAVLINK_MSG_ID_PB_CFG_FLIGHT: checkCfgFlight(&msg->body.cfgFlight, &verdict); break;
     case MAVLINK_MSG_ID_PB_CFG_SAFETY: checkCfgSafety(&msg->body.cfgSafety, &verdict); break;
     case MAVLINK_MSG_ID_PB_CFG_START: checkCfgStart(&msg->body.cfgStart, &verdict); break;
+    case MAVLINK_MSG_ID_PB_CFG_TIMING: checkCfgTiming(&msg->body.cfgTiming, &verdict); break;
     case MAVLINK_MSG_ID_PB_CFG_COMMIT: checkCfgCommit(&msg->body.cfgCommit, &verdict); break;
     case MAVLINK_MSG_ID_PB_CONFIG_ACK: checkConfigAck(&msg->body.configAck, &verdict); break;
     default:
@@ -403,6 +417,7 @@ int32_t pbWireConfigAddPart(pbWireConfigAssembly_t* cfg, const pbWireMessage_t* 
     case MAVLINK_MSG_ID_PB_CFG_FLIGHT: missionId = msg->body.cfgFlight.mission_id; break;
     case MAVLINK_MSG_ID_PB_CFG_SAFETY: missionId = msg->body.cfgSafety.mission_id; break;
     case MAVLINK_MSG_ID_PB_CFG_START: missionId = msg->body.cfgStart.mission_id; break;
+    case MAVLINK_MSG_ID_PB_CFG_TIMING: missionId = msg->body.cfgTiming.mission_id; break;
     default: return PB_WIRE_REASON_UNKNOWN_MESSAGE;
   }
   if (missionId != cfg->missionId) {
@@ -414,7 +429,8 @@ int32_t pbWireConfigAddPart(pbWireConfigAssembly_t* cfg, const pbWireMessage_t* 
     case MAVLINK_MSG_ID_PB_CFG_LAW: cfg->law = msg->body.cfgLaw; cfg->partsHeld |= 2u; break;
     case MAVLINK_MSG_ID_PB_CFG_FLIGHT: cfg->flight = msg->body.cfgFlight; cfg->partsHeld |= 4u; break;
     case MAVLINK_MSG_ID_PB_CFG_SAFETY: cfg->safety = msg->body.cfgSafety; cfg->partsHeld |= 8u; break;
-    default: cfg->start = msg->body.cfgStart; cfg->partsHeld |= 16u; break;
+    case MAVLINK_MSG_ID_PB_CFG_START: cfg->start = msg->body.cfgStart; cfg->partsHeld |= 16u; break;
+    default: cfg->timing = msg->body.cfgTiming; cfg->partsHeld |= 32u; break;
   }
   return PB_WIRE_REASON_OK;
 }
@@ -428,7 +444,8 @@ uint32_t pbWireConfigCrc(const pbWireConfigAssembly_t* cfg) {
   crc = pbWireCrc32((const uint8_t*)&cfg->law, MAVLINK_MSG_ID_PB_CFG_LAW_LEN, crc);
   crc = pbWireCrc32((const uint8_t*)&cfg->flight, MAVLINK_MSG_ID_PB_CFG_FLIGHT_LEN, crc);
   crc = pbWireCrc32((const uint8_t*)&cfg->safety, MAVLINK_MSG_ID_PB_CFG_SAFETY_LEN, crc);
-  return pbWireCrc32((const uint8_t*)&cfg->start, MAVLINK_MSG_ID_PB_CFG_START_LEN, crc);
+  crc = pbWireCrc32((const uint8_t*)&cfg->start, MAVLINK_MSG_ID_PB_CFG_START_LEN, crc);
+  return pbWireCrc32((const uint8_t*)&cfg->timing, MAVLINK_MSG_ID_PB_CFG_TIMING_LEN, crc);
 }
 
 int32_t pbWireConfigCommit(const pbWireConfigAssembly_t* cfg, const mavlink_pb_cfg_commit_t* commit,
@@ -488,6 +505,9 @@ int32_t pbWireConfigCommit(const pbWireConfigAssembly_t* cfg, const mavlink_pb_c
   out->startX = cfg->start.start_x;
   out->startY = cfg->start.start_y;
   out->startHeading = cfg->start.start_heading;
+  out->takeoffDurationS = cfg->timing.takeoff_s;
+  out->landDurationS = cfg->timing.land_s;
+  out->gotoSpeed = cfg->timing.goto_speed;
   return PB_RESULT_OK;
 }
 

@@ -51,14 +51,20 @@
 #define PB_WIRE_GROUND_SYSTEM_ID 255u
 /** MAVLink component id of app_phasebal and of the ground station. */
 #define PB_WIRE_COMPONENT_ID 1u
-/** Configuration parts before a commit (curve, law, flight, safety, start). */
-#define PB_WIRE_CONFIG_PARTS 5
+/** Configuration parts before a commit (curve, law, flight, safety, start, timing). */
+#define PB_WIRE_CONFIG_PARTS 6
 /** partsHeld value once every configuration part arrived. */
 #define PB_WIRE_CONFIG_ALL_PARTS ((uint8_t)((1u << PB_WIRE_CONFIG_PARTS) - 1u))
 /** Every defined PB_AGENT_FLAG bit. */
 #define PB_WIRE_AGENT_FLAG_MASK                                                  \
   ((uint8_t)(PB_AGENT_FLAG_IN_TUBE | PB_AGENT_FLAG_SATURATED |                   \
              PB_AGENT_FLAG_MOCAP_FRESH | PB_AGENT_FLAG_BATTERY_LOW))
+/** PB_CFG_TIMING ranges: take-off and landing durations, s. */
+#define PB_WIRE_HL_DURATION_MIN_S 0.5f
+#define PB_WIRE_HL_DURATION_MAX_S 10.0f
+/** PB_CFG_TIMING range: go-to-start speed, m/s. */
+#define PB_WIRE_GOTO_SPEED_MIN 0.1f
+#define PB_WIRE_GOTO_SPEED_MAX 2.0f
 
 /** Any one message of the protocol, decoded. */
 typedef struct {
@@ -79,6 +85,7 @@ typedef struct {
     mavlink_pb_cfg_flight_t cfgFlight;
     mavlink_pb_cfg_safety_t cfgSafety;
     mavlink_pb_cfg_start_t cfgStart;
+    mavlink_pb_cfg_timing_t cfgTiming;
     mavlink_pb_cfg_commit_t cfgCommit;
     mavlink_pb_config_ack_t configAck;
   } body;
@@ -94,12 +101,13 @@ typedef struct {
 /** Configuration parts being collected for one mission (static, one per drone). */
 typedef struct {
   uint16_t missionId;  /**< mission being assembled; 0 = none */
-  uint8_t partsHeld;   /**< bit i set: part i held (curve, law, flight, safety, start) */
+  uint8_t partsHeld;   /**< bit i set: part i held (curve, law, flight, safety, start, timing) */
   mavlink_pb_cfg_curve_t curve;
   mavlink_pb_cfg_law_t law;
   mavlink_pb_cfg_flight_t flight;
   mavlink_pb_cfg_safety_t safety;
   mavlink_pb_cfg_start_t start;
+  mavlink_pb_cfg_timing_t timing;
 } pbWireConfigAssembly_t;
 
 /** A complete, checksum-verified mission configuration in the app's units. */
@@ -119,6 +127,9 @@ typedef struct {
   float startX;                /**< m, start pose (world) */
   float startY;                /**< m */
   float startHeading;          /**< rad, CCW from the world x axis */
+  float takeoffDurationS;      /**< s, HL take-off duration (0.5..10) */
+  float landDurationS;         /**< s, HL landing duration (0.5..10) */
+  float gotoSpeed;             /**< m/s, go-to-start speed (0.1..2.0) */
 } pbMissionConfig_t;
 
 /**
@@ -182,7 +193,7 @@ void pbWireConfigReset(pbWireConfigAssembly_t* cfg);
  */
 int32_t pbWireConfigAddPart(pbWireConfigAssembly_t* cfg, const pbWireMessage_t* msg);
 
-/** CRC-32 over the five held part payloads in part order (what PB_CFG_COMMIT carries). */
+/** CRC-32 over the six held part payloads in part order (what PB_CFG_COMMIT carries). */
 uint32_t pbWireConfigCrc(const pbWireConfigAssembly_t* cfg);
 
 /**

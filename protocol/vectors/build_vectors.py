@@ -29,6 +29,12 @@ def f32(x: float) -> float:
     return struct.unpack("<f", struct.pack("<f", x))[0]
 
 
+def f32_below(x: float) -> float:
+    """The largest float32 below the positive float32 x."""
+    (bits,) = struct.unpack("<I", struct.pack("<f", x))
+    return struct.unpack("<f", struct.pack("<I", bits - 1))[0]
+
+
 def recrc(frame: bytes) -> bytes:
     """Frame with its CRC recomputed (to build frames whose only fault is a field)."""
     cls = gen.mavlink_map[frame[5]]
@@ -73,12 +79,14 @@ SAFETY = dict(
     battery_min_mv=3500,
 )
 START = dict(start_x=1.75, start_y=0.5, start_heading=f32(math.pi / 2), mission_id=MISSION)
+TIMING = dict(takeoff_s=3.0, land_s=2.25, goto_speed=0.75, mission_id=MISSION)
 PARTS = [
     ("PB_CFG_CURVE", CURVE),
     ("PB_CFG_LAW", LAW),
     ("PB_CFG_FLIGHT", FLIGHT),
     ("PB_CFG_SAFETY", SAFETY),
     ("PB_CFG_START", START),
+    ("PB_CFG_TIMING", TIMING),
 ]
 CRC = wire.config_crc(PARTS)
 
@@ -151,7 +159,26 @@ VALID = [
         3,
     ),
     *[(f"config_{n[7:].lower()}", n, f, i, 255) for i, (n, f) in enumerate(PARTS)],
-    ("config_commit", "PB_CFG_COMMIT", dict(config_crc=CRC, mission_id=MISSION), 5, 255),
+    (
+        "config_timing_limits",
+        "PB_CFG_TIMING",
+        dict(
+            takeoff_s=0.5,
+            land_s=10.0,
+            goto_speed=wire.GOTO_SPEED_RANGE[0],
+            mission_id=MISSION,
+        ),
+        9,
+        255,
+    ),
+    (
+        "config_timing_fast_goto",
+        "PB_CFG_TIMING",
+        dict(takeoff_s=10.0, land_s=0.5, goto_speed=2.0, mission_id=MISSION),
+        10,
+        255,
+    ),
+    ("config_commit", "PB_CFG_COMMIT", dict(config_crc=CRC, mission_id=MISSION), 6, 255),
     (
         "config_ack",
         "PB_CONFIG_ACK",
@@ -321,6 +348,23 @@ def main() -> None:
         "NOT_FINITE",
         "start_heading",
     )
+    below_speed = f32_below(wire.GOTO_SPEED_RANGE[0])  # the float32 just below 0.1 m/s
+    for label, change, reason, field in (
+        ("timing_nan_takeoff", {"takeoff_s": math.nan}, "NOT_FINITE", "takeoff_s"),
+        ("timing_inf_land", {"land_s": -math.inf}, "NOT_FINITE", "land_s"),
+        ("timing_inf_goto_speed", {"goto_speed": math.inf}, "NOT_FINITE", "goto_speed"),
+        ("timing_nan_land_before_bad_takeoff", {"takeoff_s": 0.0, "land_s": math.nan},
+         "NOT_FINITE", "land_s"),
+        ("timing_takeoff_0_4", {"takeoff_s": 0.4}, "RANGE", "takeoff_s"),
+        ("timing_takeoff_10_5", {"takeoff_s": 10.5}, "RANGE", "takeoff_s"),
+        ("timing_takeoff_negative", {"takeoff_s": -2.0}, "RANGE", "takeoff_s"),
+        ("timing_land_0", {"land_s": 0.0}, "RANGE", "land_s"),
+        ("timing_land_11", {"land_s": 11.0}, "RANGE", "land_s"),
+        ("timing_goto_speed_below_0_1", {"goto_speed": below_speed}, "RANGE", "goto_speed"),
+        ("timing_goto_speed_2_5", {"goto_speed": 2.5}, "RANGE", "goto_speed"),
+        ("timing_mission_zero", {"mission_id": 0}, "RANGE", "mission_id"),
+    ):
+        add(label, raw("PB_CFG_TIMING", {**TIMING, **change}), reason, field)
     add(
         "commit_mission_zero",
         raw("PB_CFG_COMMIT", dict(config_crc=CRC, mission_id=0)),
@@ -365,6 +409,9 @@ def main() -> None:
         startX=1.75,
         startY=0.5,
         startHeading=START["start_heading"],
+        takeoffDurationS=3.0,
+        landDurationS=2.25,
+        gotoSpeed=0.75,
     )
     sequences = [
         dict(
@@ -379,7 +426,14 @@ def main() -> None:
         ),
         dict(
             name="missing_start",
-            frames=part_hex[:4] + [commit],
+            frames=part_hex[:4] + part_hex[5:] + [commit],
+            result="CONFIG_INCOMPLETE",
+            crc_held=0,
+        ),
+        dict(
+            # A protocol v1 upload: the five v1 parts and a commit, no PB_CFG_TIMING.
+            name="missing_timing",
+            frames=part_hex[:5] + [commit],
             result="CONFIG_INCOMPLETE",
             crc_held=0,
         ),

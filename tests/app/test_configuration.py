@@ -5,7 +5,7 @@ from __future__ import annotations
 import dataclasses
 
 from app_flights import make_sim
-from phasebal.protocol import Command, Sender, config_packets
+from phasebal.protocol import PROTOCOL_VERSION, Command, Sender, config_packets
 from phasebal.protocol.wire import MESSAGES, _crc16
 
 RESULT_VERSION_MISMATCH, RESULT_CONFIG_INCOMPLETE, RESULT_CONFIG_INVALID = 1, 3, 5
@@ -24,10 +24,12 @@ def status(sim, k):
 def test_that_a_command_of_another_protocol_version_is_refused():
     sim = make_sim()
     try:
-        frame = Sender().encode("PB_HELLO", protocol_version=1, peer_version=0, role=1, result=0)
+        frame = Sender().encode(
+            "PB_HELLO", protocol_version=PROTOCOL_VERSION, peer_version=0, role=1, result=0
+        )
         sim.send(0, frame)
         raw = bytearray(Sender().command(1, Command.TAKEOFF))
-        raw[6 + 3] = 2  # protocol_version field of PB_COMMAND
+        raw[6 + 3] = PROTOCOL_VERSION + 1  # protocol_version field of PB_COMMAND
         crc = _crc16(bytes(raw[:-2]), MESSAGES["PB_COMMAND"].crc_extra)
         raw[-2:] = crc.to_bytes(2, "little")
         sim.send(0, bytes(raw))

@@ -56,11 +56,21 @@ def test_that_leaving_the_tube_lands(flying):
 
 
 def test_that_leaving_the_arena_lands():
-    sim = make_sim("circle", "yaw", arena_min=(-2.2, -2.5, -0.5), arena_max=(2.2, 2.2, 2.0))
+    # The box ends inside the tube (x 1.6 < radius 1 + delta 1), and the drone is moved out
+    # where the curve heads +y at (1, 0): every estimate between the old and the new position
+    # keeps |e| <= 0.7 m, below the tube limit, so the arena is the failsafe that fires
+    # whatever the phase of the control step against the move.
+    sim = make_sim("circle", "yaw", arena_min=(-2.2, -2.5, -0.5), arena_max=(1.6, 2.2, 2.0))
     try:
         fly_to_run(sim)
+
+        def at_curve_east(states):
+            tr = sim.drones[2].truth()
+            return states[2] != "RUN" or (tr["x"] > 0.9 and abs(tr["y"]) < 0.1)
+
+        assert sim.wait_for(at_curve_east, 30.0) and sim.states()[2] == "RUN"
         tr = sim.drones[2].truth()
-        sim.drones[2].place(2.3, tr["y"], tr["z"], 0.0)  # out of the box
+        sim.drones[2].place(1.7, tr["y"], tr["z"], tr["yaw"])  # out of the box
         assert_landed(sim, 2, ERR_ARENA)
     finally:
         sim.close()

@@ -52,10 +52,43 @@ def test_that_a_flight_needs_an_arena_but_the_simulation_derives_one():
     assert app_settings(m).arena_min is None  # SwarmSim derives its arena
 
 
-@pytest.mark.parametrize("key,value", [("takeoff_s", 3.0), ("land_s", 1.0), ("goto_speed", 1.0)])
-def test_that_values_the_app_cannot_take_are_refused(key, value):
-    with pytest.raises(MissionError, match=f"flight.{key}.*fixed value"):
+def test_that_the_flight_timing_reaches_the_wire_and_the_simulation():
+    m = _mission(flight="takeoff_s = 3.0\nland_s = 4.5\ngoto_speed = 1.25")
+    timing = dict(config_parts(mission_configs(m, 5)[2]))["PB_CFG_TIMING"]
+    assert timing == dict(takeoff_s=3.0, land_s=4.5, goto_speed=1.25, mission_id=5)
+    s = app_settings(m)
+    assert (s.takeoff_s, s.land_s, s.goto_speed) == (3.0, 4.5, 1.25)
+    plan = flight_plan(m)
+    assert (plan.takeoff_s, plan.land_s, plan.goto_speed) == (3.0, 4.5, 1.25)
+
+
+def test_that_the_flight_timing_defaults_to_the_documented_values():
+    m = _mission()
+    timing = dict(config_parts(mission_configs(m, 5)[0]))["PB_CFG_TIMING"]
+    assert (timing["takeoff_s"], timing["land_s"], timing["goto_speed"]) == (2.0, 2.5, 0.5)
+    for key in ("takeoff_s", "land_s", "goto_speed"):
+        assert f"flight.{key}" in m.defaults_applied
+
+
+@pytest.mark.parametrize(
+    "key,value",
+    [("takeoff_s", 0.4), ("takeoff_s", 10.5), ("land_s", 0.0), ("land_s", 12),
+     ("goto_speed", 0.05), ("goto_speed", 2.5)],
+)
+def test_that_timing_outside_the_wire_range_is_refused_naming_the_key(key, value):
+    with pytest.raises(MissionError, match=rf"flight\.{key}: must be a number") as err:
         _mission(flight=f"{key} = {value}")
+    assert err.value.key == f"flight.{key}"
+
+
+@pytest.mark.parametrize("key,value", [("takeoff_s", 0.5), ("takeoff_s", 10), ("land_s", 10.0),
+                                       ("goto_speed", 0.1), ("goto_speed", 2.0)])
+def test_that_timing_at_the_range_ends_is_accepted_and_sent(key, value):
+    m = _mission(flight=f"{key} = {value}")
+    assert dict(config_parts(mission_configs(m, 5)[0]))["PB_CFG_TIMING"][key] == value
+    from phasebal.protocol import Sender, config_packets
+
+    assert len(config_packets(mission_configs(m, 5)[0], Sender())) == 7  # the encoder agrees
 
 
 def test_that_cross_key_rules_name_the_key():

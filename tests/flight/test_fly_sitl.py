@@ -28,6 +28,7 @@ from phasebal.cli import app
 from phasebal.flight.cli import fly_mission
 from phasebal.flight.preflight import DroneSpec
 from phasebal.mission import parse_mission
+from phasebal.protocol import PROTOCOL_VERSION
 from typer.testing import CliRunner
 
 #: rad: gap error after 25 s of maneuver (the bare law reaches 1e-3 by 20 s; the flight
@@ -60,7 +61,7 @@ def test_that_fly_flies_the_paper_circle_through_cflib_to_landing(tmp_path, monk
     assert summary["flight"]["failsafes"] == []
     assert summary["rows_per_s_per_agent_min"] >= 10
     meta = json.loads((out / "metadata.json").read_text())
-    assert meta["versions"]["protocol"] == 1 and meta["mocap"].startswith("qtm:")
+    assert meta["versions"]["protocol"] == PROTOCOL_VERSION and meta["mocap"].startswith("qtm:")
     assert [d["uri"] for d in meta["drones"]] == swarm.uris
     for phase in ("connect", "upload", "takeoff", "goto_start", "run", "land", "landed"):
         assert phase in meta["timings_s"], phase

@@ -93,7 +93,7 @@ def testThatOutOfRangeFieldsAreNotSent():
         )
 
 
-def testThatAMissionConfigBecomesFivePartsAndACheckedCommit():
+def testThatAMissionConfigBecomesSixPartsAndACheckedCommit():
     from phasebal.core import CurveSpec, LawConfig
 
     law = LawConfig(
@@ -113,12 +113,17 @@ def testThatAMissionConfigBecomesFivePartsAndACheckedCommit():
         start=(1.5, 0.0, 1.5707964),
         arena_min=(-2.0, -2.0, 0.0),
         arena_max=(2.0, 2.0, 2.0),
+        takeoff_s=3.0,
+        land_s=4.0,
+        goto_speed=0.25,
     )
     frames = protocol.config_packets(cfg, protocol.Sender())
     names = [protocol.decode(f).name for f in frames]
     assert names == [*protocol.CONFIG_PARTS, "PB_CFG_COMMIT"]
     assert all(len(f) <= protocol.APPCHANNEL_MTU for f in frames)
     assert protocol.decode(frames[1])["u_max"] > 0  # the default limit was filled in
+    timing = protocol.decode(frames[5])
+    assert (timing["takeoff_s"], timing["land_s"], timing["goto_speed"]) == (3.0, 4.0, 0.25)
     assert protocol.decode(frames[-1])["config_crc"] == protocol.config_crc(
         protocol.config_parts(cfg)
     )
@@ -184,3 +189,28 @@ def testThatTheCodecBuildsForTheCrazyflieWithoutDoubleMath(tmp_path):
     ).stdout.split()
     # No static state and no library beyond the two the app links anyway.
     assert set(undefined) - {"U"} <= {"memcpy", "memset"}
+
+
+def testThatTheTimingPartFitsAnAppChannelFrame():
+    assert protocol.frame_size("PB_CFG_TIMING") == 22
+    assert protocol.CONFIG_PARTS[-1] == "PB_CFG_TIMING" and len(protocol.CONFIG_PARTS) == 6
+
+
+@pytest.mark.parametrize(
+    "field,value,reason",
+    [
+        ("takeoff_s", 0.49, "RANGE"),
+        ("takeoff_s", 10.01, "RANGE"),
+        ("land_s", 0.0, "RANGE"),
+        ("goto_speed", 0.09, "RANGE"),
+        ("goto_speed", 2.01, "RANGE"),
+        ("land_s", float("nan"), "NOT_FINITE"),
+        ("goto_speed", float("inf"), "NOT_FINITE"),
+    ],
+)
+def testThatTimingOutsideItsRangeIsNotSent(field, value, reason):
+    fields = dict(takeoff_s=2.0, land_s=2.5, goto_speed=0.5, mission_id=1)
+    fields[field] = value
+    with pytest.raises(protocol.WireError) as err:
+        protocol.encode("PB_CFG_TIMING", fields)
+    assert (err.value.reason.name, err.value.field) == (reason, field)

@@ -35,6 +35,9 @@ class MissionConfig(ctypes.Structure):
         ("startX", ctypes.c_float),
         ("startY", ctypes.c_float),
         ("startHeading", ctypes.c_float),
+        ("takeoffDurationS", ctypes.c_float),
+        ("landDurationS", ctypes.c_float),
+        ("gotoSpeed", ctypes.c_float),
     ]
 
 
@@ -177,9 +180,43 @@ def testThatTheDroneAssemblesOnlyACompleteUnmixedConfig(config_sequences):
         startX=out.startX,
         startY=out.startY,
         startHeading=out.startHeading,
+        takeoffDurationS=out.takeoffDurationS,
+        landDurationS=out.landDurationS,
+        gotoSpeed=out.gotoSpeed,
     )
     assert got == want
 
 
 def testThatTheMissionConfigStructMirrorMatchesC():
     assert ctypes.sizeof(MissionConfig) == c_wire.LIB.pbWireHostSizeof(4)
+
+
+def _doc():
+    return json.loads(VECTORS.read_text())
+
+
+def testThatTheTimingPartHasValidAndInvalidVectors():
+    doc = _doc()
+    timing = [v for v in doc["valid"] if v["message"] == "PB_CFG_TIMING"]
+    assert len(timing) >= 2
+    refused = {(v["reason"], v["field"]) for v in doc["invalid"] if v["name"].startswith("timing_")}
+    for field in ("takeoff_s", "land_s", "goto_speed"):
+        assert ("RANGE", field) in refused and ("NOT_FINITE", field) in refused
+
+
+def testThatAVersionOneUploadWithoutTheTimingPartIsIncomplete():
+    seq = {s["name"]: s for s in _doc()["config_sequences"]}["missing_timing"]
+    names = [protocol.decode(bytes.fromhex(f)).name for f in seq["frames"]]
+    assert "PB_CFG_TIMING" not in names and names[-1] == "PB_CFG_COMMIT"
+    assert seq["result"] == "CONFIG_INCOMPLETE"
+
+
+def testThatTheDroneReportsWhichPartsItHeldWhenIncomplete():
+    # PB_CONFIG_ACK's detail for CONFIG_INCOMPLETE is the parts-held mask; timing is bit 5.
+    seq = {s["name"]: s for s in _doc()["config_sequences"]}["missing_timing"]
+    assembly = c_wire.Assembly()
+    c_wire.LIB.pbWireConfigReset(ctypes.byref(assembly))
+    for hexframe in seq["frames"][:-1]:
+        _, msg = c_wire.decode(bytes.fromhex(hexframe))
+        c_wire.LIB.pbWireConfigAddPart(ctypes.byref(assembly), ctypes.byref(msg))
+    assert bytes(assembly.raw)[2] == 0b011111  # missionId (2 bytes), then partsHeld

@@ -58,9 +58,9 @@
 #define STATUS_PERIOD_MS 250u
 /** Control period before a mission sets one (and while idle), ms. */
 #define IDLE_PERIOD_MS 20u
-#define TAKEOFF_DURATION_S 2.0f
-#define LAND_DURATION_S 2.5f
-#define GOTO_SPEED_M_S 0.5f
+/** Landing duration when no mission set one (s): a landing requested before any
+ *  configuration was accepted (the mission's PB_CFG_TIMING land_s otherwise). */
+#define LAND_DURATION_UNCONFIGURED_S 2.5f
 #define RAD_TO_DEG 57.29577951308232f
 #define DEG_TO_RAD 0.017453292519943295f
 /** Controller / estimator values the mission needs (stabilizer.controller PID, estimator Kalman). */
@@ -246,9 +246,9 @@ static int32_t acceptMission(const pbMissionConfig_t* cfg, float nowS) {
   limits.mocapTimeoutS = (float)cfg->mocapTimeoutMs * 0.001f;
   limits.heartbeatTimeoutS = (float)cfg->heartbeatTimeoutMs * 0.001f;
   limits.batteryMinV = cfg->batteryMinV;
-  limits.takeoffDurationS = TAKEOFF_DURATION_S;
-  limits.gotoSpeed = GOTO_SPEED_M_S;
-  limits.landDurationS = LAND_DURATION_S;
+  limits.takeoffDurationS = cfg->takeoffDurationS;
+  limits.gotoSpeed = cfg->gotoSpeed;
+  limits.landDurationS = cfg->landDurationS;
   status = pbFsmCheckLimits(&limits);
   if (status != PB_APP_OK) {
     return status;
@@ -371,9 +371,12 @@ static void handleGround(uint32_t now, const pbFsmInput_t* in) {
 }
 
 /* Safe hand-over to the HL planner (CRAZYFLIE.md): the caller has already
- * stopped streaming; land first, relax the priority last. */
+ * stopped streaming; land first, relax the priority last. The duration is the
+ * mission's (checked > 0 by pbFsmCheckLimits when it was accepted). */
 static void landNow(void) {
-  if (crtpCommanderHighLevelLand(0.0f, LAND_DURATION_S) != 0) {
+  const float duration = (fsm.limits.landDurationS > 0.0f) ? fsm.limits.landDurationS
+                                                           : LAND_DURATION_UNCONFIGURED_S;
+  if (crtpCommanderHighLevelLand(0.0f, duration) != 0) {
     pbFsmSetError(&fsm, PB_APP_ERR_HL);
   }
   commanderRelaxPriority();

@@ -97,9 +97,9 @@ typedef struct {
   float mocapTimeoutS;       /**< s, > 0 */
   float heartbeatTimeoutS;   /**< s, > 0 */
   float batteryMinV;         /**< V, land / refuse takeoff below */
-  float takeoffDurationS;    /**< s */
-  float gotoSpeed;           /**< m/s, go-to duration = distance / speed (at least 1 s) */
-  float landDurationS;       /**< s */
+  float takeoffDurationS;    /**< s, HL take-off duration (PB_CFG_TIMING takeoff_s), > 0 */
+  float gotoSpeed;           /**< m/s, go-to duration = distance / speed (at least 1 s), > 0 */
+  float landDurationS;       /**< s, HL landing duration (PB_CFG_TIMING land_s), > 0 */
 } pbFsmLimits_t;
 
 /** What the app measured for one step. */

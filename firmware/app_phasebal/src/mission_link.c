@@ -74,6 +74,7 @@ void pbLinkHandleGround(pbMissionLink_t* link, const uint8_t* data, size_t len, 
     case MAVLINK_MSG_ID_PB_CFG_FLIGHT:
     case MAVLINK_MSG_ID_PB_CFG_SAFETY:
     case MAVLINK_MSG_ID_PB_CFG_START:
+    case MAVLINK_MSG_ID_PB_CFG_TIMING:
       (void)pbWireConfigAddPart(&link->assembly, &msg);
       break;
     case MAVLINK_MSG_ID_PB_CFG_COMMIT: {

@@ -2,7 +2,7 @@
  * @file mission_link.h
  * The app's one module that touches the wire protocol (protocol/c/pb_wire).
  * Everything else in the app sees decoded structs: a mission configuration
- * (pbMissionConfig_t, reassembled from its five parts and CRC-checked), a
+ * (pbMissionConfig_t, reassembled from its six parts and CRC-checked), a
  * command, a beacon. Frames out (acks, status, beacons, hello replies) are
  * built here too, each stamped with its stream's sequence number.
  */

@@ -109,6 +109,9 @@ def mission_configs(mission: Mission, mission_id: int) -> list[MissionConfig]:
             heartbeat_timeout_s=plan.heartbeat_timeout_s,
             tube_margin=plan.tube_margin,
             battery_min_v=plan.battery_min_v,
+            takeoff_s=plan.takeoff_s,
+            land_s=plan.land_s,
+            goto_speed=plan.goto_speed,
         )
         for k, agent in enumerate(mission.agents)
     ]
@@ -131,6 +134,9 @@ def app_settings(mission: Mission, mission_id: int = 1, **overrides: Any) -> App
         heartbeat_timeout_s=plan.heartbeat_timeout_s,
         tube_margin=plan.tube_margin,
         battery_min_v=plan.battery_min_v,
+        takeoff_s=plan.takeoff_s,
+        land_s=plan.land_s,
+        goto_speed=plan.goto_speed,
         mission_id=mission_id,
     )
     values.update(overrides)

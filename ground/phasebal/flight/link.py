@@ -27,6 +27,7 @@ from ..protocol import (
     Command,
     MissionConfig,
     Result,
+    Role,
     Sender,
     State,
     VersionMismatchError,
@@ -129,6 +130,14 @@ class DroneLink:
         now = time.monotonic()
         try:
             pkt = decode(bytes(data))
+        except VersionMismatchError as err:
+            # A drone of another protocol version answers PB_HELLO (frozen, so it
+            # parses) with its own version: file it, hello() names both versions.
+            if err.packet is None or err.packet.name != "PB_HELLO":
+                with self._lock:
+                    self.counters.bad_frames += 1
+                return
+            pkt = err.packet
         except WireError:
             with self._lock:
                 self.counters.bad_frames += 1
@@ -143,7 +152,9 @@ class DroneLink:
             elif pkt.name == "PB_COMMAND_ACK":
                 self._acks[pkt["command_seq"]] = pkt
                 self.counters.acks += 1
-            elif pkt.name == "PB_HELLO":
+            elif pkt.name == "PB_HELLO" and pkt["role"] == Role.DRONE:
+                # A hello with role GROUND is our own echoed back (firmware without
+                # the app): it is no answer.
                 self._hello = pkt
             elif pkt.name == "PB_CONFIG_ACK":
                 self._config_ack = pkt
@@ -196,7 +207,13 @@ class DroneLink:
                 try:
                     check_hello_reply(reply)
                 except VersionMismatchError as err:
-                    raise LinkError(self.name, str(err)) from None
+                    raise LinkError(
+                        self.name,
+                        f"the app at {self.uri} speaks protocol version {err.theirs}, this ground "
+                        f"station speaks protocol version {err.ours}: flash the firmware and "
+                        "install the ground station from the same release (phasebal flash "
+                        f"cf2.bin --uri {self.uri})",
+                    ) from None
                 return
         raise LinkError(
             self.name,
@@ -411,5 +428,6 @@ def check_app(link: DroneLink) -> None:
         raise LinkError(
             link.name,
             f"the firmware at {link.uri} lacks {', '.join(missing)}: it does not run "
-            f"app_phasebal (protocol {PROTOCOL_VERSION}); flash it with phasebal flash",
+            f"app_phasebal (protocol version {PROTOCOL_VERSION}). Flash the app: phasebal flash "
+            f"cf2.bin --uri {link.uri}",
         )

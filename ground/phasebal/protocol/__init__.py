@@ -2,7 +2,7 @@
 
 ``decode``/``check`` parse one MAVLink v1 frame with the same reason codes as
 the drone's C decoder (``pbWireDecode``); ``encode``/``Sender`` build frames;
-``config_packets`` splits a :class:`MissionConfig` into the five configuration
+``config_packets`` splits a :class:`MissionConfig` into the six configuration
 parts plus the CRC-32 commit. Message classes come from the generated module
 :mod:`phasebal.protocol.generated.phasebal` (``python protocol/generate.py``).
 """

@@ -35,8 +35,18 @@ COMPONENT_ID = 1
 MAX_AGENTS = 64
 MAX_HARMONICS = MAX_AGENTS // 2
 HARMONICS_SPLAY = -1
+
+
+def _f32(x: float) -> float:
+    return struct.unpack("<f", struct.pack("<f", x))[0]
+
+
 #: 2 pi rounded up to float32: the largest curve phase a sender may report (rad).
-TWO_PI_F32: float = struct.unpack("<f", struct.pack("<f", 2 * math.pi))[0]
+TWO_PI_F32: float = _f32(2 * math.pi)
+#: PB_CFG_TIMING ranges as float32 (pb_wire.h PB_WIRE_HL_DURATION_*, PB_WIRE_GOTO_SPEED_*):
+#: take-off and landing durations (s), go-to-start speed (m/s).
+HL_DURATION_RANGE_S: tuple[float, float] = (_f32(0.5), _f32(10.0))
+GOTO_SPEED_RANGE: tuple[float, float] = (_f32(0.1), _f32(2.0))
 
 
 def _int_enum(name: str, enum_name: str, prefix: str) -> Any:
@@ -70,7 +80,14 @@ MESSAGES: dict[str, type] = {cls.msgname: cls for cls in gen.mavlink_map.values(
 _BY_ID: dict[int, type] = dict(gen.mavlink_map)
 
 #: Configuration parts in the order their payloads enter the configuration CRC.
-CONFIG_PARTS = ("PB_CFG_CURVE", "PB_CFG_LAW", "PB_CFG_FLIGHT", "PB_CFG_SAFETY", "PB_CFG_START")
+CONFIG_PARTS = (
+    "PB_CFG_CURVE",
+    "PB_CFG_LAW",
+    "PB_CFG_FLIGHT",
+    "PB_CFG_SAFETY",
+    "PB_CFG_START",
+    "PB_CFG_TIMING",
+)
 
 
 class WireError(ValueError):
@@ -84,11 +101,23 @@ class WireError(ValueError):
 
 
 class VersionMismatchError(WireError):
-    """Drone and ground station speak different protocol versions."""
+    """Drone and ground station speak different protocol versions.
 
-    def __init__(self, ours: int, theirs: int, field_name: str = "protocol_version"):
+    ``packet`` is the refused frame, decoded (its fields are still valid: a
+    PB_HELLO of any version parses), or ``None`` when the check was on a
+    packet already decoded or on a message about to be sent.
+    """
+
+    def __init__(
+        self,
+        ours: int,
+        theirs: int,
+        field_name: str = "protocol_version",
+        packet: Packet | None = None,
+    ):
         self.ours = ours
         self.theirs = theirs
+        self.packet = packet
         super().__init__(
             Reason.VERSION,
             field_name,
@@ -184,10 +213,19 @@ def _check_fields(name: str, f: Mapping[str, Any]) -> tuple[int, str]:
         "PB_CFG_LAW": ("kc", "k", "delta", "speed", "u_max"),
         "PB_CFG_FLIGHT": ("height", "rate_hz", "peer_timeout_s"),
         "PB_CFG_START": ("start_x", "start_y", "start_heading"),
+        "PB_CFG_TIMING": ("takeoff_s", "land_s", "goto_speed"),
     }
     if name in floats:
         if (bad := finite(*floats[name])) is not None:
             return Reason.NOT_FINITE, bad
+        if name == "PB_CFG_TIMING":
+            (dlo, dhi), (vlo, vhi) = HL_DURATION_RANGE_S, GOTO_SPEED_RANGE
+            return first(
+                (dlo <= f["takeoff_s"] <= dhi, "takeoff_s"),
+                (dlo <= f["land_s"] <= dhi, "land_s"),
+                (vlo <= f["goto_speed"] <= vhi, "goto_speed"),
+                (f["mission_id"] != 0, "mission_id"),
+            )
         if name != "PB_CFG_FLIGHT":
             return first((f["mission_id"] != 0, "mission_id"))
         return first(
@@ -249,7 +287,7 @@ def decode(data: bytes) -> Packet:
     """Decode one frame; raises :class:`WireError` (or :class:`VersionMismatchError`)."""
     reason, bad, packet = _parse(data)
     if reason == Reason.VERSION and packet is not None:
-        raise VersionMismatchError(PROTOCOL_VERSION, packet[bad], bad)
+        raise VersionMismatchError(PROTOCOL_VERSION, packet[bad], bad, packet)
     if reason != Reason.OK:
         raise WireError(reason, bad)
     assert packet is not None
@@ -343,7 +381,9 @@ class MissionConfig:
 
     ``law.u_max`` of ``None`` is sent as :func:`phasebal.core.default_u_max`.
     Arena box (m, world frame), timeouts (s), tube margin (m) and battery
-    threshold (V) are rounded to mm, ms and mV on the wire.
+    threshold (V) are rounded to mm, ms and mV on the wire. ``takeoff_s`` and
+    ``land_s`` (s, 0.5..10) are the high-level take-off and landing durations,
+    ``goto_speed`` (m/s, 0.1..2.0) the go-to-start speed (PB_CFG_TIMING).
     """
 
     mission_id: int
@@ -358,10 +398,13 @@ class MissionConfig:
     heartbeat_timeout_s: float = 1.0
     tube_margin: float = 0.1
     battery_min_v: float = 3.5
+    takeoff_s: float = 2.0
+    land_s: float = 2.5
+    goto_speed: float = 0.5
 
 
 def config_parts(cfg: MissionConfig) -> list[tuple[str, dict[str, Any]]]:
-    """The five configuration messages of ``cfg`` (name, fields), in part order."""
+    """The six configuration messages of ``cfg`` (name, fields), in part order."""
     from phasebal.core import HARMONICS_SPLAY as SPLAY
     from phasebal.core import default_u_max
 
@@ -426,6 +469,15 @@ def config_parts(cfg: MissionConfig) -> list[tuple[str, dict[str, Any]]]:
                 mission_id=mid,
             ),
         ),
+        (
+            "PB_CFG_TIMING",
+            dict(
+                takeoff_s=cfg.takeoff_s,
+                land_s=cfg.land_s,
+                goto_speed=cfg.goto_speed,
+                mission_id=mid,
+            ),
+        ),
     ]
 
 
@@ -441,7 +493,7 @@ def config_crc(parts: list[tuple[str, Mapping[str, Any]]]) -> int:
 
 
 def config_packets(cfg: MissionConfig, sender: Sender) -> list[bytes]:
-    """The frames that upload ``cfg``: five parts, then the commit with their CRC-32."""
+    """The frames that upload ``cfg``: six parts, then the commit with their CRC-32."""
     parts = config_parts(cfg)
     frames = [sender.encode(name, **f) for name, f in parts]
     frames.append(

@@ -76,7 +76,8 @@ class AppSettings:
     ``None`` takes the curve's box grown by delta + 1 m, including the pads.
     ``pads``: takeoff positions (m); ``None`` puts them on a row 1 m below
     the arena's curve box. Timeouts in s, ``tube_margin`` in m beyond delta,
-    battery in V.
+    battery in V. ``takeoff_s``, ``land_s`` (s) and ``goto_speed`` (m/s) are the
+    high-level commander timing the app flies (PB_CFG_TIMING).
     """
 
     height: float = 0.6
@@ -88,6 +89,9 @@ class AppSettings:
     heartbeat_timeout_s: float = 1.0
     tube_margin: float = 0.1
     battery_min_v: float = 3.3
+    takeoff_s: float = 2.0
+    land_s: float = 2.5
+    goto_speed: float = 0.5
     mission_id: int = 1
 
 
@@ -276,6 +280,9 @@ class SwarmSim:
             heartbeat_timeout_s=s.heartbeat_timeout_s,
             tube_margin=s.tube_margin,
             battery_min_v=s.battery_min_v,
+            takeoff_s=s.takeoff_s,
+            land_s=s.land_s,
+            goto_speed=s.goto_speed,
         )
 
     def send(self, k: int, frame: bytes) -> None:
@@ -283,7 +290,7 @@ class SwarmSim:
         self.drones[k].appchannel_send(frame)
 
     def upload(self, k: int | None = None) -> None:
-        """Upload the configuration (five parts and the commit) to one drone or all."""
+        """Upload the configuration (six parts and the commit) to one drone or all."""
         for j in range(self.n) if k is None else [k]:
             for frame in config_packets(self.mission_config(j), self.ground[j]):
                 self.send(j, frame)
@@ -467,10 +474,13 @@ class SwarmSim:
                 f"configuration not accepted: states {self.states()}, "
                 f"events {self.events[-self.n :]}"
             )
+        s = self.settings
         self.command(Command.TAKEOFF)
-        self.wait_for(lambda s: all(x == "HOVER" for x in s), 8.0)
+        self.wait_for(lambda st: all(x == "HOVER" for x in st), max(8.0, s.takeoff_s + 6.0))
         self.command(Command.GO_TO_START)
-        self.wait_for(lambda s: all(x == "HOLD" for x in s), 20.0)
+        farthest = max(math.dist(self.pads[k], self.starts[k][:2]) for k in range(self.n))
+        goto_timeout = max(20.0, farthest / s.goto_speed + 8.0)
+        self.wait_for(lambda st: all(x == "HOLD" for x in st), goto_timeout)
         self.command(Command.START)
         t0 = self.t_ms / 1000.0
         total = int(run_s * 1000)
@@ -484,7 +494,7 @@ class SwarmSim:
                 progress(done, total)
         t1 = self.t_ms / 1000.0
         self.command(Command.LAND)
-        self.wait_for(lambda s: all(x == "IDLE" for x in s), 8.0)
+        self.wait_for(lambda st: all(x == "IDLE" for x in st), max(8.0, s.land_s + 6.0))
         self.advance(200)
         return AppResult(
             self.names,

@@ -361,10 +361,10 @@ enums: Dict[str, Enum] = {}
 # PB_PROTOCOL
 enums["PB_PROTOCOL"] = Enum()
 enums["PB_PROTOCOL"].bitmask = False
-PB_PROTOCOL_VERSION = 1
-enums["PB_PROTOCOL"][1] = EnumEntry("PB_PROTOCOL_VERSION", """Version of this definition; drone and ground must agree.""")
-PB_PROTOCOL_ENUM_END = 2
-enums["PB_PROTOCOL"][2] = EnumEntry("PB_PROTOCOL_ENUM_END", """""")
+PB_PROTOCOL_VERSION = 2
+enums["PB_PROTOCOL"][2] = EnumEntry("PB_PROTOCOL_VERSION", """Version of this definition; drone and ground must agree. v2 added PB_CFG_TIMING.""")
+PB_PROTOCOL_ENUM_END = 3
+enums["PB_PROTOCOL"][3] = EnumEntry("PB_PROTOCOL_ENUM_END", """""")
 
 # PB_ROLE
 enums["PB_ROLE"] = Enum()
@@ -517,6 +517,7 @@ MAVLINK_MSG_ID_PB_CFG_LAW = 11
 MAVLINK_MSG_ID_PB_CFG_FLIGHT = 12
 MAVLINK_MSG_ID_PB_CFG_SAFETY = 13
 MAVLINK_MSG_ID_PB_CFG_START = 14
+MAVLINK_MSG_ID_PB_CFG_TIMING = 17
 MAVLINK_MSG_ID_PB_CFG_COMMIT = 15
 MAVLINK_MSG_ID_PB_CONFIG_ACK = 16
 
@@ -740,7 +741,7 @@ setattr(MAVLink_pb_status_message, "name", mavlink_msg_deprecated_name_property(
 
 class MAVLink_pb_cfg_curve_message(MAVLink_message):
     """
-    Mission configuration part 1/5: curve geometry.
+    Mission configuration part 1/6: curve geometry.
     """
 
     id = MAVLINK_MSG_ID_PB_CFG_CURVE
@@ -783,7 +784,7 @@ setattr(MAVLink_pb_cfg_curve_message, "name", mavlink_msg_deprecated_name_proper
 
 class MAVLink_pb_cfg_law_message(MAVLink_message):
     """
-    Mission configuration part 2/5: law gains.
+    Mission configuration part 2/6: law gains.
     """
 
     id = MAVLINK_MSG_ID_PB_CFG_LAW
@@ -826,7 +827,7 @@ setattr(MAVLink_pb_cfg_law_message, "name", mavlink_msg_deprecated_name_property
 
 class MAVLink_pb_cfg_flight_message(MAVLink_message):
     """
-    Mission configuration part 3/5: rates, swarm and modes.
+    Mission configuration part 3/6: rates, swarm and modes.
     """
 
     id = MAVLINK_MSG_ID_PB_CFG_FLIGHT
@@ -874,7 +875,7 @@ setattr(MAVLink_pb_cfg_flight_message, "name", mavlink_msg_deprecated_name_prope
 
 class MAVLink_pb_cfg_safety_message(MAVLink_message):
     """
-    Mission configuration part 4/5: safety limits (integers: mm, ms,
+    Mission configuration part 4/6: safety limits (integers: mm, ms,
     mV).
     """
 
@@ -923,7 +924,7 @@ setattr(MAVLink_pb_cfg_safety_message, "name", mavlink_msg_deprecated_name_prope
 
 class MAVLink_pb_cfg_start_message(MAVLink_message):
     """
-    Mission configuration part 5/5: this agent's start pose.
+    Mission configuration part 5/6: this agent's start pose.
     """
 
     id = MAVLINK_MSG_ID_PB_CFG_START
@@ -960,6 +961,48 @@ class MAVLink_pb_cfg_start_message(MAVLink_message):
 # Define name on the class for backwards compatibility (it is now msgname).
 # Done with setattr to hide the class variable from mypy.
 setattr(MAVLink_pb_cfg_start_message, "name", mavlink_msg_deprecated_name_property())
+
+
+class MAVLink_pb_cfg_timing_message(MAVLink_message):
+    """
+    Mission configuration part 6/6 (since v2): high-level commander
+    durations and speed.
+    """
+
+    id = MAVLINK_MSG_ID_PB_CFG_TIMING
+    msgname = "PB_CFG_TIMING"
+    fieldnames = ["takeoff_s", "land_s", "goto_speed", "mission_id"]
+    ordered_fieldnames = ["takeoff_s", "land_s", "goto_speed", "mission_id"]
+    fieldtypes = ["float", "float", "float", "uint16_t"]
+    fielddisplays_by_name: Dict[str, str] = {}
+    fieldenums_by_name: Dict[str, str] = {}
+    fieldunits_by_name: Dict[str, str] = {"takeoff_s": "s", "land_s": "s", "goto_speed": "m/s"}
+    native_format = bytearray(b"<fffH")
+    orders = [0, 1, 2, 3]
+    lengths = [1, 1, 1, 1]
+    array_lengths = [0, 0, 0, 0]
+    crc_extra = 58
+    unpacker = struct.Struct("<fffH")
+    instance_field = None
+    instance_offset = -1
+
+    def __init__(self, takeoff_s: float, land_s: float, goto_speed: float, mission_id: int):
+        MAVLink_message.__init__(self, MAVLink_pb_cfg_timing_message.id, MAVLink_pb_cfg_timing_message.msgname)
+        self._fieldnames = MAVLink_pb_cfg_timing_message.fieldnames
+        self._instance_field = MAVLink_pb_cfg_timing_message.instance_field
+        self._instance_offset = MAVLink_pb_cfg_timing_message.instance_offset
+        self.takeoff_s = takeoff_s
+        self.land_s = land_s
+        self.goto_speed = goto_speed
+        self.mission_id = mission_id
+
+    def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.takeoff_s, self.land_s, self.goto_speed, self.mission_id), force_mavlink1=force_mavlink1)
+
+
+# Define name on the class for backwards compatibility (it is now msgname).
+# Done with setattr to hide the class variable from mypy.
+setattr(MAVLink_pb_cfg_timing_message, "name", mavlink_msg_deprecated_name_property())
 
 
 class MAVLink_pb_cfg_commit_message(MAVLink_message):
@@ -1054,6 +1097,7 @@ mavlink_map: Dict[int, Type[MAVLink_message]] = {
     MAVLINK_MSG_ID_PB_CFG_FLIGHT: MAVLink_pb_cfg_flight_message,
     MAVLINK_MSG_ID_PB_CFG_SAFETY: MAVLink_pb_cfg_safety_message,
     MAVLINK_MSG_ID_PB_CFG_START: MAVLink_pb_cfg_start_message,
+    MAVLINK_MSG_ID_PB_CFG_TIMING: MAVLink_pb_cfg_timing_message,
     MAVLINK_MSG_ID_PB_CFG_COMMIT: MAVLink_pb_cfg_commit_message,
     MAVLINK_MSG_ID_PB_CONFIG_ACK: MAVLink_pb_config_ack_message,
 }
@@ -1600,7 +1644,7 @@ class MAVLink(object):
 
     def pb_cfg_curve_encode(self, a: float, b: float, center_x: float, center_y: float, rotation: float, mission_id: int) -> MAVLink_pb_cfg_curve_message:
         """
-        Mission configuration part 1/5: curve geometry.
+        Mission configuration part 1/6: curve geometry.
 
         a                         : Semi-axis along the curve's x axis (circle: radius). [m] (type:float)
         b                         : Semi-axis along the curve's y axis (circle: = a). [m] (type:float)
@@ -1614,7 +1658,7 @@ class MAVLink(object):
 
     def pb_cfg_curve_send(self, a: float, b: float, center_x: float, center_y: float, rotation: float, mission_id: int, force_mavlink1: bool = False) -> None:
         """
-        Mission configuration part 1/5: curve geometry.
+        Mission configuration part 1/6: curve geometry.
 
         a                         : Semi-axis along the curve's x axis (circle: radius). [m] (type:float)
         b                         : Semi-axis along the curve's y axis (circle: = a). [m] (type:float)
@@ -1628,7 +1672,7 @@ class MAVLink(object):
 
     def pb_cfg_law_encode(self, kc: float, k: float, delta: float, speed: float, u_max: float, mission_id: int) -> MAVLink_pb_cfg_law_message:
         """
-        Mission configuration part 2/5: law gains.
+        Mission configuration part 2/6: law gains.
 
         kc                        : Barrier gain Kc. [m] (type:float)
         k                         : Phase coupling gain K (> 0 balances, < 0 synchronises). (type:float)
@@ -1642,7 +1686,7 @@ class MAVLink(object):
 
     def pb_cfg_law_send(self, kc: float, k: float, delta: float, speed: float, u_max: float, mission_id: int, force_mavlink1: bool = False) -> None:
         """
-        Mission configuration part 2/5: law gains.
+        Mission configuration part 2/6: law gains.
 
         kc                        : Barrier gain Kc. [m] (type:float)
         k                         : Phase coupling gain K (> 0 balances, < 0 synchronises). (type:float)
@@ -1656,7 +1700,7 @@ class MAVLink(object):
 
     def pb_cfg_flight_encode(self, height: float, rate_hz: float, peer_timeout_s: float, mission_id: int, curve_kind: int, direction: int, n_agents: int, agent_index: int, harmonics: int, heading_mode: int, sampled_correction: int) -> MAVLink_pb_cfg_flight_message:
         """
-        Mission configuration part 3/5: rates, swarm and modes.
+        Mission configuration part 3/6: rates, swarm and modes.
 
         height                    : Flight height. [m] (type:float)
         rate_hz                   : Control rate. [Hz] (type:float)
@@ -1675,7 +1719,7 @@ class MAVLink(object):
 
     def pb_cfg_flight_send(self, height: float, rate_hz: float, peer_timeout_s: float, mission_id: int, curve_kind: int, direction: int, n_agents: int, agent_index: int, harmonics: int, heading_mode: int, sampled_correction: int, force_mavlink1: bool = False) -> None:
         """
-        Mission configuration part 3/5: rates, swarm and modes.
+        Mission configuration part 3/6: rates, swarm and modes.
 
         height                    : Flight height. [m] (type:float)
         rate_hz                   : Control rate. [Hz] (type:float)
@@ -1694,7 +1738,7 @@ class MAVLink(object):
 
     def pb_cfg_safety_encode(self, arena_min_x: int, arena_min_y: int, arena_min_z: int, arena_max_x: int, arena_max_y: int, arena_max_z: int, mission_id: int, mocap_timeout_ms: int, heartbeat_timeout_ms: int, tube_margin_mm: int, battery_min_mv: int) -> MAVLink_pb_cfg_safety_message:
         """
-        Mission configuration part 4/5: safety limits (integers: mm, ms, mV).
+        Mission configuration part 4/6: safety limits (integers: mm, ms, mV).
 
         arena_min_x               : Arena box minimum, world frame. [mm] (type:int16_t)
         arena_min_y               : Arena box minimum. [mm] (type:int16_t)
@@ -1713,7 +1757,7 @@ class MAVLink(object):
 
     def pb_cfg_safety_send(self, arena_min_x: int, arena_min_y: int, arena_min_z: int, arena_max_x: int, arena_max_y: int, arena_max_z: int, mission_id: int, mocap_timeout_ms: int, heartbeat_timeout_ms: int, tube_margin_mm: int, battery_min_mv: int, force_mavlink1: bool = False) -> None:
         """
-        Mission configuration part 4/5: safety limits (integers: mm, ms, mV).
+        Mission configuration part 4/6: safety limits (integers: mm, ms, mV).
 
         arena_min_x               : Arena box minimum, world frame. [mm] (type:int16_t)
         arena_min_y               : Arena box minimum. [mm] (type:int16_t)
@@ -1732,7 +1776,7 @@ class MAVLink(object):
 
     def pb_cfg_start_encode(self, start_x: float, start_y: float, start_heading: float, mission_id: int) -> MAVLink_pb_cfg_start_message:
         """
-        Mission configuration part 5/5: this agent's start pose.
+        Mission configuration part 5/6: this agent's start pose.
 
         start_x                   : Start position, world frame. [m] (type:float)
         start_y                   : Start position, world frame. [m] (type:float)
@@ -1744,7 +1788,7 @@ class MAVLink(object):
 
     def pb_cfg_start_send(self, start_x: float, start_y: float, start_heading: float, mission_id: int, force_mavlink1: bool = False) -> None:
         """
-        Mission configuration part 5/5: this agent's start pose.
+        Mission configuration part 5/6: this agent's start pose.
 
         start_x                   : Start position, world frame. [m] (type:float)
         start_y                   : Start position, world frame. [m] (type:float)
@@ -1754,12 +1798,38 @@ class MAVLink(object):
         """
         self.send(self.pb_cfg_start_encode(start_x, start_y, start_heading, mission_id), force_mavlink1=force_mavlink1)
 
+    def pb_cfg_timing_encode(self, takeoff_s: float, land_s: float, goto_speed: float, mission_id: int) -> MAVLink_pb_cfg_timing_message:
+        """
+        Mission configuration part 6/6 (since v2): high-level commander
+        durations and speed.
+
+        takeoff_s                 : Take-off duration, 0.5..10. [s] (type:float)
+        land_s                    : Landing duration, 0.5..10. [s] (type:float)
+        goto_speed                : Go-to-start speed, 0.1..2.0 (duration = distance / speed, at least 1 s). [m/s] (type:float)
+        mission_id                : Mission this part belongs to (nonzero). (type:uint16_t)
+
+        """
+        return MAVLink_pb_cfg_timing_message(takeoff_s, land_s, goto_speed, mission_id)
+
+    def pb_cfg_timing_send(self, takeoff_s: float, land_s: float, goto_speed: float, mission_id: int, force_mavlink1: bool = False) -> None:
+        """
+        Mission configuration part 6/6 (since v2): high-level commander
+        durations and speed.
+
+        takeoff_s                 : Take-off duration, 0.5..10. [s] (type:float)
+        land_s                    : Landing duration, 0.5..10. [s] (type:float)
+        goto_speed                : Go-to-start speed, 0.1..2.0 (duration = distance / speed, at least 1 s). [m/s] (type:float)
+        mission_id                : Mission this part belongs to (nonzero). (type:uint16_t)
+
+        """
+        self.send(self.pb_cfg_timing_encode(takeoff_s, land_s, goto_speed, mission_id), force_mavlink1=force_mavlink1)
+
     def pb_cfg_commit_encode(self, config_crc: int, mission_id: int) -> MAVLink_pb_cfg_commit_message:
         """
         Use the configuration: every part of mission_id must have arrived and
         their CRC-32 must match. Answered by PB_CONFIG_ACK.
 
-        config_crc                : CRC-32 (zlib) of the five part payloads in part order. (type:uint32_t)
+        config_crc                : CRC-32 (zlib) of the six part payloads in part order. (type:uint32_t)
         mission_id                : Mission to commit (nonzero). (type:uint16_t)
 
         """
@@ -1770,7 +1840,7 @@ class MAVLink(object):
         Use the configuration: every part of mission_id must have arrived and
         their CRC-32 must match. Answered by PB_CONFIG_ACK.
 
-        config_crc                : CRC-32 (zlib) of the five part payloads in part order. (type:uint32_t)
+        config_crc                : CRC-32 (zlib) of the six part payloads in part order. (type:uint32_t)
         mission_id                : Mission to commit (nonzero). (type:uint16_t)
 
         """

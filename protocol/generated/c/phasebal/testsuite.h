@@ -671,6 +671,68 @@ static void mavlink_test_pb_cfg_start(uint8_t system_id, uint8_t component_id, m
 #endif
 }
 
+static void mavlink_test_pb_cfg_timing(uint8_t system_id, uint8_t component_id, mavlink_message_t *last_msg)
+{
+#ifdef MAVLINK_STATUS_FLAG_OUT_MAVLINK1
+    mavlink_status_t *status = mavlink_get_channel_status(MAVLINK_COMM_0);
+        if ((status->flags & MAVLINK_STATUS_FLAG_OUT_MAVLINK1) && MAVLINK_MSG_ID_PB_CFG_TIMING >= 256) {
+            return;
+        }
+#endif
+    mavlink_message_t msg;
+        uint8_t buffer[MAVLINK_MAX_PACKET_LEN];
+        uint16_t i;
+    mavlink_pb_cfg_timing_t packet_in = {
+        17.0,45.0,73.0,17859
+    };
+    mavlink_pb_cfg_timing_t packet1, packet2;
+        memset(&packet1, 0, sizeof(packet1));
+        packet1.takeoff_s = packet_in.takeoff_s;
+        packet1.land_s = packet_in.land_s;
+        packet1.goto_speed = packet_in.goto_speed;
+        packet1.mission_id = packet_in.mission_id;
+        
+        
+#ifdef MAVLINK_STATUS_FLAG_OUT_MAVLINK1
+        if (status->flags & MAVLINK_STATUS_FLAG_OUT_MAVLINK1) {
+           // cope with extensions
+           memset(MAVLINK_MSG_ID_PB_CFG_TIMING_MIN_LEN + (char *)&packet1, 0, sizeof(packet1)-MAVLINK_MSG_ID_PB_CFG_TIMING_MIN_LEN);
+        }
+#endif
+        memset(&packet2, 0, sizeof(packet2));
+    mavlink_msg_pb_cfg_timing_encode(system_id, component_id, &msg, &packet1);
+    mavlink_msg_pb_cfg_timing_decode(&msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+
+        memset(&packet2, 0, sizeof(packet2));
+    mavlink_msg_pb_cfg_timing_pack(system_id, component_id, &msg , packet1.takeoff_s , packet1.land_s , packet1.goto_speed , packet1.mission_id );
+    mavlink_msg_pb_cfg_timing_decode(&msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+
+        memset(&packet2, 0, sizeof(packet2));
+    mavlink_msg_pb_cfg_timing_pack_chan(system_id, component_id, MAVLINK_COMM_0, &msg , packet1.takeoff_s , packet1.land_s , packet1.goto_speed , packet1.mission_id );
+    mavlink_msg_pb_cfg_timing_decode(&msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+
+        memset(&packet2, 0, sizeof(packet2));
+        mavlink_msg_to_send_buffer(buffer, &msg);
+        for (i=0; i<mavlink_msg_get_send_buffer_length(&msg); i++) {
+            comm_send_ch(MAVLINK_COMM_0, buffer[i]);
+        }
+    mavlink_msg_pb_cfg_timing_decode(last_msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+        
+        memset(&packet2, 0, sizeof(packet2));
+    mavlink_msg_pb_cfg_timing_send(MAVLINK_COMM_1 , packet1.takeoff_s , packet1.land_s , packet1.goto_speed , packet1.mission_id );
+    mavlink_msg_pb_cfg_timing_decode(last_msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+
+#ifdef MAVLINK_HAVE_GET_MESSAGE_INFO
+    MAVLINK_ASSERT(mavlink_get_message_info_by_name("PB_CFG_TIMING") != NULL);
+    MAVLINK_ASSERT(mavlink_get_message_info_by_id(MAVLINK_MSG_ID_PB_CFG_TIMING) != NULL);
+#endif
+}
+
 static void mavlink_test_pb_cfg_commit(uint8_t system_id, uint8_t component_id, mavlink_message_t *last_msg)
 {
 #ifdef MAVLINK_STATUS_FLAG_OUT_MAVLINK1
@@ -805,6 +867,7 @@ static void mavlink_test_phasebal(uint8_t system_id, uint8_t component_id, mavli
     mavlink_test_pb_cfg_flight(system_id, component_id, last_msg);
     mavlink_test_pb_cfg_safety(system_id, component_id, last_msg);
     mavlink_test_pb_cfg_start(system_id, component_id, last_msg);
+    mavlink_test_pb_cfg_timing(system_id, component_id, last_msg);
     mavlink_test_pb_cfg_commit(system_id, component_id, last_msg);
     mavlink_test_pb_config_ack(system_id, component_id, last_msg);
 }

@@ -1,0 +1,110 @@
+"""The mission's take-off, go-to-start and landing timing reaches the app (PB_CFG_TIMING, v2).
+
+Lock-step SwarmSim (the C app on the host), so simulated seconds cost milliseconds.
+"""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+from app_flights import make_sim
+from phasebal.protocol import Command, config_packets
+from phasebal.protocol.wire import MESSAGES, _crc16
+
+RESULT_CONFIG_INCOMPLETE = 3
+ALL_V1_PARTS = 0b011111  # curve, law, flight, safety, start; timing (bit 5) missing
+
+
+def _configured(sim) -> None:
+    sim.advance(100)
+    sim.upload()
+    assert sim.wait_for(lambda s: all(x == "CONFIGURED" for x in s), 2.0), sim.states()
+
+
+def _seconds_until(sim, state: str, timeout_s: float) -> float:
+    t0 = sim.t_ms
+    assert sim.wait_for(lambda s: all(x == state for x in s), timeout_s), sim.states()
+    return (sim.t_ms - t0) / 1000.0
+
+
+@pytest.mark.parametrize("takeoff_s", [2.0, 3.0])
+def testThatTheConfiguredTakeoffDurationIsFlown(takeoff_s):
+    sim = make_sim(takeoff_s=takeoff_s)
+    try:
+        _configured(sim)
+        t0 = sim.t_ms / 1000.0
+        sim.command(Command.TAKEOFF)
+        took = _seconds_until(sim, "HOVER", takeoff_s + 4.0)
+        assert took == pytest.approx(takeoff_s, abs=0.1)
+        # The climb itself, not only the state change, takes the configured time.
+        rows = [r for r in sim.rows if r["agent"] == "cf1" and r["t"] >= t0]
+        half = next(r["t"] for r in rows if r["z"] >= 0.5 * sim.settings.height) - t0
+        assert half == pytest.approx(takeoff_s / 2.0, abs=0.25)
+    finally:
+        sim.close()
+
+
+def testThatTheConfiguredGotoSpeedAndLandingDurationAreFlown():
+    durations = {}
+    for goto_speed, land_s in ((0.5, 2.5), (1.0, 4.0)):
+        sim = make_sim(goto_speed=goto_speed, land_s=land_s)
+        try:
+            _configured(sim)
+            sim.command(Command.TAKEOFF)
+            _seconds_until(sim, "HOVER", 8.0)
+            here = sim.drones[0].truth()
+            start = sim.starts[0]
+            sim.command(Command.GO_TO_START)
+            goto = _seconds_until(sim, "HOLD", 20.0)
+            sim.command(Command.LAND)
+            land = _seconds_until(sim, "IDLE", land_s + 4.0)
+            durations[goto_speed] = goto
+            assert land == pytest.approx(land_s, abs=0.1)
+            farthest = max(
+                math.dist(p, s[:2]) for p, s in zip(sim.pads, sim.starts, strict=True)
+            )
+            assert goto == pytest.approx(max(1.0, farthest / goto_speed), rel=0.15)
+            assert math.dist((here["x"], here["y"]), start[:2]) > 0.5
+        finally:
+            sim.close()
+    assert durations[1.0] < 0.6 * durations[0.5]
+
+
+def testThatAnUploadWithoutTheTimingPartIsIncomplete():
+    # What a protocol v1 ground station would send: five parts and a commit.
+    sim = make_sim()
+    try:
+        sim.advance(100)
+        frames = config_packets(sim.mission_config(0), sim.ground[0])
+        for frame in frames[:5] + frames[-1:]:
+            sim.send(0, frame)
+            sim.advance(2)
+        sim.advance(400)
+        ack = [p for p in sim.received[0] if p.name == "PB_CONFIG_ACK"][-1]
+        assert (ack["result"], ack["detail"]) == (RESULT_CONFIG_INCOMPLETE, ALL_V1_PARTS)
+        assert sim.states()[0] == "IDLE"
+    finally:
+        sim.close()
+
+
+def testThatATimingPartOutOfRangeIsNotHeld():
+    # A frame the ground's encoder refuses to build (take-off 12 s), forged with a good CRC.
+    sim = make_sim()
+    try:
+        sim.advance(100)
+        frames = config_packets(sim.mission_config(0), sim.ground[0])
+        timing = bytearray(frames[5])
+        assert timing[5] == MESSAGES["PB_CFG_TIMING"].id
+        timing[6:10] = bytes.fromhex("00004041")  # takeoff_s = 12.0 (float32 LE)
+        timing[-2:] = _crc16(bytes(timing[:-2]), MESSAGES["PB_CFG_TIMING"].crc_extra).to_bytes(
+            2, "little"
+        )
+        for frame in [*frames[:5], bytes(timing), frames[-1]]:
+            sim.send(0, frame)
+            sim.advance(2)
+        sim.advance(400)
+        ack = [p for p in sim.received[0] if p.name == "PB_CONFIG_ACK"][-1]
+        assert (ack["result"], ack["detail"]) == (RESULT_CONFIG_INCOMPLETE, ALL_V1_PARTS)
+    finally:
+        sim.close()
