@@ -5,11 +5,11 @@ from __future__ import annotations
 import contextlib
 import itertools
 import os
-import socket
 from pathlib import Path
 
 import pytest
 from phasebal.mission import parse_mission
+from phasebal.sitl import server
 
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = ROOT / "examples"
@@ -41,20 +41,7 @@ def write_mission(tmp_path: Path, text: str, name: str = "mission.toml") -> Path
 
 
 def free_base_port(count: int = 3) -> int:
-    for base in _ports:
-        socks = []
-        try:
-            for i in range(count):
-                s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-                socks.append(s)
-                s.bind(("127.0.0.1", base + i))
-            return base
-        except OSError:
-            continue
-        finally:
-            for s in socks:
-                s.close()
-    raise RuntimeError("no free ports")
+    return server.free_base_port(count, _ports)
 
 
 @contextlib.contextmanager

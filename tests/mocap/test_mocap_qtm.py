@@ -60,6 +60,10 @@ def test_that_qtm_poses_arrive_in_metres_with_the_right_quaternions():
         assert_quat(cf3.orientation, general_q, tol=1e-6)
         assert second.timestamp > frame.timestamp >= 0.0
         assert second.frame_number == frame.frame_number + 1
+        # The client's stop reaches the server asynchronously after close().
+        deadline = time.monotonic() + 2.0
+        while "streamframes stop" not in server.commands and time.monotonic() < deadline:
+            time.sleep(0.01)
         assert "streamframes stop" in server.commands
 
 

@@ -11,34 +11,16 @@ import time
 import pytest
 from cflib.crazyflie import Crazyflie
 from cflib.crazyflie.syncCrazyflie import SyncCrazyflie
+from phasebal.sitl import server
 
 #: How long a cflib connect may take before the test fails (s).
 CONNECT_TIMEOUT_S = 15.0
 
 
-def _range_is_free(base: int, count: int) -> bool:
-    sockets = []
-    try:
-        for port in range(base, base + count):
-            sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-            sockets.append(sock)
-            sock.bind(("127.0.0.1", port))
-        return True
-    except OSError:
-        return False
-    finally:
-        for sock in sockets:
-            sock.close()
-
-
 def free_base_port(count: int) -> int:
     """A base port with ``count`` free UDP ports after it, away from the scan range."""
     rng = random.Random()
-    for _ in range(200):
-        base = rng.randrange(20000, 60000 - count)
-        if _range_is_free(base, count):
-            return base
-    raise RuntimeError("no free UDP port range on 127.0.0.1")
+    return server.free_base_port(count, (rng.randrange(20000, 60000 - count) for _ in range(200)))
 
 
 @contextlib.contextmanager

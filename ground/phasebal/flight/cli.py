@@ -9,7 +9,6 @@ the cause, nothing flew); 130 Ctrl-C (every drone landed).
 from __future__ import annotations
 
 import signal
-import socket
 import time
 from pathlib import Path
 from typing import Annotated, Any, NoReturn
@@ -221,20 +220,12 @@ def flash_command(
 
 
 def _free_base_port(count: int, start: int = 19850) -> int:
-    for base in range(start, start + 2000, 10):
-        socks = []
-        try:
-            for i in range(count):
-                s = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-                socks.append(s)
-                s.bind(("127.0.0.1", base + i))
-            return base
-        except OSError:
-            continue
-        finally:
-            for s in socks:
-                s.close()
-    raise PreflightError("no free UDP ports for the virtual Crazyflies near 19850")
+    from ..sitl.server import PortInUseError, free_base_port
+
+    try:
+        return free_base_port(count, range(start, start + 2000, 10))
+    except PortInUseError:
+        raise PreflightError("no free UDP ports for the virtual Crazyflies near 19850") from None
 
 
 def demo_mission(maneuver_s: float = DEMO_MANEUVER_S) -> Mission:

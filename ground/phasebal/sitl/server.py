@@ -27,7 +27,7 @@ import signal
 import socket
 import threading
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from typing import Any, TypeVar
 
 from .backend import DroneBackend, SitlError
@@ -266,6 +266,33 @@ class SitlServer:
                         logger.exception("%s: backend step failed", drone.name)
                     drone.bad_packets["internal error in backend step"] += 1
             protocol.send(drone.poll(now))
+
+
+def udp_range_is_free(base: int, count: int, host: str = DEFAULT_HOST) -> bool:
+    """True if UDP ports ``base .. base + count - 1`` on ``host`` can all be bound now."""
+    sockets = []
+    try:
+        for port in range(base, base + count):
+            sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+            sockets.append(sock)
+            sock.bind((host, port))
+        return True
+    except OSError:
+        return False
+    finally:
+        for sock in sockets:
+            sock.close()
+
+
+def free_base_port(count: int, candidates: Iterable[int], host: str = DEFAULT_HOST) -> int:
+    """The first of ``candidates`` with ``count`` free UDP ports from it on ``host``.
+
+    Raises :class:`PortInUseError` when none is free.
+    """
+    for base in candidates:
+        if udp_range_is_free(base, count, host):
+            return base
+    raise PortInUseError(f"no {count} free UDP ports on {host} among the candidate base ports")
 
 
 def serve(backends: Sequence[DroneBackend], base_port: int = DEFAULT_BASE_PORT,
