@@ -33,3 +33,12 @@ def test_that_the_check_catches_a_double_promotion_and_a_double_call(tmp_path):
     promoted = tmp_path / "promoted.c"
     promoted.write_text("float g(float x) { return x * 2.0; }\n")
     assert any("does not compile" in p for p in arm_check.check([promoted], []))
+
+
+def test_that_the_check_catches_a_large_or_dynamic_stack_frame(tmp_path):
+    big = tmp_path / "big.c"
+    big.write_text("void fill(float* out);\nvoid f(void) { float t[200]; fill(t); }\n")
+    assert any("bytes of stack" in p for p in arm_check.check([big], []))
+    dynamic = tmp_path / "dynamic.c"
+    dynamic.write_text("void fill(float* out);\nvoid g(int n) { float t[n]; fill(t); }\n")
+    assert any("dynamic" in p for p in arm_check.check([dynamic], []))

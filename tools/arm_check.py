@@ -8,7 +8,10 @@ Each file is compiled with the firmware's own flags plus -Wextra, warnings as
 errors; the undefined symbols of every object are then searched for
 double-precision helpers (__aeabi_d*, __aeabi_f2d, ...) and double math
 functions (sin, sqrt, ...): the M4F has a single-precision FPU only, so each
-of those is a slow software call and a mistake in drone code.
+of those is a slow software call and a mistake in drone code. Finally every
+function's stack frame (gcc -fstack-usage) must be static and at most
+STACK_FRAME_LIMIT bytes: the app task has 600 words of stack (app-config), and
+a law with its tables (2.7 KB) on it would overflow silently on the drone.
 Exit status 0 when clean, 1 with the offending file and symbol otherwise.
 """
 
@@ -46,6 +49,9 @@ _DOUBLE_MATH = (
     "sin cos tan asin acos atan atan2 sqrt exp log log10 pow floor ceil "
     "fabs fmod round trunc hypot sinh cosh tanh fmin fmax"
 ).split()
+#: Largest stack frame (bytes) one drone function may have (the app task has 2,400 B).
+STACK_FRAME_LIMIT = 512
+
 FORBIDDEN = re.compile(
     r"^(__aeabi_d\w*|__aeabi_[fil]2d|__aeabi_ul2d|" + "|".join(_DOUBLE_MATH) + r")$"
 )
@@ -60,6 +66,7 @@ def check(files: list[Path], includes: list[Path], gcc: str = "arm-none-eabi-gcc
             cmd = [
                 gcc,
                 *FIRMWARE_FLAGS,
+                "-fstack-usage",
                 *[f"-I{d}" for d in includes],
                 "-c",
                 str(source),
@@ -79,6 +86,22 @@ def check(files: list[Path], includes: list[Path], gcc: str = "arm-none-eabi-gcc
                     problems.append(
                         f"{source}: references {symbol} (double precision on a float-only FPU)"
                     )
+            problems.extend(_stack_problems(source, obj.with_suffix(".su")))
+    return problems
+
+
+def _stack_problems(source: Path, usage: Path) -> list[str]:
+    """Functions of ``source`` whose frame is dynamic or above STACK_FRAME_LIMIT bytes."""
+    problems = []
+    for line in usage.read_text().splitlines():
+        # "file.c:12:6:function\t<bytes>\t<static|dynamic|dynamic,bounded>"
+        where, size, kind = line.rsplit("\t", 2)
+        function = where.rsplit(":", 1)[-1]
+        if kind != "static":
+            problems.append(f"{source}: {function} has a {kind} stack frame (no VLAs or alloca)")
+        elif int(size) > STACK_FRAME_LIMIT:
+            problems.append(f"{source}: {function} needs {size} bytes of stack "
+                            f"(limit {STACK_FRAME_LIMIT}): make the large object static")
     return problems
 
 
@@ -101,7 +124,8 @@ def main() -> int:
     for problem in problems:
         print(problem, file=sys.stderr)
     if not problems:
-        print(f"{len(files)} file(s) clean for Cortex-M4F: no warnings, no double precision")
+        print(f"{len(files)} file(s) clean for Cortex-M4F: no warnings, no double precision, "
+              f"stack frames <= {STACK_FRAME_LIMIT} B")
     return 1 if problems else 0
 
 

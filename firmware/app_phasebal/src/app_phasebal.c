@@ -66,7 +66,7 @@
 /** Controller / estimator values the mission needs (stabilizer.controller PID, estimator Kalman). */
 #define CONTROLLER_PID 1
 #define ESTIMATOR_KALMAN 2
-/** Status bit set while a peer is silent (older than the peer timeout) in RUN. */
+/** law.heading_mode values, as PB_HEADING_MODE on the wire. */
 #define HEADING_MODE_YAW 0
 #define HEADING_MODE_VIRTUAL 1
 
@@ -217,7 +217,8 @@ static int32_t acceptMission(const pbMissionConfig_t* cfg, float nowS) {
   if (pbFsmIsAirborne(&fsm)) {
     return -1;
   }
-  pbLaw_t candidate;
+  /* Static: a law with its tables is 2.7 KB, more than the app task's stack. */
+  static pbLaw_t candidate;
   int32_t status = pbLawInit(&candidate, &cfg->law);
   if (status != PB_OK) {
     return status;

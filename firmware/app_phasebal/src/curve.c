@@ -36,7 +36,10 @@ static float arcSpeed(float a, float b, float t) {
   return sqrtf(a * a * s * s + b * b * c * c);
 }
 
-static int32_t checkParams(const pbCurveParams_t* p) {
+int32_t pbCurveCheck(const pbCurveParams_t* p) {
+  if (p == 0) {
+    return PB_ERR_NULL;
+  }
   if (p->kind != PB_CURVE_CIRCLE && p->kind != PB_CURVE_ELLIPSE) {
     return PB_ERR_CURVE_KIND;
   }
@@ -68,22 +71,20 @@ static int32_t checkParams(const pbCurveParams_t* p) {
 
 /* Quarter-turn arc length by compensated summation of per-interval
  * quadratures between the eccentric angles of the nodes, then normalised so
- * that P = pi/2 exactly at the end of the quarter. */
+ * that P = pi/2 exactly at the end of the quarter. The running arc length is
+ * kept in curve->phase until the normalisation: no table-sized stack frame. */
 static void buildPhaseTable(pbCurve_t* curve) {
   const float a = curve->params.a;
   const float b = curve->params.b;
-  float sigma[PB_PHASE_TABLE_INTERVALS + 1];
-  float angle[PB_PHASE_TABLE_INTERVALS + 1];
-  for (int i = 0; i <= PB_PHASE_TABLE_INTERVALS; i++) {
-    const float d = (float)i * TABLE_STEP;
-    angle[i] = pbAtan2(d, 1.0f - d);
-  }
   float sum = 0.0f;
   float carry = 0.0f;
-  sigma[0] = 0.0f;
+  float angle = 0.0f; /* eccentric angle of node i */
+  curve->phase[0] = 0.0f;
   for (int i = 0; i < PB_PHASE_TABLE_INTERVALS; i++) {
-    const float mid = 0.5f * (angle[i] + angle[i + 1]);
-    const float half = 0.5f * (angle[i + 1] - angle[i]);
+    const float d = (float)(i + 1) * TABLE_STEP;
+    const float next = pbAtan2(d, 1.0f - d);
+    const float mid = 0.5f * (angle + next);
+    const float half = 0.5f * (next - angle);
     float piece = 0.0f;
     for (int q = 0; q < 5; q++) {
       piece += GL_WEIGHT[q] * arcSpeed(a, b, mid + half * GL_NODE[q]);
@@ -94,7 +95,8 @@ static void buildPhaseTable(pbCurve_t* curve) {
     const float t = sum + y;
     carry = (t - sum) - y;
     sum = t;
-    sigma[i + 1] = sum;
+    curve->phase[i + 1] = sum;
+    angle = next;
   }
   const float quarter = sum;
   curve->perimeter = 4.0f * quarter;
@@ -103,10 +105,17 @@ static void buildPhaseTable(pbCurve_t* curve) {
     const float d = (float)i * TABLE_STEP;
     /* dP/dd = dP/da * da/dd, da/dd = 1 / ((1 - d)^2 + d^2). */
     const float angleRate = 1.0f / ((1.0f - d) * (1.0f - d) + d * d);
-    curve->phase[i] = sigma[i] * toPhase;
-    curve->phaseSlope[i] = arcSpeed(a, b, angle[i]) * toPhase * angleRate * TABLE_STEP;
+    const float nodeAngle = pbAtan2(d, 1.0f - d);
+    curve->phase[i] *= toPhase;
+    curve->phaseSlope[i] = arcSpeed(a, b, nodeAngle) * toPhase * angleRate * TABLE_STEP;
   }
   curve->phase[PB_PHASE_TABLE_INTERVALS] = PB_HALF_PI;
+}
+
+float pbCurveKappaMax(const pbCurveParams_t* params) {
+  const float big = fmaxf(params->a, params->b);
+  const float small = fminf(params->a, params->b);
+  return big / (small * small);
 }
 
 int32_t pbCurveInit(pbCurve_t* curve, const pbCurveParams_t* params) {
@@ -114,7 +123,7 @@ int32_t pbCurveInit(pbCurve_t* curve, const pbCurveParams_t* params) {
     return PB_ERR_NULL;
   }
   memset(curve, 0, sizeof(*curve));
-  const int32_t status = checkParams(params);
+  const int32_t status = pbCurveCheck(params);
   if (status != PB_OK) {
     return status;
   }
@@ -122,7 +131,7 @@ int32_t pbCurveInit(pbCurve_t* curve, const pbCurveParams_t* params) {
   pbSinCos(params->rotation, &curve->sinRot, &curve->cosRot);
   const float big = fmaxf(params->a, params->b);
   const float small = fminf(params->a, params->b);
-  curve->kappaMax = big / (small * small);
+  curve->kappaMax = pbCurveKappaMax(params);
   curve->kappaMin = small / (big * big);
   if (params->kind == PB_CURVE_CIRCLE) {
     curve->perimeter = PB_TWO_PI * params->a;

@@ -67,6 +67,12 @@ typedef struct {
   float phase;      /**< rad in [0, 2 pi), increasing along the travel direction */
 } pbCurvePoint_t;
 
+/** Check curve parameters without building anything: PB_OK or the offending field's status. */
+int32_t pbCurveCheck(const pbCurveParams_t* params);
+
+/** Largest curvature (1/m) of checked curve parameters: max(a,b) / min(a,b)^2. */
+float pbCurveKappaMax(const pbCurveParams_t* params);
+
 /**
  * Check the curve parameters and build the phase table.
  * @return PB_OK, or the status naming the offending field.

@@ -22,12 +22,10 @@ static bool positiveFinite(float x) {
 }
 
 float pbLawDefaultUMax(const pbLawConfig_t* config) {
-  pbCurve_t scratch;
-  if (config == 0 || pbCurveInit(&scratch, &config->curve) != PB_OK ||
-      !positiveFinite(config->speed)) {
+  if (config == 0 || pbCurveCheck(&config->curve) != PB_OK || !positiveFinite(config->speed)) {
     return -1.0f;
   }
-  return 1.5f * config->speed * scratch.kappaMax;
+  return 1.5f * config->speed * pbCurveKappaMax(&config->curve);
 }
 
 /* f_M and f_M' at every node: e^{i m x} by repeated complex products. */
