@@ -335,10 +335,25 @@ class SwarmLinks:
     def close(self) -> None:
         """Close every link (safe to call twice)."""
         for link in self.links:
-            try:
-                link.scf.close_link()
-            except Exception:  # noqa: BLE001 - closing a dead link is not an error worth raising
-                pass
+            close_link(link.scf)
+
+
+def close_link(scf: Any) -> None:
+    """Close one cflib link, stopping its latency pings first.
+
+    cflib 0.1.34's ping thread (link statistics) races a closing socket: its
+    send fails, the link-error callback then joins the ping thread from
+    itself, and the resulting traceback lands on the user's terminal.
+    Stopping the statistics first, from this thread, ends the pings cleanly.
+    """
+    try:
+        scf.cf.link_statistics.stop()
+    except Exception:  # noqa: BLE001 - a link that never opened has nothing to stop
+        pass
+    try:
+        scf.close_link()
+    except Exception:  # noqa: BLE001 - closing a dead link is not an error worth raising
+        pass
 
 
 def default_cache_dir() -> str:
@@ -391,10 +406,7 @@ def connect_swarm(drones: Sequence[tuple[str, str, str]], factory: Any,
             errors.setdefault(uri, f"no connection within {timeout_s:g} s")
     if errors:
         for uri in uris:
-            try:
-                scfs[uri].close_link()
-            except Exception:  # noqa: BLE001
-                pass
+            close_link(scfs[uri])
         names = {uri: name for name, uri, _ in drones}
         detail = "; ".join(f"{names[u]} at {u}: {e}" for u, e in errors.items())
         raise LinkError(
