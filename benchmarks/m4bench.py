@@ -16,15 +16,19 @@ deterministic, so they can be asserted; cycle estimates cannot.
 from __future__ import annotations
 
 import os
-import re
 import shutil
 import struct
 import subprocess
+import sys
 import tempfile
 from dataclasses import dataclass, field
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "tools"))
+import arm_check  # noqa: E402  (the one list of firmware flags and drone-code checks)
+
+FIRMWARE_FLAGS = arm_check.FIRMWARE_FLAGS
 CORE_SRC = ROOT / "firmware" / "app_phasebal" / "src"
 HARNESS = ROOT / "benchmarks" / "m4"
 
@@ -32,22 +36,6 @@ CC = "arm-none-eabi-gcc"
 SIZE = "arm-none-eabi-size"
 QEMU = "qemu-system-arm"
 
-#: The Crazyflie firmware's flags (CRAZYFLIE.md) plus -Wextra.
-FIRMWARE_FLAGS = [
-    "-mcpu=cortex-m4",
-    "-mthumb",
-    "-mfloat-abi=hard",
-    "-mfpu=fpv4-sp-d16",
-    "-fno-math-errno",
-    "-Os",
-    "-Wall",
-    "-Wextra",
-    "-Wdouble-promotion",
-    "-Werror",
-    "-std=gnu11",
-    "-ffunction-sections",
-    "-fdata-sections",
-]
 LINK_FLAGS = ["-nostartfiles", "-Wl,--gc-sections", "--specs=nano.specs", "--specs=nosys.specs"]
 QEMU_ARGS = [
     "-M", "netduinoplus2",
@@ -56,8 +44,6 @@ QEMU_ARGS = [
     "-semihosting-config", "enable=on,target=native",
 ]  # fmt: skip
 
-#: Undefined symbols in a core object that mean double-precision code slipped in.
-DOUBLE_SYMBOLS = ("__aeabi_d", "__aeabi_f2d", "sin", "cos", "atan2", "sqrt", "floor", "exp", "log")
 
 BUDGET_KEY = "ellipse/N=10/M=5"
 BUDGET_INSTRUCTIONS = 1500
@@ -99,26 +85,16 @@ def _run(cmd: list[str], timeout: float) -> str:
     return proc.stdout
 
 
-def core_sources(src_dir: Path = CORE_SRC) -> list[Path]:
-    """The control core's C files: the PHASEBAL_CORE_SOURCES list of CMakeLists.txt.
-
-    The app's other files in src/ (RTOS glue, radio) are not part of the
-    control step and need the firmware's headers, so they are not built here.
-    """
-    cmake = (ROOT / "CMakeLists.txt").read_text()
-    match = re.search(r"set\(PHASEBAL_CORE_SOURCES(.*?)\)", cmake, re.S)
-    if not match:
-        raise BenchmarkError("CMakeLists.txt has no set(PHASEBAL_CORE_SOURCES ...) list")
-    names = re.findall(r"/src/(\w+\.c)", match.group(1))
-    return [src_dir / name for name in names]
-
-
 def build(workdir: Path, src_dir: Path = CORE_SRC) -> tuple[Path, dict[str, dict[str, int]]]:
     """Compile core + harness, link the ELF; return it and the core objects' sizes (bytes)."""
     include = [f"-I{src_dir}", f"-I{HARNESS}"]
     objects = []
     core_objects = []
-    for src in core_sources(src_dir) + sorted(HARNESS.glob("*.c")):
+    core = [src_dir / p.name for p in arm_check.core_sources()]
+    problems = arm_check.check(core, [src_dir])
+    if problems:
+        raise BenchmarkError("the core is not clean for Cortex-M4F: " + "; ".join(problems))
+    for src in core + sorted(HARNESS.glob("*.c")):
         obj = workdir / f"{src.parent.name}_{src.stem}.o"
         _run([CC, *FIRMWARE_FLAGS, *include, "-c", str(src), "-o", str(obj)], 60)
         objects.append(obj)
@@ -136,11 +112,6 @@ def build(workdir: Path, src_dir: Path = CORE_SRC) -> tuple[Path, dict[str, dict
         sizes[Path(name).stem.split("_", 1)[1] + ".c"] = {
             "text": int(text), "data": int(data), "bss": int(bss)
         }  # fmt: skip
-    for obj in core_objects:
-        undefined = _run(["arm-none-eabi-nm", "-u", str(obj)], 30).split()
-        bad = [s for s in undefined if s.startswith(DOUBLE_SYMBOLS) and not s.endswith("f")]
-        if bad:
-            raise BenchmarkError(f"{obj.name} pulls in double-precision symbols: {bad}")
     return elf, sizes
 
 

@@ -18,7 +18,9 @@ SRC = ROOT / "firmware/app_phasebal/src"
 
 
 def test_that_the_core_compiles_for_m4f_without_double_precision():
-    assert arm_check.check([SRC / n for n in arm_check.CORE], [SRC]) == []
+    core = arm_check.core_sources()
+    assert {p.name for p in core} >= {"pb_math.c", "pb_status.c", "curve.c", "phase_law.c"}
+    assert arm_check.check(core, [SRC]) == []
 
 
 def test_that_the_check_catches_a_double_promotion_and_a_double_call(tmp_path):

@@ -26,7 +26,7 @@ import tempfile
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-CORE = ["pb_math.c", "pb_status.c", "curve.c", "phase_law.c"]
+SRC = ROOT / "firmware/app_phasebal/src"
 
 #: crazyflie-firmware's compiler flags for the Crazyflie 2.x (CRAZYFLIE.md), plus -Wextra.
 FIRMWARE_FLAGS = [
@@ -55,6 +55,19 @@ STACK_FRAME_LIMIT = 512
 FORBIDDEN = re.compile(
     r"^(__aeabi_d\w*|__aeabi_[fil]2d|__aeabi_ul2d|" + "|".join(_DOUBLE_MATH) + r")$"
 )
+
+
+def core_sources() -> list[Path]:
+    """The control core's C files: the PHASEBAL_CORE_SOURCES list of CMakeLists.txt.
+
+    The app's other files in src/ (RTOS glue, radio) need the firmware's
+    headers; `make -C firmware/app_phasebal arm-check` checks them with those.
+    """
+    cmake = (ROOT / "CMakeLists.txt").read_text()
+    match = re.search(r"set\(PHASEBAL_CORE_SOURCES(.*?)\)", cmake, re.S)
+    if not match:
+        raise RuntimeError("CMakeLists.txt has no set(PHASEBAL_CORE_SOURCES ...) list")
+    return [SRC / name for name in re.findall(r"/src/(\w+\.c)", match.group(1))]
 
 
 def check(files: list[Path], includes: list[Path], gcc: str = "arm-none-eabi-gcc") -> list[str]:
@@ -118,9 +131,8 @@ def main() -> int:
             file=sys.stderr,
         )
         return 2
-    src = ROOT / "firmware/app_phasebal/src"
-    files = args.files or [src / name for name in CORE]
-    problems = check(files, [src, *args.includes])
+    files = args.files or core_sources()
+    problems = check(files, [SRC, *args.includes])
     for problem in problems:
         print(problem, file=sys.stderr)
     if not problems:

@@ -1,8 +1,8 @@
 /**
  * @file baseline_step.h
- * The control step of phase_law.c with one change: the curve phase is
- * computed on the fly by carlsonPhase (float elliptic integral) instead of
- * the core's phase table. Benchmark code only, to price the table; the
+ * The control step of phase_law.c (pbLawStepWith) with one change: the
+ * curve phase is computed on the fly by carlsonPhase (float elliptic
+ * integral) instead of the core's phase table. Benchmark code only, to price the table; the
  * harness checks that its output matches pbLawStep to the table's accuracy.
  */
 #ifndef BASELINE_STEP_H

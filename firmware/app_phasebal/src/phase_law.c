@@ -171,11 +171,16 @@ float pbLawTubeError(const pbLaw_t* law, const pbPose_t* pose) {
 
 int32_t pbLawStep(const pbLaw_t* law, const pbPose_t* pose, float uApplied,
                   const pbPeer_t* peers, int32_t nPeers, pbLawOutput_t* out) {
+  return pbLawStepWith(law, pbCurveEvalLocal, pose, uApplied, peers, nPeers, out);
+}
+
+int32_t pbLawStepWith(const pbLaw_t* law, pbCurveEvalFn_t evalLocal, const pbPose_t* pose,
+                      float uApplied, const pbPeer_t* peers, int32_t nPeers, pbLawOutput_t* out) {
   if (out == 0) {
     return PB_ERR_NULL;
   }
   memset(out, 0, sizeof(*out));
-  if (law == 0 || pose == 0) {
+  if (law == 0 || pose == 0 || evalLocal == 0) {
     return PB_ERR_NULL;
   }
   if (!law->configured) {
@@ -197,7 +202,7 @@ int32_t pbLawStep(const pbLaw_t* law, const pbPose_t* pose, float uApplied,
   float xl, yl, thetal;
   pbCurveToLocal(curve, pose->x, pose->y, pose->theta, &xl, &yl, &thetal);
   pbCurveLocal_t geo;
-  pbCurveEvalLocal(curve, thetal, &geo);
+  evalLocal(curve, thetal, &geo);
   float ex = xl - geo.contactX;
   float ey = yl - geo.contactY;
   out->phase = geo.phase;
@@ -229,7 +234,7 @@ int32_t pbLawStep(const pbLaw_t* law, const pbPose_t* pose, float uApplied,
     xl += chord * cm;
     yl += chord * sm;
     thetal += turn;
-    pbCurveEvalLocal(curve, thetal, &geo);
+    evalLocal(curve, thetal, &geo);
     ex = xl - geo.contactX;
     ey = yl - geo.contactY;
   }

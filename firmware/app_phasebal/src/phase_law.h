@@ -130,6 +130,18 @@ float pbLawDefaultUMax(const pbLawConfig_t* config);
 int32_t pbLawStep(const pbLaw_t* law, const pbPose_t* pose, float uApplied,
                   const pbPeer_t* peers, int32_t nPeers, pbLawOutput_t* out);
 
+/** How a step evaluates the curve at a local heading: pbCurveEvalLocal's signature. */
+typedef void (*pbCurveEvalFn_t)(const pbCurve_t* curve, float thetal, pbCurveLocal_t* out);
+
+/**
+ * pbLawStep with the curve's geometry evaluated by evalLocal instead of
+ * pbCurveEvalLocal (the phase table). pbLawStep is this with the table; the
+ * benchmarks price another way of getting the phase (an elliptic integral
+ * in flight) through it, so that the two steps differ in nothing else.
+ */
+int32_t pbLawStepWith(const pbLaw_t* law, pbCurveEvalFn_t evalLocal, const pbPose_t* pose,
+                      float uApplied, const pbPeer_t* peers, int32_t nPeers, pbLawOutput_t* out);
+
 /** |e| of a pose from its contact point, m: the tube test (|e| < delta). */
 float pbLawTubeError(const pbLaw_t* law, const pbPose_t* pose);
 
