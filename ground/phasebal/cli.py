@@ -19,7 +19,7 @@ from __future__ import annotations
 import enum
 import importlib.resources
 from pathlib import Path
-from typing import Annotated, Any, NoReturn
+from typing import Annotated, Any
 
 import typer
 from rich.console import Console
@@ -39,6 +39,7 @@ from .telemetry import (
     telemetry_from_sim,
     write_telemetry_csv,
 )
+from .user_errors import fail, writable_run_dir
 
 
 class Stack(str, enum.Enum):
@@ -47,8 +48,6 @@ class Stack(str, enum.Enum):
     law = "law"
     app = "app"
 
-#: Exit code of a user error (bad mission, missing file, unwritable output).
-EXIT_USER_ERROR = 2
 #: Runs of more agent-steps than this show a progress bar (smaller ones finish in well under 1 s).
 PROGRESS_MIN_AGENT_STEPS = 300_000
 #: The paper missions shipped in the package (identical to examples/).
@@ -66,28 +65,10 @@ _out = Console(highlight=False)
 _err = Console(stderr=True, highlight=False)
 
 
-def _fail(message: str) -> NoReturn:
-    _err.print(Text(f"error: {message}"), soft_wrap=True)
-    raise typer.Exit(EXIT_USER_ERROR)
-
-
 def packaged_mission(name: str) -> Mission:
     """Load one of :data:`PAPER_MISSIONS` from the installed package."""
     resource = importlib.resources.files("phasebal") / "missions" / name
     return parse_mission(resource.read_text(encoding="utf-8"), path=Path(str(resource)))
-
-
-def _prepare_out_dir(out_dir: Path) -> None:
-    try:
-        out_dir.mkdir(parents=True, exist_ok=True)
-        probe = out_dir / ".phasebal-write-test"
-        probe.write_bytes(b"")
-        probe.unlink()
-    except OSError as exc:
-        _fail(
-            f"cannot write the run directory {out_dir}: {exc.strerror or exc}. "
-            "Choose another --out directory, or fix its permissions."
-        )
 
 
 def run_sim(mission: Mission, out_dir: Path, show_progress: bool = True) -> dict[str, Any]:
@@ -197,14 +178,14 @@ def _run(mission_loader, out_dir: Path, stack: Stack = Stack.law) -> None:
     try:
         mission = mission_loader()
     except MissionError as exc:
-        _fail(f"{exc}")
-    _prepare_out_dir(out_dir)
+        fail(f"{exc}")
+    writable_run_dir(out_dir)
     try:
         summary = run_sim(mission, out_dir) if stack is Stack.law else run_app_sim(mission, out_dir)
     except CoreError as exc:
-        _fail(f"the C core refused the mission: {exc}")
+        fail(f"the C core refused the mission: {exc}")
     except (OSError, TelemetryError) as exc:
-        _fail(f"cannot write the run into {out_dir}: {exc}")
+        fail(f"cannot write the run into {out_dir}: {exc}")
     _print_summary(summary, out_dir)
 
 
@@ -239,9 +220,9 @@ def sim(
 ) -> None:
     """Simulate MISSION and write telemetry.csv, summary.json and plots into --out."""
     if (mission is None) == (paper is None):
-        _fail("give either a MISSION file or --paper circle|ellipse (not both)")
+        fail("give either a MISSION file or --paper circle|ellipse (not both)")
     if out is None:
-        _fail("give the run directory to write with --out DIR")
+        fail("give the run directory to write with --out DIR")
     if paper is not None:
         name = PAPER_MISSIONS[0] if paper is Paper.circle else PAPER_MISSIONS[1]
         _run(lambda: packaged_mission(name), out, stack)

@@ -11,7 +11,7 @@ from __future__ import annotations
 import signal
 import time
 from pathlib import Path
-from typing import Annotated, Any, NoReturn
+from typing import Annotated, Any
 
 import typer
 from rich.console import Console
@@ -19,12 +19,12 @@ from rich.text import Text
 
 from ..mission import Mission, MissionError, load_mission, parse_mission
 from ..mocap import MocapError, MocapSource, open_mocap
+from ..user_errors import fail, writable_run_dir
 from .config import FlightConfigError
 from .flash import FlashError, emergency_stop, flash
 from .preflight import DroneSpec, PreflightError, check_geometry, resolve_drones, resolve_mocap
 from .report import ReportError, failsafe_lines, make_report
 
-EXIT_USER_ERROR = 2
 EXIT_ABORTED = 1
 EXIT_INTERRUPTED = 130
 #: Demo: maneuver (s), arena (m) and run directory.
@@ -36,22 +36,8 @@ _out = Console(highlight=False)
 _err = Console(stderr=True, highlight=False)
 
 
-def _fail(message: str, code: int = EXIT_USER_ERROR) -> NoReturn:
-    _err.print(Text(f"error: {message}"), soft_wrap=True)
-    raise typer.Exit(code)
-
-
 def _run_dir(out: Path | None, prefix: str) -> Path:
-    path = out or Path.cwd() / "runs" / time.strftime(f"{prefix}-%Y%m%d-%H%M%S")
-    try:
-        path.mkdir(parents=True, exist_ok=True)
-        probe = path / ".phasebal-write-test"
-        probe.write_bytes(b"")
-        probe.unlink()
-    except OSError as exc:
-        _fail(f"cannot write the run directory {path}: {exc.strerror or exc}. Choose another "
-              "--out directory, or fix its permissions.")
-    return path
+    return writable_run_dir(out or Path.cwd() / "runs" / time.strftime(f"{prefix}-%Y%m%d-%H%M%S"))
 
 
 def print_report(summary: dict[str, Any], run_dir: Path) -> None:
@@ -135,20 +121,20 @@ def fly(
 
         check_geometry(m, flight_plan(m))
     except (MissionError, PreflightError, FlightConfigError) as err:
-        _fail(str(err))
+        fail(str(err))
     run_dir = _run_dir(out, "fly")
     previous = _sigterm_as_interrupt()
     try:
         try:
             source = open_mocap(spec, expected=[d.body for d in drones])
         except MocapError as err:
-            _fail(f"{err} (nothing took off)")
+            fail(f"{err} (nothing took off)")
         try:
             code = fly_mission(m, drones, source, spec, run_dir, live=live)
         except PreflightError as err:
-            _fail(f"refused before take-off: {err}")
+            fail(f"refused before take-off: {err}")
         except KeyboardInterrupt:
-            _fail("interrupted before take-off; nothing flew", EXIT_INTERRUPTED)
+            fail("interrupted before take-off; nothing flew", EXIT_INTERRUPTED)
     finally:
         if previous is not None:
             signal.signal(signal.SIGTERM, previous)
@@ -161,7 +147,7 @@ def report(run_dir: Annotated[Path, typer.Argument(help="A run directory of fly 
     try:
         summary = make_report(run_dir)
     except ReportError as err:
-        _fail(str(err))
+        fail(str(err))
     print_report(summary, run_dir)
 
 
@@ -179,8 +165,8 @@ def _uris(mission: Path | None, swarm: Path | None, uri: list[str] | None) -> li
         if mission is not None:
             return [d.uri for d in resolve_drones(load_mission(mission), swarm)]
     except (MissionError, PreflightError) as err:
-        _fail(str(err))
-    _fail("name the drones: --uri URI (repeatable), --swarm crazyflies.yaml, or a MISSION")
+        fail(str(err))
+    fail("name the drones: --uri URI (repeatable), --swarm crazyflies.yaml, or a MISSION")
 
 
 def stop(
@@ -196,7 +182,7 @@ def stop(
     if sent:
         _out.print(Text(f"emergency stop sent to {', '.join(sent)}"))
     if failed:
-        _fail(f"could not open {', '.join(failed)}: is the radio plugged in (and not held by a "
+        fail(f"could not open {', '.join(failed)}: is the radio plugged in (and not held by a "
               "running phasebal fly: stop that with Ctrl-C, which lands)?", 1)
 
 
@@ -212,7 +198,7 @@ def flash_command(
     try:
         flash(binary, uris, progress=lambda u, msg, pct: _err.print(Text(f"{u}: {pct:3d}% {msg}")))
     except FlashError as err:
-        _fail(str(err))
+        fail(str(err))
     _out.print(Text(f"flashed {binary} to {', '.join(uris)}"))
 
 
@@ -261,9 +247,9 @@ def demo_command(maneuver_s: float = DEMO_MANEUVER_S) -> None:
     try:
         code = run_demo(out_dir, maneuver_s)
     except PreflightError as err:
-        _fail(f"the demo could not start: {err}")
+        fail(f"the demo could not start: {err}")
     except KeyboardInterrupt:
-        _fail("interrupted before take-off", EXIT_INTERRUPTED)
+        fail("interrupted before take-off", EXIT_INTERRUPTED)
     _out.print(Text(f"Demo report: {out_dir}/summary.json (plots next to it)"))
     raise typer.Exit(code)
 

@@ -12,14 +12,13 @@ exits 2.
 from __future__ import annotations
 
 import enum
-import sys
 from pathlib import Path
-from typing import Annotated, NoReturn
+from typing import Annotated
 
 import typer
 
-#: Exit code of a user error, as for every phasebal command.
-EXIT_USER_ERROR = 2
+from ..user_errors import fail
+
 DEFAULT_MOCAP_PORT = 22223
 
 sitl_app = typer.Typer(
@@ -35,11 +34,6 @@ class MocapMode(str, enum.Enum):
 
     external = "external"
     internal = "internal"
-
-
-def _fail(message: str) -> NoReturn:
-    print(f"error: {message}", file=sys.stderr, flush=True)
-    raise typer.Exit(EXIT_USER_ERROR)
 
 
 @sitl_app.command("serve")
@@ -79,28 +73,28 @@ def serve_command(
     try:
         loaded = load_mission(mission)
     except MissionError as exc:
-        _fail(f"{exc}".replace("\n", " "))
+        fail(f"{exc}".replace("\n", " "))
     n = len(loaded.agents) if count is None else count
     if not 1 <= n <= MAX_DRONES:
-        _fail(f"--count must be 1..{MAX_DRONES}, not {n}")
+        fail(f"--count must be 1..{MAX_DRONES}, not {n}")
     if not 1 <= base_port <= 65535 - n + 1:
-        _fail(f"--base-port {base_port} leaves no room for {n} drones (ports 1..65535)")
+        fail(f"--base-port {base_port} leaves no room for {n} drones (ports 1..65535)")
     if not 0 <= mocap_port <= 65535:
-        _fail(f"--mocap-port must be 0..65535, not {mocap_port}")
+        fail(f"--mocap-port must be 0..65535, not {mocap_port}")
     if not 1 <= step_ms <= 100:
-        _fail(f"--step-ms must be 1..100, not {step_ms}")
+        fail(f"--step-ms must be 1..100, not {step_ms}")
 
     try:
         swarm = VirtualSwarm(loaded, n, mocap=mocap.value)
     except (ImportError, SitlError, ValueError) as exc:
-        _fail(f"cannot start the swarm simulation: {exc}")
+        fail(f"cannot start the swarm simulation: {exc}")
     try:
         qtm = QtmRtServer([ServedBody(name, None) for name in swarm.names], rate_hz=None,
                           host=host, port=mocap_port)
         qtm.start()
     except SitlError as exc:
         swarm.close()
-        _fail(str(exc))
+        fail(str(exc))
     swarm.add_frame_listener(qtm.publish)
 
     def ready(server) -> None:
@@ -114,7 +108,7 @@ def serve_command(
         serve_forever(swarm.backends, base_port, host, clock=swarm.clock,
                       step_s=step_ms / 1000.0, on_ready=ready)
     except SitlError as exc:
-        _fail(str(exc))
+        fail(str(exc))
     finally:
         qtm.stop()
         swarm.close()

@@ -1,0 +1,41 @@
+"""How every ``phasebal`` command reports a user mistake.
+
+One paragraph on stderr that names the cause and the fix, then exit code 2:
+never a traceback for a bad mission, a missing file or an unwritable
+directory.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import NoReturn
+
+import typer
+from rich.console import Console
+from rich.text import Text
+
+#: Exit code of a user error (bad mission, missing file, unwritable output).
+EXIT_USER_ERROR = 2
+
+_err = Console(stderr=True, highlight=False)
+
+
+def fail(message: str, code: int = EXIT_USER_ERROR) -> NoReturn:
+    """Print ``error: message`` on stderr and exit with ``code``."""
+    _err.print(Text(f"error: {message}"), soft_wrap=True)
+    raise typer.Exit(code)
+
+
+def writable_run_dir(path: Path) -> Path:
+    """Create the run directory ``path`` and prove it writable, or fail naming it."""
+    try:
+        path.mkdir(parents=True, exist_ok=True)
+        probe = path / ".phasebal-write-test"
+        probe.write_bytes(b"")
+        probe.unlink()
+    except OSError as exc:
+        fail(
+            f"cannot write the run directory {path}: {exc.strerror or exc}. "
+            "Choose another --out directory, or fix its permissions."
+        )
+    return path
