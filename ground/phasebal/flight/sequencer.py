@@ -32,7 +32,7 @@ from typing import Any
 
 from rich.console import Console
 
-from ..analysis import gaps_ahead
+from ..analysis import gap_error, gaps_ahead
 from ..mission import Mission
 from ..mocap import MissingBodyError, MocapError, MocapRecorder, MocapSource, MocapTimeoutError
 from ..mocap.streaming import airtime_budget
@@ -213,9 +213,7 @@ class Flight:
         phases = self.live_phases()
         if len(phases) != len(self.drones) or not phases:
             return math.nan
-        n = len(phases)
-        gaps = gaps_ahead([list(phases.values())])[0]
-        return float(max(abs(g - 2 * math.pi / n) for g in gaps))
+        return float(gap_error(list(phases.values()))[0])
 
     def draw(self, force: bool = False) -> None:
         """Redraw the live view (at most 5 Hz)."""

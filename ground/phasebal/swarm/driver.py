@@ -35,6 +35,7 @@ from typing import Any
 
 import numpy as np
 
+from .. import analysis
 from ..core import Law, LawConfig
 from ..protocol import Command, MissionConfig, Sender, State, config_packets, decode
 from ..protocol.wire import WireError
@@ -155,10 +156,8 @@ class AppResult:
 
 
 def gap_error(phases: Sequence[float]) -> float:
-    """Largest deviation (rad) of the sorted phase gaps from 2 pi / N."""
-    p = np.sort(np.mod(np.asarray(phases, dtype=float), 2 * math.pi))
-    gaps = np.diff(np.concatenate([p, [p[0] + 2 * math.pi]]))
-    return float(np.max(np.abs(gaps - 2 * math.pi / len(p))))
+    """Largest deviation (rad) of the sorted phase gaps from 2 pi / N (one sample of analysis's)."""
+    return float(analysis.gap_error(np.asarray(phases, dtype=float))[0])
 
 
 def _default_arena(law: LawConfig, pads, starts, height) -> tuple[tuple, tuple]:
