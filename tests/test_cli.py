@@ -154,6 +154,17 @@ def test_that_a_start_outside_the_tube_exits_2_naming_the_agent(tmp_path):
     assert "agents[0]" in result.output and "cf1" in result.output
 
 
+def test_that_every_problem_of_a_mission_is_one_error_line(tmp_path):
+    text = (EXAMPLES / "circle_paper.toml").read_text().replace("x = 1.5", "x = 3.5")
+    path = tmp_path / "two.toml"
+    path.write_text(text.replace("duration_s = 60", "duration_s = -1"))
+    result = run("sim", str(path), "--out", str(tmp_path / "run"))
+    assert result.exit_code == 2
+    lines = [line for line in result.output.splitlines() if line.startswith("error: ")]
+    assert len(lines) == 2, result.output
+    assert "sim.duration_s" in lines[0] and "agents[0]" in lines[1]
+
+
 def test_that_a_missing_mission_file_exits_2(tmp_path):
     result = run("sim", str(tmp_path / "nothere.toml"), "--out", str(tmp_path / "run"))
     assert result.exit_code == 2

@@ -255,3 +255,65 @@ def test_that_docs_list_every_optional_key_with_its_default():
                 if not k.required]
     for key in optional:
         assert f"`{key}`" in doc, key
+
+
+# --- every problem at once ------------------------------------------------------------------
+
+
+def test_that_three_bad_headings_are_reported_at_once_each_with_its_fix():
+    text = edit(CIRCLE, "heading_deg = 90", "heading_deg = 270")
+    text = edit(text, "heading_deg = 180", "heading_deg = 0")
+    text = edit(text, "heading_deg = -45", "heading_deg = 135")
+    error = rejection(text)
+    assert [p.key for p in error.problems] == ["agents[0]", "agents[1]", "agents[2]"]
+    lines = str(error).splitlines()
+    assert len(lines) == 3
+    for line, key in zip(lines, ("agents[0]", "agents[1]", "agents[2]"), strict=True):
+        assert line.startswith(f"{key}: ") and "gives |e|" in line and "heading_deg =" in line
+
+
+def test_that_schema_problems_in_every_section_are_reported_at_once():
+    # One independent mistake per section, taken from the single-problem table above.
+    cases = ["unknown key", "missing curve key", "zero duration", "wrong type heading",
+             "bad name"]
+    text = ELLIPSE
+    for case in cases:
+        _, old, new, _, _ = REJECTIONS[case]
+        text = edit(text, old, new)
+    error = rejection(text)
+    reported = {p.key: str(p) for p in error.problems}
+    for case in cases:
+        _, _, _, key, fix = REJECTIONS[case]
+        assert key in reported and fix in reported[key], (case, reported)
+    assert len(str(error).splitlines()) == len(error.problems) == len(cases)
+
+
+def test_that_a_refused_value_and_an_independent_start_problem_are_both_reported():
+    text = edit(ELLIPSE, "duration_s = 60", "duration_s = 60\nseed = 1.5")
+    text = edit(text, "heading_deg = 90", "heading_deg = 270")
+    error = rejection(text)
+    assert [p.key for p in error.problems] == ["sim.seed", "agents[2]"]
+
+
+def test_that_a_misspelled_required_key_is_reported_once_not_also_as_missing():
+    error = rejection(edit(ELLIPSE, "Kc = 1.0", "kc = 1.0"))
+    assert [p.key for p in error.problems] == ["law.kc"]
+    error = rejection(edit(ELLIPSE, "[sim]", "[simm]"))
+    assert [p.key for p in error.problems] == ["simm"]
+
+
+def test_that_a_value_refused_by_the_schema_does_not_also_fail_the_rules_that_use_it():
+    # delta refused: the start check (which needs it) is skipped, not reported as a consequence.
+    error = rejection(edit(ELLIPSE, "delta = 1.0", 'delta = "wide"'))
+    assert [p.key for p in error.problems] == ["law.delta"]
+
+
+def test_that_every_problem_of_a_file_names_the_file(tmp_path):
+    path = tmp_path / "m.toml"
+    text = edit(CIRCLE, "heading_deg = 90", "heading_deg = 270")
+    path.write_text(edit(text, "delta = 1.0", "delta = 1.0\nbogus = 1"))
+    with pytest.raises(MissionError) as info:
+        load_mission(path)
+    lines = str(info.value).splitlines()
+    assert len(lines) == 2 and all(line.startswith(f"{path}: ") for line in lines)
+    assert info.value.key == "law.bogus"

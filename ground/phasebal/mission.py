@@ -46,15 +46,66 @@ class MissionError(Exception):
 
     ``key`` is the offending mission key (``law.delta``,
     ``agents[2].heading_deg``), or ``None`` for a file-level problem; the
-    message says what is wrong and what would fix it.
+    message says what is wrong and what would fix it. A mission with several
+    problems raises one error holding them all in ``problems`` (one-problem
+    errors, in the order the loader checks them): ``key`` and ``reason`` are
+    the first one's, and the message has one line per problem.
     """
 
-    def __init__(self, key: str | None, message: str, source: str | None = None):
-        where = f"{source}: " if source else ""
-        super().__init__(f"{where}{key}: {message}" if key else f"{where}{message}")
+    def __init__(self, key: str | None, message: str, source: str | None = None,
+                 problems: tuple[MissionError, ...] = ()):
         self.key = key
         self.reason = message
         self.source = source
+        self.problems: tuple[MissionError, ...] = tuple(problems) or (self,)
+        super().__init__("\n".join(p.line(source) for p in self.problems))
+
+    def line(self, source: str | None = None) -> str:
+        """This problem as one line: ``source: key: reason``."""
+        where = f"{source}: " if source else ""
+        return f"{where}{self.key}: {self.reason}" if self.key else f"{where}{self.reason}"
+
+    def at(self, source: str) -> MissionError:
+        """The same problems, reported in the file ``source``."""
+        first = self.problems[0]
+        return MissionError(first.key, first.reason, source, tuple(
+            MissionError(p.key, p.reason, source) for p in self.problems))
+
+
+class _Problems:
+    """Collects a mission's problems so the loader reports all of them at once.
+
+    ``add(key, message)`` records one; a second problem for a key already
+    reported is dropped (the first is the cause, later checks of the same key
+    would only repeat it). ``refused(key)`` tells a later check that its input
+    was refused, so it skips instead of reporting a consequence.
+    """
+
+    def __init__(self) -> None:
+        self.errors: list[MissionError] = []
+
+    def add(self, key: str | None, message: str) -> None:
+        if key is not None and self.refused(key):
+            return
+        self.errors.append(MissionError(key, message))
+
+    def refused(self, key: str) -> bool:
+        return key in self.refused_keys()
+
+    def refused_keys(self) -> set[str | None]:
+        return {e.key for e in self.errors}
+
+    def __bool__(self) -> bool:
+        return bool(self.errors)
+
+    def raise_if_any(self) -> None:
+        if self.errors:
+            raise self.combine(self.errors)
+
+    @staticmethod
+    def combine(errors: list[MissionError]) -> MissionError:
+        first = errors[0]
+        return MissionError(first.key, first.reason, None, tuple(errors))
 
 
 # --- value kinds ------------------------------------------------------------------------------
@@ -517,18 +568,24 @@ def load_mission(path: str | Path) -> Mission:
 
 
 def parse_mission(text: str, path: Path | None = None) -> Mission:
-    """Check mission TOML ``text`` (``path`` is recorded for provenance and messages)."""
+    """Check mission TOML ``text`` (``path`` is recorded for provenance and messages).
+
+    Every problem is reported at once (:attr:`MissionError.problems`): the
+    schema check reads every key, then each rule that combines keys runs on
+    what the schema accepted.
+    """
     source = str(path) if path else None
     try:
         raw = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise MissionError(None, f"not valid TOML: {exc}", source) from None
+    problems = _Problems()
     try:
-        values, defaults = _check_schema(raw)
-        return _build(values, defaults, text, path)
+        values, defaults = _check_schema(raw, problems)
+        return _build(values, defaults, text, path, problems)
     except MissionError as exc:
         if source and exc.source is None:
-            raise MissionError(exc.key, exc.reason, source) from None
+            raise exc.at(source) from None
         raise
 
 
@@ -536,44 +593,64 @@ def parse_mission(text: str, path: Path | None = None) -> Mission:
 
 
 def _suggest(name: str, known: list[str], what: str = "keys") -> str:
+    return f"{_hint(name, known)}Known {what} here: {', '.join(known)}"
+
+
+def _near_miss(name: str, known: list[str]) -> str | None:
     lowered = {k.lower(): k for k in known}
     close = difflib.get_close_matches(name.lower(), list(lowered), n=1, cutoff=0.6)
-    hint = f'Did you mean "{lowered[close[0]]}" (names are case-sensitive)? ' if close else ""
-    return f"{hint}Known {what} here: {', '.join(known)}"
+    return lowered[close[0]] if close else None
 
 
-def _check_table(section: Section, table: Any, where: str) -> tuple[dict[str, Any], list[str]]:
-    if not isinstance(table, dict):
-        shape = f"[[{section.name}]]" if section.array else f"[{section.name}]"
-        raise MissionError(where, f"must be a {shape} table, got {_toml_repr(table)}")
-    known = [k.name for k in section.keys]
-    for name in table:
-        if name not in known:
-            # Before the missing-key checks: an unknown key is often a misspelled required one.
-            raise MissionError(f"{where}.{name}", f"unknown key. {_suggest(name, known)}")
+def _hint(name: str, known: list[str]) -> str:
+    close = _near_miss(name, known)
+    return f'Did you mean "{close}" (names are case-sensitive)? ' if close else ""
+
+
+def _check_table(section: Section, table: Any, where: str,
+                 problems: _Problems) -> tuple[dict[str, Any], list[str]]:
+    """The keys of one table that the schema accepts; each refused key is a problem."""
     values: dict[str, Any] = {}
     defaults: list[str] = []
+    if not isinstance(table, dict):
+        shape = f"[[{section.name}]]" if section.array else f"[{section.name}]"
+        problems.add(where, f"must be a {shape} table, got {_toml_repr(table)}")
+        return values, defaults
+    known = [k.name for k in section.keys]
+    misspelled: set[str] = set()
+    for name in table:
+        if name not in known:
+            # Listed before the missing keys: an unknown key is often a misspelled required
+            # one, and then the missing key is not reported again.
+            problems.add(f"{where}.{name}", f"unknown key. {_suggest(name, known)}")
+            close = _near_miss(name, known)
+            if close is not None and close not in table:
+                misspelled.add(close)
     for key in section.keys:
         full = f"{where}.{key.name}"
-        if key.only_when and values.get(key.only_when[0]) != key.only_when[1]:
-            if key.name in table:
-                sibling, wanted = key.only_when
-                others = [k.name for k in section.keys if k.only_when == (sibling, values[sibling])]
-                fix = (
-                    f'; with {sibling} = "{values.get(sibling)}" give {", ".join(others)}'
-                    if others else ""
-                )
-                raise MissionError(
-                    full, f'only applies with {sibling} = "{wanted}": remove it{fix}'
-                )
-            continue
+        if key.only_when:
+            sibling, wanted = key.only_when
+            if f"{where}.{sibling}" in problems.refused_keys():
+                continue
+            if values.get(sibling) != wanted:
+                if key.name in table:
+                    others = [k.name for k in section.keys
+                              if k.only_when == (sibling, values.get(sibling))]
+                    fix = (
+                        f'; with {sibling} = "{values.get(sibling)}" give {", ".join(others)}'
+                        if others else ""
+                    )
+                    problems.add(full, f'only applies with {sibling} = "{wanted}": remove it{fix}')
+                continue
         if key.name not in table:
             if key.required:
-                raise MissionError(
-                    full,
-                    f"missing: add {key.name} = {key.example or key.kind.example}"
-                    + (f"  ({key.unit}, {key.doc})" if key.unit else f"  ({key.doc})"),
-                )
+                if key.name not in misspelled:
+                    problems.add(
+                        full,
+                        f"missing: add {key.name} = {key.example or key.kind.example}"
+                        + (f"  ({key.unit}, {key.doc})" if key.unit else f"  ({key.doc})"),
+                    )
+                continue
             values[key.name] = key.default
             if not key.labels_only:
                 defaults.append(full)
@@ -582,43 +659,53 @@ def _check_table(section: Section, table: Any, where: str) -> tuple[dict[str, An
             values[key.name] = key.kind.parse(table[key.name])
         except _WrongValue as exc:
             unit = f" in {key.unit}" if key.unit else ""
-            raise MissionError(
+            problems.add(
                 full,
                 f"must be {key.kind.describe}{unit}, {exc}; "
                 f"e.g. {key.name} = {key.example or key.kind.example}",
-            ) from None
+            )
     return values, defaults
 
 
-def _check_schema(raw: dict[str, Any]) -> tuple[dict[str, Any], list[str]]:
+def _check_schema(raw: dict[str, Any], problems: _Problems) -> tuple[dict[str, Any], list[str]]:
+    """Every section's accepted values (a refused key is absent) and the defaults taken."""
     known = [s.name for s in SCHEMA]
+    misspelled: set[str] = set()
     for name in raw:
         if name not in known:
-            raise MissionError(
+            problems.add(
                 name, f"unknown section. {_suggest(name, known, 'sections')} (docs/MISSION.md)"
             )
+            close = _near_miss(name, known)
+            if close is not None and close not in raw:
+                misspelled.add(close)
     values: dict[str, Any] = {}
     defaults: list[str] = []
     for section in SCHEMA:
-        if section.name not in raw:
+        if section.name not in raw and not section.optional:
             shape = f"[[{section.name}]]" if section.array else f"[{section.name}]"
-            if not section.optional:
-                raise MissionError(section.name, f"missing: add a {shape} table (docs/MISSION.md)")
+            if section.name not in misspelled:
+                problems.add(section.name, f"missing: add a {shape} table (docs/MISSION.md)")
+            values[section.name] = [] if section.array else {}
+            continue
         table = raw.get(section.name, {})
         if section.array:
+            rows = []
             if not isinstance(table, list) or not all(isinstance(t, dict) for t in table):
-                raise MissionError(
+                problems.add(
                     section.name,
                     f"must be an array of tables: write each one as [[{section.name}]]",
                 )
-            rows = []
-            for i, entry in enumerate(table):
-                row, row_defaults = _check_table(section, entry, f"{section.name}[{i}]")
-                rows.append(row)
-                defaults += row_defaults
+            else:
+                for i, entry in enumerate(table):
+                    row, row_defaults = _check_table(section, entry, f"{section.name}[{i}]",
+                                                     problems)
+                    rows.append(row)
+                    defaults += row_defaults
             values[section.name] = rows
         else:
-            values[section.name], section_defaults = _check_table(section, table, section.name)
+            values[section.name], section_defaults = _check_table(
+                section, table, section.name, problems)
             defaults += section_defaults
     return values, defaults
 
@@ -640,8 +727,50 @@ def _config_error(exc: ConfigError, values: dict[str, Any], extra: str = "") -> 
     return MissionError(key, f"{exc.reason}{shown}{extra}")
 
 
-def _build(values: dict[str, Any], defaults: list[str], text: str, path: Path | None) -> Mission:
+def _has(values: dict[str, Any], *keys: str) -> bool:
+    """True if the schema accepted every one of ``keys`` (``section.name``)."""
+    for key in keys:
+        section, _, name = key.partition(".")
+        if name not in values.get(section, {}):
+            return False
+    return True
+
+
+#: Rules that combine keys of one mission, run in order on what the schema accepted. Each is
+#: ``rule(values, problems)`` and reports with ``problems.add(key, message)``; it runs only if
+#: the schema accepted every key it names in :func:`_rule` (a refused key is already reported).
+RULES: list[Callable[[dict[str, Any], _Problems], None]] = []
+
+
+def _rule(*needs: str) -> Callable[[Callable[[dict[str, Any], _Problems], None]],
+                                   Callable[[dict[str, Any], _Problems], None]]:
+    """Register a rule that needs the mission keys ``needs`` (``section.name``)."""
+
+    def register(check: Callable[[dict[str, Any], _Problems], None]):
+        def guarded(values: dict[str, Any], problems: _Problems) -> None:
+            if _has(values, *needs):
+                check(values, problems)
+
+        guarded.__name__ = guarded.__qualname__ = check.__name__
+        guarded.__doc__ = check.__doc__
+        RULES.append(guarded)
+        return check
+
+    return register
+
+
+_CURVE_KEYS = ("curve.kind", "curve.center", "curve.rotation_deg", "curve.direction")
+_LAW_KEYS = tuple(f"law.{k.name}" for k in LAW.keys)
+
+
+def _curve_spec(values: dict[str, Any], problems: _Problems) -> tuple[CurveSpec, Curve] | None:
+    """The curve, or None if the schema or the C core refused it (reported)."""
+    if not _has(values, *_CURVE_KEYS):
+        return None
     c = values["curve"]
+    axes = ("radius",) if c["kind"] == "circle" else ("a", "b")
+    if not _has(values, *(f"curve.{a}" for a in axes)):
+        return None
     radius = c.get("radius")
     spec = CurveSpec(
         kind=c["kind"],
@@ -652,23 +781,40 @@ def _build(values: dict[str, Any], defaults: list[str], text: str, path: Path | 
         direction=c["direction"],
     )
     try:
-        curve = Curve(spec)
+        return spec, Curve(spec)
     except ConfigError as exc:
-        raise _config_error(exc, values) from None
+        error = _config_error(exc, values)
+        problems.add(error.key, error.reason)
+        return None
 
+
+def _check_names(values: dict[str, Any], problems: _Problems) -> None:
     rows = values["agents"]
-    if not rows:
-        raise MissionError("agents", "the mission has no agents: add an [[agents]] table per agent")
+    if not rows and not problems.refused("agents"):
+        problems.add("agents", "the mission has no agents: add an [[agents]] table per agent")
     seen: dict[str, int] = {}
     for i, row in enumerate(rows):
+        if "name" not in row:
+            continue
         if row["name"] in seen:
-            raise MissionError(
+            problems.add(
                 f"agents[{i}].name",
                 f'"{row["name"]}" is already the name of agents[{seen[row["name"]]}]: '
                 "give every agent its own name",
             )
-        seen[row["name"]] = i
+        else:
+            seen[row["name"]] = i
 
+
+def _law(values: dict[str, Any], curve: tuple[CurveSpec, Curve] | None,
+         problems: _Problems) -> tuple[LawConfig, Law] | None:
+    """The law the C core accepts, or None if it or its inputs were refused (reported)."""
+    rows = values["agents"]
+    if curve is None or not rows or not _has(values, *_LAW_KEYS):
+        return None
+    if any(problems.refused(k) for k in _LAW_KEYS):
+        return None  # a rule refused a law value: the C core would only repeat it
+    spec, shape = curve
     law_values = values["law"]
     config = LawConfig(
         curve=spec,
@@ -684,35 +830,53 @@ def _build(values: dict[str, Any], defaults: list[str], text: str, path: Path | 
         sampled_correction=law_values["sampled_correction"],
     )
     try:
-        law = Law(config)
+        return config, Law(config)
     except ConfigError as exc:
         extra = ""
         if exc.field == "law.u_max":
-            floor = law_values["speed"] * curve.kappa_max
+            floor = law_values["speed"] * shape.kappa_max
             extra = (
                 f"; here speed * kappa_max = {floor:.4g} rad/s: raise law.u_max to at least "
                 f"that (about 1.5x is recommended) or remove it to take the default"
             )
-        raise _config_error(exc, values, extra) from None
+        error = _config_error(exc, values, extra)
+        problems.add(error.key, error.reason)
+        return None
 
-    agents = tuple(
-        AgentStart(row["name"], row["x"], row["y"], math.radians(row["heading_deg"]))
-        for row in rows
-    )
-    delta = law_values["delta"]
+
+def _check_starts(values: dict[str, Any], curve: tuple[CurveSpec, Curve] | None,
+                  law: tuple[LawConfig, Law] | None, problems: _Problems) -> list[float]:
+    """Each agent's initial |e| (m); a start outside the tube is a problem."""
+    if curve is None or law is None:
+        return []
+    delta = values["law"]["delta"]
     initial_e = []
-    for i, agent in enumerate(agents):
-        e = law.tube_error((agent.x, agent.y, agent.theta))
+    for i, row in enumerate(values["agents"]):
+        if not all(k in row for k in ("name", "x", "y", "heading_deg")):
+            continue
+        agent = AgentStart(row["name"], row["x"], row["y"], math.radians(row["heading_deg"]))
+        e = law[1].tube_error((agent.x, agent.y, agent.theta))
         if not e < delta:
-            raise MissionError(
+            problems.add(
                 f"agents[{i}]",
                 f'agent "{agent.name}" starts |e| = {e:.3f} m from the contact point of its '
                 f"heading, which is not less than law.delta = {delta:g} m, so the tube "
-                f"guarantee does not hold. {_start_fix(curve, agent, delta)}",
+                f"guarantee does not hold. {_start_fix(curve[1], agent, delta)}",
             )
         initial_e.append(e)
+    return initial_e
 
-    _check_flight(values)
+
+def _build(values: dict[str, Any], defaults: list[str], text: str, path: Path | None,
+           problems: _Problems) -> Mission:
+    for rule in RULES:
+        rule(values, problems)
+    curve = _curve_spec(values, problems)
+    _check_names(values, problems)
+    law = _law(values, curve, problems)
+    initial_e = _check_starts(values, curve, law, problems)
+    problems.raise_if_any()
+    assert curve is not None and law is not None  # every refusal above is a problem
 
     s = values["sim"]
     sim = SimSettings(
@@ -722,9 +886,12 @@ def _build(values: dict[str, Any], defaults: list[str], text: str, path: Path | 
         seed=s["seed"],
     )
     return Mission(
-        curve=spec,
-        law=config,
-        agents=agents,
+        curve=curve[0],
+        law=law[0],
+        agents=tuple(
+            AgentStart(row["name"], row["x"], row["y"], math.radians(row["heading_deg"]))
+            for row in values["agents"]
+        ),
         initial_e=tuple(initial_e),
         sim=sim,
         values=values,
@@ -752,41 +919,57 @@ def _start_fix(curve: Curve, agent: AgentStart, delta: float) -> str:
     )
 
 
-def _check_flight(values: dict[str, Any]) -> None:
-    """Rules of [flight], [safety] and [mocap] that involve more than one key."""
-    flight, safety, mocap = values["flight"], values["safety"], values["mocap"]
-    if not 10.0 <= flight["telemetry_hz"] <= 100.0:
-        raise MissionError(
-            "flight.telemetry_hz",
-            f"must be between 10 and 100 Hz (log blocks run in 10 ms steps), "
-            f"got {flight['telemetry_hz']:g}",
-        )
-    if flight["pose_rate_hz"] > 500.0:
-        raise MissionError(
-            "flight.pose_rate_hz",
-            f"{flight['pose_rate_hz']:g} Hz per drone is more than a radio carries: use at most "
-            "500 (100 is usual)",
-        )
-    lo, hi = safety["arena_min"], safety["arena_max"]
+# --- rules of [flight], [safety] and [mocap] (keys of one section or more) --------------------
+
+
+@_rule("flight.telemetry_hz")
+def _check_telemetry_rate(values: dict[str, Any], problems: _Problems) -> None:
+    rate = values["flight"]["telemetry_hz"]
+    if not 10.0 <= rate <= 100.0:
+        problems.add("flight.telemetry_hz",
+                     f"must be between 10 and 100 Hz (log blocks run in 10 ms steps), "
+                     f"got {rate:g}")
+
+
+@_rule("flight.pose_rate_hz")
+def _check_pose_rate(values: dict[str, Any], problems: _Problems) -> None:
+    rate = values["flight"]["pose_rate_hz"]
+    if rate > 500.0:
+        problems.add("flight.pose_rate_hz",
+                     f"{rate:g} Hz per drone is more than a radio carries: use at most "
+                     "500 (100 is usual)")
+
+
+@_rule("safety.arena_min", "safety.arena_max")
+def _check_arena(values: dict[str, Any], problems: _Problems) -> None:
+    lo, hi = values["safety"]["arena_min"], values["safety"]["arena_max"]
     if (lo is None) != (hi is None):
         given, other = ("arena_min", "arena_max") if lo is not None else ("arena_max", "arena_min")
-        raise MissionError(f"safety.{other}", f"missing: safety.{given} is given, so give both "
-                                              "corners of the arena box")
+        problems.add(f"safety.{other}", f"missing: safety.{given} is given, so give both "
+                                        "corners of the arena box")
     if lo is not None and hi is not None:
         for axis, a, b in zip("xyz", lo, hi, strict=True):
             if not a < b:
-                raise MissionError(
+                problems.add(
                     "safety.arena_max",
                     f"the arena's {axis} range is empty: arena_min {axis} = {a:g} m is not below "
                     f"arena_max {axis} = {b:g} m",
                 )
-        height = flight["height_m"]
-        if not lo[2] < height < hi[2]:
-            raise MissionError(
-                "flight.height_m",
-                f"{height:g} m is outside the arena's z range {lo[2]:g}..{hi[2]:g} m",
-            )
+
+
+@_rule("safety.arena_min", "safety.arena_max", "flight.height_m")
+def _check_height_in_arena(values: dict[str, Any], problems: _Problems) -> None:
+    lo, hi = values["safety"]["arena_min"], values["safety"]["arena_max"]
+    height = values["flight"]["height_m"]
+    if lo is not None and hi is not None and lo[2] < hi[2] and not lo[2] < height < hi[2]:
+        problems.add("flight.height_m",
+                     f"{height:g} m is outside the arena's z range {lo[2]:g}..{hi[2]:g} m")
+
+
+@_rule("mocap.kind", "mocap.address")
+def _check_mocap(values: dict[str, Any], problems: _Problems) -> None:
+    mocap = values["mocap"]
     if (mocap["kind"] is None) != (mocap["address"] is None):
         missing = "address" if mocap["address"] is None else "kind"
-        raise MissionError(f"mocap.{missing}", "missing: give both mocap.kind and mocap.address "
-                                               '(e.g. kind = "qtm", address = "192.168.1.10")')
+        problems.add(f"mocap.{missing}", "missing: give both mocap.kind and mocap.address "
+                                         '(e.g. kind = "qtm", address = "192.168.1.10")')

@@ -21,8 +21,13 @@ _err = Console(stderr=True, highlight=False)
 
 
 def fail(message: str, code: int = EXIT_USER_ERROR) -> NoReturn:
-    """Print ``error: message`` on stderr and exit with ``code``."""
-    _err.print(Text(f"error: {message}"), soft_wrap=True)
+    """Print ``error: message`` on stderr and exit with ``code``.
+
+    A message of several lines (a mission with several problems) prints one
+    ``error:`` line per problem.
+    """
+    for line in message.splitlines() or [""]:
+        _err.print(Text(f"error: {line}"), soft_wrap=True)
     raise typer.Exit(code)
 
 

@@ -73,7 +73,7 @@ def serve_command(
     try:
         loaded = load_mission(mission)
     except MissionError as exc:
-        fail(f"{exc}".replace("\n", " "))
+        fail(str(exc))
     n = len(loaded.agents) if count is None else count
     if not 1 <= n <= MAX_DRONES:
         fail(f"--count must be 1..{MAX_DRONES}, not {n}")
