@@ -17,4 +17,7 @@ APP = Path(__file__).resolve().parents[2] / "firmware" / "app_phasebal"
 def test_that_arm_check_passes_without_double_precision_helpers():
     proc = subprocess.run(["make", "-C", str(APP), "arm-check"], capture_output=True, text=True)
     assert proc.returncode == 0, proc.stdout + proc.stderr
-    assert "9 file(s) clean for Cortex-M4F" in proc.stdout
+    sources = subprocess.run(["make", "-s", "-C", str(APP), "sources"], capture_output=True,
+                             text=True, check=True).stdout.split()
+    assert len(sources) >= 9
+    assert f"{len(sources)} file(s) clean for Cortex-M4F" in proc.stdout

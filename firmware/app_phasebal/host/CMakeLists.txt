@@ -5,16 +5,20 @@
 set(APP_SRC ${CMAKE_CURRENT_SOURCE_DIR}/../src)
 set(PROTOCOL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../../../protocol)
 
+# The app's sources: the one list in src/Kbuild (`obj-y += NAME.o`), the same
+# lines the firmware build and arm-check take.
+file(STRINGS ${APP_SRC}/Kbuild APP_KBUILD_LINES REGEX "^obj-y[ \t]*\\+=")
+set(APP_SOURCES)
+foreach(line IN LISTS APP_KBUILD_LINES)
+  if(NOT line MATCHES "^obj-y[ \t]*\\+=[ \t]*([A-Za-z0-9_]+)\\.o[ \t]*$")
+    message(FATAL_ERROR "src/Kbuild: '${line}': write one `obj-y += NAME.o` per line")
+  endif()
+  list(APPEND APP_SOURCES ${APP_SRC}/${CMAKE_MATCH_1}.c)
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${APP_SRC}/Kbuild)
+
 add_library(phasebal_app SHARED
-  ${APP_SRC}/app_phasebal.c
-  ${APP_SRC}/mission_fsm.c
-  ${APP_SRC}/mission_link.c
-  ${APP_SRC}/peer_table.c
-  ${APP_SRC}/wire_codec.c
-  ${APP_SRC}/pb_math.c
-  ${APP_SRC}/pb_status.c
-  ${APP_SRC}/curve.c
-  ${APP_SRC}/phase_law.c
+  ${APP_SOURCES}
   ${CMAKE_CURRENT_SOURCE_DIR}/src/host_platform.c
 )
 target_compile_definitions(phasebal_app PRIVATE PB_HOST_PLATFORM)
