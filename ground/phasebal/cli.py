@@ -177,6 +177,10 @@ def _print_summary(summary: dict[str, Any], out_dir: Path) -> None:
 def _run(mission_loader, out_dir: Path, stack: Stack = Stack.law) -> None:
     try:
         mission = mission_loader()
+        if stack is Stack.app:
+            from .flight.config import check_app_rate
+
+            check_app_rate(mission)
     except MissionError as exc:
         fail(f"{exc}")
     writable_run_dir(out_dir)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import struct
 import time
 
 import pytest
@@ -68,7 +69,9 @@ class FakeBootloader:
 
 def test_that_flash_hands_the_binary_to_cflibs_bootloader(tmp_path):
     binary = tmp_path / "cf2.bin"
-    binary.write_bytes(b"\x00" * 1024)
+    # A minimal Crazyflie 2.x image: vector table (stack in RAM, Thumb handlers after 0x08004000).
+    binary.write_bytes(struct.pack("<4I", 0x2001FFFF, 0x08004101, 0x08004201, 0x08004201)
+                       + bytes(32 * 1024))
     uris = ["radio://0/80/2M/E7E7E7E701", "radio://0/80/2M/E7E7E7E702"]
     FakeBootloader.calls = []
     flash(binary, uris, bootloader_factory=FakeBootloader)
@@ -83,6 +86,7 @@ def test_that_flash_refuses_a_missing_binary_and_virtual_links(tmp_path):
                                       "radio://0/80/2M/E7E7E7E701"], catch_exceptions=False)
     assert result.exit_code == 2 and "does not exist" in result.output
     binary = tmp_path / "cf2.bin"
-    binary.write_bytes(b"\x01")
+    binary.write_bytes(struct.pack("<4I", 0x2001FFFF, 0x08004101, 0x08004201, 0x08004201)
+                       + bytes(32 * 1024))
     with pytest.raises(FlashError, match="only radio links"):
         flash(binary, ["udp://127.0.0.1:19850"], bootloader_factory=FakeBootloader)

@@ -58,6 +58,20 @@
 #define STATUS_PERIOD_MS 250u
 /** Control period before a mission sets one (and while idle), ms. */
 #define IDLE_PERIOD_MS 20u
+/** The control period is a whole number of 1 ms FreeRTOS ticks, from
+ *  CONTROL_PERIOD_MIN_MS to CONTROL_PERIOD_MAX_MS: law.rate_hz = 1000 / k Hz
+ *  for whole k in 2..20 (500 Hz down to 50 Hz). A whole number of ticks keeps
+ *  the sampling uniform and the law's period (1 / rate_hz, which the virtual
+ *  heading integrates with) the period that is flown; a truncated period ran
+ *  400 Hz at 500 Hz and 600 Hz at 1 kHz. 20 ms keeps the streamed setpoints
+ *  well inside the commander's 500 ms watchdog; 2 ms leaves the app task
+ *  (priority 1) a tick for its beacons and the app channel between steps.
+ *  The ground refuses other rates at load with the same rule
+ *  (ground/phasebal/flight/config.py). */
+#define CONTROL_PERIOD_MIN_MS 2u
+#define CONTROL_PERIOD_MAX_MS 20u
+/** ms, how far 1000 / rate_hz may be from a whole tick (float rounding of e.g. 333.333 Hz). */
+#define CONTROL_PERIOD_TOLERANCE_MS 0.0001f
 /** Landing duration when no mission set one (s): a landing requested before any
  *  configuration was accepted (the mission's PB_CFG_TIMING land_s otherwise). */
 #define LAND_DURATION_UNCONFIGURED_S 2.5f
@@ -212,6 +226,23 @@ static void sendFrame(uint8_t* frame, size_t len) {
   }
 }
 
+/* The control period (ms, whole ticks) of law.rate_hz, or 0 when the app does
+ * not run that rate (NaN and infinities included). */
+static uint32_t controlPeriodMs(float rateHz) {
+  if (!(rateHz > 0.0f && rateHz < 1.0e6f)) {
+    return 0u;
+  }
+  const float exact = 1000.0f / rateHz;
+  if (!(exact > (float)CONTROL_PERIOD_MIN_MS - 0.5f && exact < (float)CONTROL_PERIOD_MAX_MS + 0.5f)) {
+    return 0u;
+  }
+  const uint32_t whole = (uint32_t)(exact + 0.5f);
+  if (fabsf(exact - (float)whole) > CONTROL_PERIOD_TOLERANCE_MS) {
+    return 0u;
+  }
+  return whole;
+}
+
 /* Mission configuration -> law + state machine, every field checked. */
 static int32_t acceptMission(const pbMissionConfig_t* cfg, float nowS) {
   if (pbFsmIsAirborne(&fsm)) {
@@ -223,8 +254,9 @@ static int32_t acceptMission(const pbMissionConfig_t* cfg, float nowS) {
   if (status != PB_OK) {
     return status;
   }
-  if (cfg->law.rateHz < 50.0f) {
-    return PB_APP_ERR_RATE_LOW;
+  const uint32_t period = controlPeriodMs(cfg->law.rateHz);
+  if (period == 0u) {
+    return PB_APP_ERR_RATE;
   }
   if (cfg->agentIndex < 0 || cfg->agentIndex >= cfg->law.nAgents) {
     return PB_APP_ERR_AGENT_INDEX;
@@ -264,10 +296,7 @@ static int32_t acceptMission(const pbMissionConfig_t* cfg, float nowS) {
   law = candidate;
   mission = *cfg;
   haveMission = true;
-  periodMs = (uint32_t)(1000.0f / cfg->law.rateHz);
-  if (periodMs < 1u) {
-    periodMs = 1u;
-  }
+  periodMs = period;
   const uint32_t now = xTaskGetTickCount();
   (void)pbPeerTableInit(&peerTable, cfg->law.nAgents, cfg->agentIndex, now);
   pbLinkSetAgent(&link, cfg->agentIndex);

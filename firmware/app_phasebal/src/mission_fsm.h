@@ -64,7 +64,7 @@ typedef enum {
  */
 typedef enum {
   PB_APP_OK = 0,
-  PB_APP_ERR_RATE_LOW = 64,       /**< law.rate_hz below 50 Hz: setpoints would be > 20 ms apart */
+  PB_APP_ERR_RATE = 64,           /**< law.rate_hz not 1000/k Hz for a whole k of 2..20 ticks (app_phasebal.c) */
   PB_APP_ERR_AGENT_INDEX = 65,    /**< agent index not below N */
   PB_APP_ERR_HEIGHT = 66,         /**< height not inside the arena box (or < 0.2 m) */
   PB_APP_ERR_HEADING_MODE = 67,   /**< heading mode neither yaw nor virtual */

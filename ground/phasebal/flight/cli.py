@@ -21,7 +21,7 @@ from ..mission import Mission, MissionError, load_mission, parse_mission
 from ..mocap import MocapError, MocapSource, open_mocap
 from ..user_errors import fail, writable_run_dir
 from .config import FlightConfigError
-from .flash import FlashError, emergency_stop, flash
+from .flash import FlashError, check_binary, emergency_stop, find_binary, flash, stale_sources
 from .preflight import DroneSpec, PreflightError, check_geometry, resolve_drones, resolve_mocap
 from .report import ReportError, failsafe_lines, make_report
 
@@ -187,13 +187,24 @@ def stop(
 
 
 def flash_command(
-    binary: Annotated[Path, typer.Argument(help="cf2.bin (make -C firmware/app_phasebal) or "
-                                                "a release .zip.")],
+    binary: Annotated[Path | None, typer.Argument(
+        help="cf2.bin or a release .zip (default: firmware/app_phasebal/build/cf2.bin, "
+             "built by make -C firmware/app_phasebal).")] = None,
     uri: Annotated[list[str] | None, typer.Option("--uri", help="A drone URI (repeatable).")
                    ] = None,
     swarm: Annotated[Path | None, typer.Option("--swarm", help="crazyflies.yaml.")] = None,
 ) -> None:
     """Flash BINARY through cflib's bootloader to --uri drones or every enabled robot of --swarm."""
+    try:
+        binary = find_binary() if binary is None else binary
+        check_binary(binary)
+    except FlashError as err:
+        fail(str(err))
+    stale = stale_sources(binary)
+    if stale:
+        _err.print(Text(f"note: {binary} is older than {stale[0]}"
+                        f"{f' and {len(stale) - 1} other source(s)' if len(stale) > 1 else ''}: "
+                        "rebuild it if that change should fly"))
     uris = _uris(None, swarm, uri)
     try:
         flash(binary, uris, progress=lambda u, msg, pct: _err.print(Text(f"{u}: {pct:3d}% {msg}")))

@@ -13,6 +13,7 @@ import hashlib
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
+from ..mission import MissionError
 from ..protocol import MissionConfig
 
 if TYPE_CHECKING:
@@ -52,8 +53,54 @@ class FlightPlan:
         return min(0.2, self.heartbeat_timeout_s / 4.0)
 
 
+#: The Crazyflie app's control period is a whole number of 1 ms ticks in this range
+#: (app_phasebal.c CONTROL_PERIOD_MIN_MS / _MAX_MS / _TOLERANCE_MS): law.rate_hz = 1000 / k.
+APP_PERIOD_MS = (2, 20)
+APP_PERIOD_TOLERANCE_MS = 0.0001
+
+
+def app_period_ms(rate_hz: float) -> int | None:
+    """The app's control period (whole ms ticks) for ``rate_hz``, None if it cannot run it."""
+    if not (isinstance(rate_hz, (int, float)) and 0.0 < rate_hz < 1.0e6):
+        return None
+    exact = 1000.0 / rate_hz
+    whole = round(exact)
+    lo, hi = APP_PERIOD_MS
+    if lo <= whole <= hi and abs(exact - whole) <= APP_PERIOD_TOLERANCE_MS:
+        return whole
+    return None
+
+
+def check_app_rate(mission: Mission) -> None:
+    """Refuse a mission whose law.rate_hz the Crazyflie app does not run (fly, sim --stack app).
+
+    The bare law (``sim --stack law``) runs any rate the core accepts; the app
+    steps the law on whole FreeRTOS ticks, so it runs 1000 / k Hz for whole k.
+    """
+    rate = mission.law.rate_hz
+    if app_period_ms(rate) is not None:
+        return
+    lo, hi = APP_PERIOD_MS
+    k = min(max(round(1000.0 / rate), lo), hi) if rate > 0 else hi
+    near = sorted({1000.0 / min(max(j, lo), hi) for j in (k - 1, k, k + 1)})
+    near_text = " or ".join(f"{r:.6g}" for r in near if abs(r - rate) > 1e-9)
+    raise MissionError(
+        "law.rate_hz",
+        f"{rate:g} Hz is not a rate the Crazyflie app runs: it steps the law every whole "
+        f"number of 1 ms ticks, {lo} to {hi}, so law.rate_hz must be 1000/k for a whole k "
+        f"from {lo} to {hi} ({1000 / hi:g} to {1000 / lo:g} Hz, e.g. 50, 100, 125, 200, 250, "
+        f"500); the nearest are {near_text} (sim --stack law runs any rate up to 1000 Hz)",
+        source=str(mission.path) if mission.path else None,
+    )
+
+
 def flight_plan(mission: Mission) -> FlightPlan:
-    """The flight values of ``mission`` (maneuver_s defaults to sim.duration_s)."""
+    """The flight values of ``mission`` (maneuver_s defaults to sim.duration_s).
+
+    Raises :class:`~phasebal.mission.MissionError` when the app cannot run
+    the mission's law.rate_hz (:func:`check_app_rate`).
+    """
+    check_app_rate(mission)
     f, s = mission.values["flight"], mission.values["safety"]
     maneuver = f["maneuver_s"] if f["maneuver_s"] is not None else mission.sim.duration_s
     return FlightPlan(

@@ -45,7 +45,7 @@ ESTIMATOR_KALMAN = 2
 CONTROLLER_PID = 1
 #: App failsafe / configuration codes (app_phasebal README) and what they mean.
 APP_ERRORS = {
-    64: "control rate below 50 Hz",
+    64: "control rate not one the app runs (1000/k Hz, whole k from 2 to 20)",
     65: "agent index out of range",
     66: "height outside the arena or below 0.2 m",
     67: "heading mode unknown",
