@@ -90,15 +90,10 @@ def check(files: list[Path], includes: list[Path], gcc: str = "arm-none-eabi-gcc
             if build.returncode != 0:
                 problems.append(f"{source}: does not compile for Cortex-M4F:\n{build.stderr}")
                 continue
-            nm = subprocess.run(
-                ["arm-none-eabi-nm", "-u", str(obj)], capture_output=True, text=True, check=True
-            )
-            for line in nm.stdout.split("\n"):
-                symbol = line.split()[-1] if line.split() else ""
-                if FORBIDDEN.match(symbol):
-                    problems.append(
-                        f"{source}: references {symbol} (double precision on a float-only FPU)"
-                    )
+            for symbol in forbidden_references(obj):
+                problems.append(
+                    f"{source}: references {symbol} (double precision on a float-only FPU)"
+                )
             problems.extend(_stack_problems(source, obj.with_suffix(".su")))
     return problems
 
@@ -116,6 +111,95 @@ def _stack_problems(source: Path, usage: Path) -> list[str]:
             problems.append(f"{source}: {function} needs {size} bytes of stack "
                             f"(limit {STACK_FRAME_LIMIT}): make the large object static")
     return problems
+
+
+# ---- the real firmware image (cf2.elf of `make -C firmware/app_phasebal`) -------------------
+
+#: crazyflie-firmware's param.h / log.h type codes, by the names the README uses.
+PARAM_TYPES = {0x08: "uint8", 0x00: "int8", 0x09: "uint16", 0x01: "int16", 0x0A: "uint32",
+               0x02: "int32", 0x06: "float"}
+LOG_TYPES = {1: "uint8", 2: "uint16", 3: "uint32", 4: "int8", 5: "int16", 6: "int32",
+             7: "float", 8: "fp16"}
+PARAM_GROUP, PARAM_RONLY, PARAM_EXTENDED, PARAM_PERSISTENT_EXT = 0x80, 0x40, 0x10, 0x01
+
+
+class Elf32:
+    """Just enough of a little-endian ELF32 file: memory by address, symbols by name (nm)."""
+
+    def __init__(self, path: Path, nm: str = "arm-none-eabi-nm"):
+        import struct
+
+        self.path = path
+        self.data = path.read_bytes()
+        if self.data[:4] != b"\x7fELF" or self.data[4] != 1 or self.data[5] != 1:
+            raise ValueError(f"{path} is not a little-endian ELF32 file")
+        shoff, = struct.unpack_from("<I", self.data, 0x20)
+        shentsize, shnum = struct.unpack_from("<HH", self.data, 0x2E)
+        self.sections = []
+        for i in range(shnum):
+            _, kind, _, addr, offset, size = struct.unpack_from("<6I", self.data,
+                                                                 shoff + i * shentsize)
+            if addr and kind != 8:  # SHT_NOBITS (.bss) has no bytes in the file
+                self.sections.append((addr, offset, size))
+        out = subprocess.run([nm, "-S", str(path)], capture_output=True, text=True,
+                             check=True).stdout
+        self.symbols: dict[str, tuple[int, int, str]] = {}
+        for line in out.splitlines():
+            parts = line.split()
+            if len(parts) == 4:
+                self.symbols[parts[3]] = (int(parts[0], 16), int(parts[1], 16), parts[2])
+
+    def read(self, addr: int, size: int) -> bytes:
+        for start, offset, length in self.sections:
+            if start <= addr and addr + size <= start + length:
+                return self.data[offset + addr - start: offset + addr - start + size]
+        raise ValueError(f"0x{addr:08x} is in no loaded section of {self.path}")
+
+    def string(self, addr: int) -> str:
+        for start, offset, length in self.sections:
+            if start <= addr < start + length:
+                raw = self.data[offset + addr - start: offset + length]
+                return raw[: raw.index(b"\0")].decode("ascii")
+        raise ValueError(f"0x{addr:08x} is in no loaded section of {self.path}")
+
+
+def elf_params(elf: Elf32, group: str) -> dict[str, tuple[str, set[str]]]:
+    """The param group's entries in the image: name -> (type, flags {"ronly", "persistent"})."""
+    import struct
+
+    addr, size, _ = elf.symbols[f"__params_{group}"]
+    entries = {}
+    for i in range(size // 20):  # struct param_s: type, extended_type, name, address, cb, getter
+        kind, ext, name_ptr = struct.unpack_from("<BBxxI", elf.read(addr + 20 * i, 20))
+        name = elf.string(name_ptr)
+        if kind & PARAM_GROUP:
+            continue
+        flags = ({"ronly"} if kind & PARAM_RONLY else set()) | (
+            {"persistent"} if kind & PARAM_EXTENDED and ext & PARAM_PERSISTENT_EXT else set())
+        entries[name] = (PARAM_TYPES.get(kind & 0x0F, f"type 0x{kind:02x}"), flags)
+    return entries
+
+
+def elf_logs(elf: Elf32, group: str) -> dict[str, str]:
+    """The log group's entries in the image: name -> type."""
+    import struct
+
+    addr, size, _ = elf.symbols[f"__logs_{group}"]
+    entries = {}
+    for i in range(size // 12):  # struct log_s: type, name, address
+        kind, name_ptr = struct.unpack_from("<BxxxI", elf.read(addr + 12 * i, 12))
+        if kind & PARAM_GROUP:  # LOG_GROUP is 0x80 too
+            continue
+        entries[elf.string(name_ptr)] = LOG_TYPES.get(kind & 0x0F, f"type {kind}")
+    return entries
+
+
+def forbidden_references(obj: Path) -> list[str]:
+    """Double-precision helpers and double math functions that ``obj`` references."""
+    nm = subprocess.run(["arm-none-eabi-nm", "-u", str(obj)], capture_output=True, text=True,
+                        check=True)
+    return [ln.split()[-1] for ln in nm.stdout.splitlines()
+            if ln.split() and FORBIDDEN.match(ln.split()[-1])]
 
 
 def main() -> int:
