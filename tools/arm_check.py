@@ -150,12 +150,14 @@ class Elf32:
                 self.symbols[parts[3]] = (int(parts[0], 16), int(parts[1], 16), parts[2])
 
     def read(self, addr: int, size: int) -> bytes:
+        """``size`` bytes of the image at ``addr``."""
         for start, offset, length in self.sections:
             if start <= addr and addr + size <= start + length:
                 return self.data[offset + addr - start: offset + addr - start + size]
         raise ValueError(f"0x{addr:08x} is in no loaded section of {self.path}")
 
     def string(self, addr: int) -> str:
+        """The NUL-terminated string at ``addr``."""
         for start, offset, length in self.sections:
             if start <= addr < start + length:
                 raw = self.data[offset + addr - start: offset + length]
