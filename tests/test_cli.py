@@ -114,12 +114,20 @@ def test_that_sim_needs_exactly_one_of_a_mission_and_paper(tmp_path):
 
 def test_that_demo_flies_three_virtual_crazyflies_through_cflib_and_reports(tmp_path,
                                                                            monkeypatch):
-    monkeypatch.chdir(tmp_path)
+    import tempfile
+
+    cwd, temp = tmp_path / "cwd", tmp_path / "temp"
+    cwd.mkdir()
+    temp.mkdir()
+    monkeypatch.chdir(cwd)
+    monkeypatch.setattr(tempfile, "tempdir", str(temp))
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
     # The demo's default maneuver is 35 s (wall-clock SITL); a shorter one tests the same path.
     result = run("demo", "--maneuver-s", "15")
     assert result.exit_code == 0, result.output
-    out = tmp_path / "phasebal-demo"
+    assert list(cwd.iterdir()) == []  # nothing left where it ran
+    (out,) = temp.iterdir()  # a fresh dated folder in the temporary directory, printed
+    assert out.name.startswith("phasebal-demo-20") and str(out) in result.output
     summary = json.loads((out / "summary.json").read_text())
     assert summary["parameters"]["curve"]["kind"] == "circle"
     assert summary["stack"] == "flight" and summary["flight"]["outcome"] == "completed"
@@ -127,7 +135,8 @@ def test_that_demo_flies_three_virtual_crazyflies_through_cflib_and_reports(tmp_
     assert summary["max_gap_error_final"] < 0.1
     assert (out / "trajectories.png").read_bytes().startswith(PNG_MAGIC)
     assert (out / "metadata.json").exists() and (out / "mocap.csv").exists()
-    assert "phasebal-demo" in result.output and "virtual Crazyflies" in result.output
+    assert json.loads((out / "run.json").read_text())["kind"] == "flight"
+    assert "virtual Crazyflies" in result.output
 
 
 def _bad_mission(tmp_path: Path) -> Path:
@@ -197,3 +206,159 @@ def test_that_python_m_reports_a_bad_mission_without_a_traceback(tmp_path, modul
     assert proc.returncode == 2
     assert "law.delta" in proc.stderr
     assert "Traceback" not in proc.stderr + proc.stdout
+
+
+# --- the command line itself ----------------------------------------------------------------
+
+
+def test_that_version_names_the_package_the_protocol_and_the_firmware_tag():
+    from phasebal import FIRMWARE_TAG
+    from phasebal.protocol import PROTOCOL_VERSION
+
+    result = run("--version")
+    assert result.exit_code == 0
+    assert result.output.strip() == (f"phasebal {phasebal.__version__} (wire protocol "
+                                     f"v{PROTOCOL_VERSION}, checked against crazyflie-firmware "
+                                     f"{FIRMWARE_TAG})")
+    pyproject = (ROOT / "pyproject.toml").read_text()
+    assert f'version = "{phasebal.__version__}"' in pyproject
+    assert f"tag {FIRMWARE_TAG}" in (ROOT / "firmware" / "app_phasebal" / "README.md").read_text()
+
+
+@pytest.mark.parametrize("command, literal", [
+    (["fly"], "[[agents]]"), (["fly"], "[mocap]"), (["sim"], "--out DIR"), (["demo"], "--out"),
+    (["sitl", "serve"], "--write-swarm"),
+])
+def test_that_help_shows_literal_brackets_and_every_option(command, literal):
+    result = run(*command, "--help")
+    assert result.exit_code == 0
+    assert literal in " ".join(result.output.split()), result.output
+
+
+def test_that_sim_help_marks_out_as_required_and_sim_without_it_exits_2():
+    help_text = " ".join(run("sim", "--help").output.split())
+    assert "--out DIR" in help_text and "[required]" in help_text
+    result = run("sim", "--paper", "circle")
+    assert result.exit_code == 2 and "--out" in result.output
+
+
+def test_that_flash_without_a_target_names_its_options_only():
+    result = run("flash", "cf2.bin")
+    assert result.exit_code == 2
+    assert "--uri" in result.output and "--swarm" in result.output
+    assert "MISSION" not in result.output
+
+
+def test_that_stop_that_cannot_open_a_drone_exits_2():
+    result = run("stop", "--uri", "radio://0/80/2M/E7E7E7E7E7")
+    assert result.exit_code == 2, result.output
+    assert result.output.count("error: ") == 1
+
+
+# --- a run directory belongs to one run ------------------------------------------------------
+
+
+def _short_mission(tmp_path: Path, agents_from: str = "circle_paper") -> Path:
+    text = (EXAMPLES / f"{agents_from}.toml").read_text().replace("duration_s = 60",
+                                                                  "duration_s = 4")
+    path = tmp_path / f"{agents_from}_short.toml"
+    path.write_text(text)
+    return path
+
+
+def _error_lines(output: str) -> list[str]:
+    return [line for line in output.splitlines() if line.startswith("error: ")]
+
+
+def test_that_a_second_run_into_the_same_directory_is_refused_in_one_line(tmp_path):
+    mission, out = _short_mission(tmp_path), tmp_path / "run"
+    assert run("sim", str(mission), "--out", str(out)).exit_code == 0
+    first = {p.name: p.read_bytes() for p in out.iterdir()}
+    assert "run.json" in first
+    result = run("sim", str(mission), "--out", str(out))
+    assert result.exit_code == 2
+    (line,) = _error_lines(result.output)
+    assert "already holds a sim of circle_paper_short.toml" in line and "--force" in line
+    assert {p.name: p.read_bytes() for p in out.iterdir()} == first  # untouched
+
+
+def test_that_force_clears_the_other_run_first(tmp_path):
+    mission, out = _short_mission(tmp_path), tmp_path / "run"
+    out.mkdir()
+    for name in ("metadata.json", "mocap.csv", "status.csv", "telemetry.csv"):
+        (out / name).write_text("left by a flight\n")
+    result = run("sim", str(mission), "--out", str(out), "--force")
+    assert result.exit_code == 0, result.output
+    names = {p.name for p in out.iterdir()}
+    assert not names & {"metadata.json", "mocap.csv", "status.csv"}
+    assert json.loads((out / "run.json").read_text())["kind"] == "sim"
+    assert run("report", str(out)).exit_code == 0
+
+
+def test_that_force_refuses_to_clear_a_directory_holding_folders(tmp_path):
+    out = tmp_path / "run"
+    (out / "precious").mkdir(parents=True)
+    (out / "telemetry.csv").write_text("x\n")
+    result = run("sim", str(_short_mission(tmp_path)), "--out", str(out), "--force")
+    assert result.exit_code == 2 and "precious/" in result.output
+    assert (out / "precious").is_dir() and (out / "telemetry.csv").exists()
+
+
+def test_that_a_directory_with_other_files_but_no_run_is_used_and_its_files_kept(tmp_path):
+    out = tmp_path / "notes"
+    out.mkdir()
+    (out / "README.txt").write_text("my notes\n")
+    assert run("sim", str(_short_mission(tmp_path)), "--out", str(out)).exit_code == 0
+    assert (out / "README.txt").read_text() == "my notes\n"
+
+
+def test_that_report_refuses_a_flight_directory_holding_a_simulations_telemetry(tmp_path):
+    """The mix one got before runs claimed their directory: sim into a former flight's."""
+    from phasebal.mission import load_mission
+
+    sim_dir, flight_dir = tmp_path / "sim", tmp_path / "flight"
+    assert run("sim", str(_short_mission(tmp_path)), "--out", str(sim_dir)).exit_code == 0
+    flown = load_mission(EXAMPLES / "circle_paper.toml")
+    flight_dir.mkdir()
+    (flight_dir / "metadata.json").write_text(json.dumps({
+        "format": "phasebal-run/1", "kind": "flight", "outcome": "completed", "reason": "",
+        "mission_text": flown.text, "mission_sha256": flown.sha256,
+        "drones": [{"name": n, "uri": f"udp://127.0.0.1:{19850 + i}", "body": n}
+                   for i, n in enumerate(flown.names)]}))
+    (flight_dir / "telemetry.csv").write_bytes((sim_dir / "telemetry.csv").read_bytes())
+    result = run("report", str(flight_dir))
+    assert result.exit_code == 2
+    (line,) = _error_lines(result.output)
+    assert "mixes files of different runs" in line and "no state column" in line
+    assert "Flight completed" not in result.output
+
+
+def test_that_report_refuses_a_simulation_directory_holding_a_flights_files(tmp_path):
+    out = tmp_path / "run"
+    assert run("sim", str(_short_mission(tmp_path)), "--out", str(out)).exit_code == 0
+    (out / "mocap.csv").write_text("t,body,x,y,z,qx,qy,qz,qw\n")
+    result = run("report", str(out))
+    assert result.exit_code == 2 and "mocap.csv is a flight's" in result.output
+
+
+def test_that_report_refuses_telemetry_of_another_mission(tmp_path):
+    out, other = tmp_path / "run", tmp_path / "other"
+    assert run("sim", str(_short_mission(tmp_path)), "--out", str(out)).exit_code == 0
+    text = _short_mission(tmp_path).read_text().replace('"cf3"', '"cf9"')
+    (tmp_path / "other.toml").write_text(text)
+    assert run("sim", str(tmp_path / "other.toml"), "--out", str(other)).exit_code == 0
+    (out / "telemetry.csv").write_bytes((other / "telemetry.csv").read_bytes())
+    result = run("report", str(out))
+    assert result.exit_code == 2 and "cf9" in result.output
+
+
+def test_that_report_of_a_simulation_uses_the_mission_it_ran_even_after_an_edit(tmp_path):
+    mission, out = _short_mission(tmp_path), tmp_path / "run"
+    assert run("sim", str(mission), "--out", str(out)).exit_code == 0
+    before = json.loads((out / "summary.json").read_text())
+    mission.write_text(mission.read_text().replace("K = 0.5", "K = 0.9"))
+    assert run("report", str(out)).exit_code == 0
+    after = json.loads((out / "summary.json").read_text())
+    assert after["parameters"]["mission_sha256"] == before["parameters"]["mission_sha256"]
+    # The same run re-read from telemetry.csv (written to 9 significant digits).
+    assert after["max_gap_error_final"] == pytest.approx(before["max_gap_error_final"], rel=1e-6)

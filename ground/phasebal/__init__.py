@@ -6,3 +6,5 @@ and runs missions from the ground.
 """
 
 __version__ = "0.1.0"
+#: The crazyflie-firmware release tag whose API the app was built and checked against.
+FIRMWARE_TAG = "2026.08"

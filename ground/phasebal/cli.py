@@ -10,8 +10,11 @@ circle`` runs a packaged paper mission. ``phasebal fly``, ``report``,
 ``stop`` and ``flash`` are the ground station (:mod:`phasebal.flight`);
 ``phasebal demo`` is the whole system: 3 virtual Crazyflies running the app,
 flown through cflib with simulated MoCap, and the report.
-User errors (a bad mission, a missing file, an unwritable directory) print
-one paragraph naming the cause and exit with code 2.
+Exit codes, the same for every command: 0 done; 1 a failure during a run
+(a flight aborted in the air, every drone landed); 2 refused input (a bad
+mission, option or file, an unwritable or foreign run directory, a check
+before take-off: one ``error:`` line per problem naming the cause and the
+fix, nothing flew); 130 interrupted (Ctrl-C or SIGTERM, every drone landed).
 """
 
 from __future__ import annotations
@@ -39,7 +42,7 @@ from .telemetry import (
     telemetry_from_sim,
     write_telemetry_csv,
 )
-from .user_errors import fail, writable_run_dir
+from .user_errors import claim_run_dir, fail
 
 
 class Stack(str, enum.Enum):
@@ -58,11 +61,39 @@ app = typer.Typer(
     add_completion=False,
     no_args_is_help=True,
     pretty_exceptions_show_locals=False,
-    help="Phase-balanced Crazyflie formations on closed curves: simulate and report.",
+    # Plain help: rich markup would eat the literal brackets of [[agents]] and [mocap].
+    rich_markup_mode=None,
+    help="Phase-balanced Crazyflie formations on closed curves: simulate, fly and report. "
+    "Exit codes: 0 done, 1 failure during a run, 2 refused input, 130 interrupted.",
 )
 app.add_typer(sitl_app, name="sitl")
 _out = Console(highlight=False)
 _err = Console(stderr=True, highlight=False)
+
+
+def version_text() -> str:
+    """What ``phasebal --version`` prints: package, protocol and firmware versions."""
+    from . import FIRMWARE_TAG, __version__
+    from .protocol import PROTOCOL_VERSION
+
+    return (f"phasebal {__version__} (wire protocol v{PROTOCOL_VERSION}, "
+            f"checked against crazyflie-firmware {FIRMWARE_TAG})")
+
+
+def _show_version(value: bool) -> None:
+    if value:
+        _out.print(Text(version_text()))
+        raise typer.Exit(0)
+
+
+@app.callback()
+def main(
+    version: Annotated[bool, typer.Option(
+        "--version", callback=_show_version, is_eager=True,
+        help="Print the package version, the wire protocol version and the firmware tag "
+        "it was checked against, and exit.")] = False,
+) -> None:
+    """Phase-balanced Crazyflie formations on closed curves: simulate, fly and report."""
 
 
 def packaged_mission(name: str) -> Mission:
@@ -174,7 +205,7 @@ def _print_summary(summary: dict[str, Any], out_dir: Path) -> None:
     _out.print(Text(f"Report written to {out_dir}/ ({files})"), soft_wrap=True)
 
 
-def _run(mission_loader, out_dir: Path, stack: Stack = Stack.law) -> None:
+def _run(mission_loader, out_dir: Path, stack: Stack = Stack.law, force: bool = False) -> None:
     try:
         mission = mission_loader()
         if stack is Stack.app:
@@ -183,7 +214,7 @@ def _run(mission_loader, out_dir: Path, stack: Stack = Stack.law) -> None:
             check_app_rate(mission)
     except MissionError as exc:
         fail(f"{exc}")
-    writable_run_dir(out_dir)
+    claim_run_dir(out_dir, "sim", mission, force)
     try:
         summary = run_sim(mission, out_dir) if stack is Stack.law else run_app_sim(mission, out_dir)
     except CoreError as exc:
@@ -202,11 +233,13 @@ class Paper(str, enum.Enum):
 
 @app.command()
 def sim(
-    mission: Annotated[
-        Path | None, typer.Argument(help="Mission TOML file (docs/MISSION.md).")
-    ] = None,
     out: Annotated[
-        Path | None, typer.Option("--out", help="Run directory to write (created if missing).")
+        Path, typer.Option("--out", metavar="DIR", help="Run directory to write (created if "
+                           "missing; refused if it holds another run).")
+    ],
+    mission: Annotated[
+        Path | None, typer.Argument(metavar="[MISSION]",
+                                    help="Mission TOML file (docs/MISSION.md).")
     ] = None,
     stack: Annotated[
         Stack,
@@ -221,32 +254,38 @@ def sim(
         typer.Option("--paper", help="Simulate a packaged paper mission instead of MISSION "
                      "(the former bare-law demo is: phasebal sim --paper circle --out DIR)."),
     ] = None,
+    force: Annotated[bool, typer.Option(
+        "--force", help="If --out holds another run, clear it first.")] = False,
 ) -> None:
     """Simulate MISSION and write telemetry.csv, summary.json and plots into --out."""
     if (mission is None) == (paper is None):
         fail("give either a MISSION file or --paper circle|ellipse (not both)")
-    if out is None:
-        fail("give the run directory to write with --out DIR")
     if paper is not None:
         name = PAPER_MISSIONS[0] if paper is Paper.circle else PAPER_MISSIONS[1]
-        _run(lambda: packaged_mission(name), out, stack)
+        _run(lambda: packaged_mission(name), out, stack, force)
     else:
-        _run(lambda: load_mission(mission), out, stack)
+        _run(lambda: load_mission(mission), out, stack, force)
 
 
 @app.command()
 def demo(
+    out: Annotated[Path | None, typer.Option(
+        "--out", metavar="DIR", help="Run directory to write (default: a fresh dated folder "
+        "in the system's temporary directory, printed).")] = None,
+    force: Annotated[bool, typer.Option(
+        "--force", help="If --out holds another run, clear it first.")] = False,
     maneuver_s: Annotated[float, typer.Option("--maneuver-s", hidden=True, min=1.0)] = 35.0,
 ) -> None:
     """The whole system, no hardware: 3 virtual Crazyflies fly the paper's circle through cflib.
 
     Starts virtual Crazyflies running the app, flies them with simulated
     MoCap as `phasebal fly` would (take-off, go-to-start, a 35 s maneuver,
-    landing), writes the report into ./phasebal-demo/ and prints where it is.
+    landing), writes the report into --out (default: a fresh folder in the
+    temporary directory) and prints where it is.
     """
     from .flight.cli import demo_command
 
-    demo_command(maneuver_s)
+    demo_command(maneuver_s, out, force)
 
 
 def _register_ground_station() -> None:

@@ -903,6 +903,27 @@ def _build(values: dict[str, Any], defaults: list[str], text: str, path: Path | 
     )
 
 
+def with_arena(mission: Mission, arena_min: tuple[float, float, float],
+               arena_max: tuple[float, float, float], note: str) -> Mission:
+    """``mission`` with the arena box added to its ``[safety]`` table (it must have none).
+
+    The text gains the two keys (after a ``# note`` comment), so the flown
+    mission's text and hash, recorded with the run, say where the arena came
+    from. Raises :class:`MissionError` if the mission already has an arena.
+    """
+    if mission.values["safety"]["arena_min"] is not None:
+        raise MissionError("safety.arena_min", "the mission already has an arena box")
+    keys = (f"# {note}\n"
+            f"arena_min = [{', '.join(f'{v:g}' for v in arena_min)}]\n"
+            f"arena_max = [{', '.join(f'{v:g}' for v in arena_max)}]\n")
+    header = re.search(r"(?m)^\[safety\][ \t]*(#.*)?\n", mission.text)
+    if header:
+        text = mission.text[:header.end()] + keys + mission.text[header.end():]
+    else:
+        text = mission.text.rstrip("\n") + "\n\n[safety]\n" + keys
+    return parse_mission(text, path=mission.path)
+
+
 def _start_fix(curve: Curve, agent: AgentStart, delta: float) -> str:
     """A concrete fix for a start outside the tube: the heading that minimises |e| there."""
     headings = np.linspace(0.0, 2 * math.pi, 720, endpoint=False)

@@ -13,15 +13,22 @@ Crazyswarm2 users already describe their drones there::
       cf21:
         battery: {voltage_warning: 3.8, voltage_critical: 3.7}   # V
     all: {firmware_params: {...}}
+    arena: {min: [-3.0, -3.0, -0.5], max: [3.0, 3.0, 2.0]}   # m, world frame (phasebal's)
 
 Each enabled robot becomes a :class:`SwarmMember`. Its MoCap rigid body has
 the robot's name, as Crazyswarm2's motion_capture_tracking expects, unless
 the caller maps names otherwise. Every problem is a :class:`SwarmFileError`
 naming the file, the robot or key, and the fix.
+
+``arena`` is phasebal's own key (Crazyswarm2 ignores it): the box the
+drones of this swarm may use, for a mission that gives no ``[safety]``
+arena (:func:`load_swarm_arena`). ``phasebal sitl serve --write-swarm``
+writes it for its virtual room.
 """
 
 from __future__ import annotations
 
+import math
 import re
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -196,6 +203,66 @@ def load_swarm_file(path: str | Path,
     except OSError as exc:
         raise SwarmFileError(f"cannot read swarm file {path}: {exc.strerror or exc}") from None
     return parse_swarm_yaml(text, source=str(path), body_names=body_names)
+
+
+#: An arena box: (lower corner, upper corner), each [x, y, z] in m, world frame.
+Arena = tuple[tuple[float, float, float], tuple[float, float, float]]
+
+
+def parse_swarm_arena(text: str, source: str = "<swarm file>") -> Arena | None:
+    """The ``arena: {min: [x, y, z], max: [x, y, z]}`` of a swarm file, or None without one."""
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError:
+        parse_swarm_yaml(text, source)  # raises the syntax error with its line
+        raise
+    if not isinstance(data, dict) or data.get("arena") is None:
+        return None
+    arena = data["arena"]
+    usage = "write it as 'arena: {min: [x, y, z], max: [x, y, z]}' (m, world frame)"
+    if not isinstance(arena, dict) or set(arena) != {"min", "max"}:
+        raise SwarmFileError(f"{source}: 'arena' must have exactly 'min' and 'max'; {usage}")
+    corners = []
+    for key in ("min", "max"):
+        value = arena[key]
+        if (not isinstance(value, list) or len(value) != 3
+                or not all(isinstance(v, int | float) and not isinstance(v, bool)
+                           and math.isfinite(v) for v in value)):
+            raise SwarmFileError(f"{source}: arena {key} {value!r} must be three finite numbers;"
+                                 f" {usage}")
+        corners.append(tuple(float(v) for v in value))
+    lo, hi = corners
+    for axis, a, b in zip("xyz", lo, hi, strict=True):
+        if not a < b:
+            raise SwarmFileError(f"{source}: the arena's {axis} range is empty (min {a:g} m is "
+                                 f"not below max {b:g} m)")
+    return lo, hi  # type: ignore[return-value]
+
+
+def load_swarm_arena(path: str | Path) -> Arena | None:
+    """The arena of the swarm file at ``path`` (None if it gives none); SwarmFileError."""
+    path = Path(path)
+    try:
+        text = path.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise SwarmFileError(f"cannot read swarm file {path}: {exc.strerror or exc}") from None
+    return parse_swarm_arena(text, source=str(path))
+
+
+def swarm_yaml(robots: list[tuple[str, str, tuple[float, float, float] | None]],
+               arena: Arena | None = None, comment: str = "") -> str:
+    """A crazyflies.yaml (fileversion 3) for ``(name, uri, initial_position)`` robots."""
+    data: dict = {"fileversion": SUPPORTED_FILEVERSION, "robots": {}}
+    for name, uri, position in robots:
+        robot: dict = {"enabled": True, "uri": uri}
+        if position is not None:
+            robot["initial_position"] = [round(float(v), 3) for v in position]
+        data["robots"][name] = robot
+    if arena is not None:
+        data["arena"] = {"min": [round(float(v), 3) for v in arena[0]],
+                         "max": [round(float(v), 3) for v in arena[1]]}
+    head = "".join(f"# {line}\n" for line in comment.splitlines())
+    return head + yaml.safe_dump(data, sort_keys=False, default_flow_style=None)
 
 
 def radio_groups(members: list[SwarmMember]) -> dict[str, list[SwarmMember]]:

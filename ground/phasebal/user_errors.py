@@ -8,7 +8,7 @@ directory.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import NoReturn
+from typing import TYPE_CHECKING, NoReturn
 
 import typer
 from rich.console import Console
@@ -18,6 +18,9 @@ from rich.text import Text
 EXIT_USER_ERROR = 2
 
 _err = Console(stderr=True, highlight=False)
+
+if TYPE_CHECKING:
+    from .mission import Mission
 
 
 def fail(message: str, code: int = EXIT_USER_ERROR) -> NoReturn:
@@ -44,3 +47,19 @@ def writable_run_dir(path: Path) -> Path:
             "Choose another --out directory, or fix its permissions."
         )
     return path
+
+
+def claim_run_dir(path: Path, kind: str, mission: Mission, force: bool = False) -> Path:
+    """Claim ``path`` for a new run (:func:`phasebal.run_dir.claim`), or fail naming the fix."""
+    from .run_dir import RunDirError, claim
+
+    try:
+        claim(path, kind, mission, force=force)
+    except RunDirError as exc:
+        fail(str(exc))
+    except OSError as exc:
+        fail(
+            f"cannot write the run directory {path}: {exc.strerror or exc}. "
+            "Choose another --out directory, or fix its permissions."
+        )
+    return writable_run_dir(path)

@@ -109,3 +109,33 @@ def test_that_each_mistake_names_the_robot_or_key(text, words):
 ])
 def test_that_uris_are_checked_like_cflib_reads_them(uri, ok):
     assert (check_uri(uri) is None) == ok
+
+
+def test_that_the_arena_key_is_read_and_written_back():
+    from phasebal.swarmfile import parse_swarm_arena, swarm_yaml
+
+    assert parse_swarm_arena(GOOD) is None
+    text = GOOD + "arena: {min: [-3, -3.5, -0.5], max: [3, 3.5, 2]}\n"
+    assert parse_swarm_arena(text) == ((-3.0, -3.5, -0.5), (3.0, 3.5, 2.0))
+    assert [m.name for m in parse_swarm_yaml(text)] == ["cf5", "cf7", "sim1"]
+    written = swarm_yaml([("cf1", "udp://127.0.0.1:19850", (0.0, -2.0, 0.0))],
+                         ((-1.0, -2.5, -0.5), (1.0, 1.0, 2.0)), comment="two\nlines")
+    assert written.startswith("# two\n# lines\n")
+    assert parse_swarm_arena(written) == ((-1.0, -2.5, -0.5), (1.0, 1.0, 2.0))
+    (member,) = parse_swarm_yaml(written)
+    assert member.uri == "udp://127.0.0.1:19850" and member.initial_position == (0.0, -2.0, 0.0)
+
+
+@pytest.mark.parametrize("arena, words", [
+    ("[1, 2, 3]", "exactly 'min' and 'max'"),
+    ("{min: [0, 0, 0]}", "exactly 'min' and 'max'"),
+    ("{min: [0, 0], max: [1, 1, 1]}", "three finite numbers"),
+    ("{min: [0, 0, .nan], max: [1, 1, 1]}", "three finite numbers"),
+    ("{min: [0, 2, 0], max: [1, 1, 1]}", "y range is empty"),
+])
+def test_that_a_bad_arena_names_the_key_and_the_fix(arena, words):
+    from phasebal.swarmfile import parse_swarm_arena
+
+    with pytest.raises(SwarmFileError, match="arena") as err:
+        parse_swarm_arena(GOOD + f"arena: {arena}\n", source="crazyflies.yaml")
+    assert words in str(err.value) and str(err.value).startswith("crazyflies.yaml: ")

@@ -1,14 +1,17 @@
 """The flight commands: ``phasebal fly``, ``report``, ``stop``, ``flash``, and the system demo.
 
 Registered on the main ``phasebal`` app by :func:`register`. Exit codes: 0
-done; 1 the flight was aborted in the air (every drone landed, the report
-says why); 2 a user error or a refusal before take-off (one paragraph naming
-the cause, nothing flew); 130 Ctrl-C (every drone landed).
+done; 1 a failure during the run (the flight was aborted in the air, every
+drone landed, the report says why); 2 refused input (a user error or a
+refusal before take-off, including a ``stop`` or ``flash`` that cannot reach
+a drone: one line naming the cause, nothing flew); 130 interrupted (Ctrl-C
+or SIGTERM, every drone landed).
 """
 
 from __future__ import annotations
 
 import signal
+import tempfile
 import time
 from pathlib import Path
 from typing import Annotated, Any
@@ -19,7 +22,7 @@ from rich.text import Text
 
 from ..mission import Mission, MissionError, load_mission, parse_mission
 from ..mocap import MocapError, MocapSource, open_mocap
-from ..user_errors import fail, writable_run_dir
+from ..user_errors import claim_run_dir, fail
 from .config import FlightConfigError
 from .flash import FlashError, check_binary, emergency_stop, find_binary, flash, stale_sources
 from .preflight import DroneSpec, PreflightError, check_geometry, resolve_drones, resolve_mocap
@@ -27,7 +30,8 @@ from .report import ReportError, failsafe_lines, make_report
 
 EXIT_ABORTED = 1
 EXIT_INTERRUPTED = 130
-#: Demo: maneuver (s), arena (m) and run directory.
+#: Demo: maneuver (s), arena (m) and the prefix of its default run directory (in the
+#: system's temporary directory, so that running the demo leaves nothing where it ran).
 DEMO_MANEUVER_S = 35.0
 DEMO_ARENA = ([-3.5, -3.5, -0.5], [3.5, 3.5, 2.0])
 DEMO_DIR = "phasebal-demo"
@@ -36,8 +40,10 @@ _out = Console(highlight=False)
 _err = Console(stderr=True, highlight=False)
 
 
-def _run_dir(out: Path | None, prefix: str) -> Path:
-    return writable_run_dir(out or Path.cwd() / "runs" / time.strftime(f"{prefix}-%Y%m%d-%H%M%S"))
+def _run_dir(out: Path | None, prefix: str, mission: Mission, force: bool = False) -> Path:
+    """Claim ``out`` (default runs/PREFIX-YYYYmmdd-HHMMSS) for a flight of ``mission``."""
+    path = out or Path.cwd() / "runs" / time.strftime(f"{prefix}-%Y%m%d-%H%M%S")
+    return claim_run_dir(path, "flight", mission, force)
 
 
 def print_report(summary: dict[str, Any], run_dir: Path) -> None:
@@ -99,22 +105,54 @@ def _sigterm_as_interrupt() -> Any:
         return None
 
 
+def _with_swarm_arena(mission: Mission, swarm: Path | None) -> Mission:
+    """The mission, with the swarm file's arena if it gives one and the mission none."""
+    if swarm is None:
+        return mission
+    from ..mission import with_arena
+    from ..swarmfile import SwarmFileError, load_swarm_arena
+
+    try:
+        arena = load_swarm_arena(swarm)
+    except SwarmFileError as err:
+        raise PreflightError(f"bad swarm file: {err}") from None
+    if arena is None:
+        return mission
+    safety = mission.values["safety"]
+    if safety["arena_min"] is not None:
+        if (tuple(safety["arena_min"]), tuple(safety["arena_max"])) != arena:
+            raise PreflightError(
+                f"the mission's [safety] arena and the arena of the swarm file {swarm} differ: "
+                "remove one of them (the mission's is used for real rooms, the swarm file's "
+                "is written by phasebal sitl serve --write-swarm)")
+        return mission
+    _err.print(Text(f"arena from the swarm file {swarm}: {list(arena[0])} .. "
+                    f"{list(arena[1])} m"), soft_wrap=True)
+    return with_arena(mission, arena[0], arena[1], f"arena from the swarm file {swarm} "
+                      "(added by phasebal fly)")
+
+
 def fly(
-    mission: Annotated[Path, typer.Argument(help="Mission TOML (docs/MISSION.md).")],
+    mission: Annotated[Path, typer.Argument(metavar="MISSION",
+                                            help="Mission TOML (docs/MISSION.md).")],
     swarm: Annotated[Path | None, typer.Option(
-        "--swarm", help="Crazyswarm2 crazyflies.yaml: enabled robots matched to the agents by "
-        "name (default: uri and body of each [[agents]] table).")] = None,
+        "--swarm", metavar="FILE", help="Crazyswarm2 crazyflies.yaml: enabled robots matched "
+        "to the agents by name (default: uri and body of each [[agents]] table); its arena, "
+        "if any, is used when the mission's [safety] has none.")] = None,
     mocap: Annotated[str | None, typer.Option(
         "--mocap", help="MoCap KIND:ADDRESS, e.g. qtm:192.168.1.10, vicon:HOST, "
         "mock:cf1(0,0,0,1,0,0,0) (default: the mission's [mocap]).")] = None,
     out: Annotated[Path | None, typer.Option(
-        "--out", help="Run directory (default runs/fly-YYYYmmdd-HHMMSS).")] = None,
+        "--out", metavar="DIR", help="Run directory (default runs/fly-YYYYmmdd-HHMMSS; "
+        "refused if it holds another run).")] = None,
     live: Annotated[bool, typer.Option(
         "--live/--no-live", help="Live terminal view (only on a terminal).")] = True,
+    force: Annotated[bool, typer.Option(
+        "--force", help="If --out holds another run, clear it first.")] = False,
 ) -> None:
     """Fly MISSION with real (or virtual) Crazyflies: check, take off, maneuver, land, report."""
     try:
-        m = load_mission(mission)
+        m = _with_swarm_arena(load_mission(mission), swarm)
         drones = resolve_drones(m, swarm)
         spec = resolve_mocap(m, mocap)
         from .config import flight_plan
@@ -122,7 +160,7 @@ def fly(
         check_geometry(m, flight_plan(m))
     except (MissionError, PreflightError, FlightConfigError) as err:
         fail(str(err))
-    run_dir = _run_dir(out, "fly")
+    run_dir = _run_dir(out, "fly", m, force)
     previous = _sigterm_as_interrupt()
     try:
         try:
@@ -141,8 +179,8 @@ def fly(
     raise typer.Exit(code)
 
 
-def report(run_dir: Annotated[Path, typer.Argument(help="A run directory of fly or sim.")]
-           ) -> None:
+def report(run_dir: Annotated[Path, typer.Argument(
+        metavar="RUN_DIR", help="A run directory of fly, sim or demo.")]) -> None:
     """Summary, plots, link and MoCap statistics of a flown (or simulated) run."""
     try:
         summary = make_report(run_dir)
@@ -151,7 +189,8 @@ def report(run_dir: Annotated[Path, typer.Argument(help="A run directory of fly 
     print_report(summary, run_dir)
 
 
-def _uris(mission: Path | None, swarm: Path | None, uri: list[str] | None) -> list[str]:
+def _uris(mission: Path | None, swarm: Path | None, uri: list[str] | None,
+          takes_mission: bool = True) -> list[str]:
     if uri:
         return list(uri)
     try:
@@ -166,11 +205,13 @@ def _uris(mission: Path | None, swarm: Path | None, uri: list[str] | None) -> li
             return [d.uri for d in resolve_drones(load_mission(mission), swarm)]
     except (MissionError, PreflightError) as err:
         fail(str(err))
-    fail("name the drones: --uri URI (repeatable), --swarm crazyflies.yaml, or a MISSION")
+    fail("name the drones: --uri URI (repeatable), --swarm crazyflies.yaml"
+         + (", or a MISSION" if takes_mission else ""))
 
 
 def stop(
-    mission: Annotated[Path | None, typer.Argument(help="Mission whose agents to stop.")] = None,
+    mission: Annotated[Path | None, typer.Argument(
+        metavar="[MISSION]", help="Mission whose agents to stop.")] = None,
     swarm: Annotated[Path | None, typer.Option("--swarm", help="crazyflies.yaml.")] = None,
     uri: Annotated[list[str] | None, typer.Option("--uri", help="A drone URI (repeatable).")
                    ] = None,
@@ -183,11 +224,12 @@ def stop(
         _out.print(Text(f"emergency stop sent to {', '.join(sent)}"))
     if failed:
         fail(f"could not open {', '.join(failed)}: is the radio plugged in (and not held by a "
-              "running phasebal fly: stop that with Ctrl-C, which lands)?", 1)
+             "running phasebal fly: stop that with Ctrl-C, which lands)?")
 
 
 def flash_command(
     binary: Annotated[Path | None, typer.Argument(
+        metavar="[BINARY]",
         help="cf2.bin or a release .zip (default: firmware/app_phasebal/build/cf2.bin, "
              "built by make -C firmware/app_phasebal).")] = None,
     uri: Annotated[list[str] | None, typer.Option("--uri", help="A drone URI (repeatable).")
@@ -205,7 +247,7 @@ def flash_command(
         _err.print(Text(f"note: {binary} is older than {stale[0]}"
                         f"{f' and {len(stale) - 1} other source(s)' if len(stale) > 1 else ''}: "
                         "rebuild it if that change should fly"))
-    uris = _uris(None, swarm, uri)
+    uris = _uris(None, swarm, uri, takes_mission=False)
     try:
         flash(binary, uris, progress=lambda u, msg, pct: _err.print(Text(f"{u}: {pct:3d}% {msg}")))
     except FlashError as err:
@@ -252,16 +294,21 @@ def run_demo(out_dir: Path, maneuver_s: float = DEMO_MANEUVER_S, live: bool = Tr
                            out_dir, live=live)
 
 
-def demo_command(maneuver_s: float = DEMO_MANEUVER_S) -> None:
-    """Body of ``phasebal demo`` (see the main CLI)."""
-    out_dir = _run_dir(Path.cwd() / DEMO_DIR, "demo")
+def demo_command(maneuver_s: float = DEMO_MANEUVER_S, out: Path | None = None,
+                 force: bool = False) -> None:
+    """Body of ``phasebal demo`` (see the main CLI): report into ``out`` or a fresh folder."""
+    if out is None:
+        out = Path(tempfile.mkdtemp(prefix=time.strftime(f"{DEMO_DIR}-%Y%m%d-%H%M%S-")))
+    out_dir = _run_dir(out, "demo", demo_mission(maneuver_s), force)
+    _err.print(Text(f"phasebal demo: the report goes to {out_dir}/"), soft_wrap=True)
     try:
         code = run_demo(out_dir, maneuver_s)
     except PreflightError as err:
         fail(f"the demo could not start: {err}")
     except KeyboardInterrupt:
         fail("interrupted before take-off", EXIT_INTERRUPTED)
-    _out.print(Text(f"Demo report: {out_dir}/summary.json (plots next to it)"))
+    _out.print(Text(f"Demo report: {out_dir}/summary.json (plots next to it; "
+                    f"phasebal report {out_dir} rebuilds it)"), soft_wrap=True)
     raise typer.Exit(code)
 
 

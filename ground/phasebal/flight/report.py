@@ -16,8 +16,9 @@ directory holds:
 - ``status.csv``: every PB_STATUS frame; ``cflib.log``: cflib's own log;
 - ``summary.json`` and the plots: written by this report.
 
-A ``phasebal sim`` run directory (no metadata.json) is re-analysed from its
-summary's mission path.
+A ``phasebal sim`` run directory (no metadata.json) is re-analysed with the
+mission its run.json recorded (or, written before run.json, its summary's
+mission path). The files must be of one run (:func:`phasebal.run_dir.check_together`).
 """
 
 from __future__ import annotations
@@ -33,6 +34,7 @@ import numpy as np
 from ..analysis import SUMMARY_FILE, analyze
 from ..mission import Mission, MissionError, load_mission, parse_mission
 from ..mocap import MocapError, ReplayMocap
+from ..run_dir import RunDirError, check_together, read_run_file
 from ..telemetry import Telemetry, TelemetryError, read_telemetry_csv
 from .link import error_text
 
@@ -49,8 +51,14 @@ def _mission(run_dir: Path, meta: dict[str, Any] | None) -> Mission:
         if meta is not None:
             path = meta.get("mission_path")
             return parse_mission(meta["mission_text"], path=Path(path) if path else None)
+        run = read_run_file(run_dir)
+        if run is not None and run.get("mission_text"):
+            path = run.get("mission_path")
+            return parse_mission(run["mission_text"], path=Path(path) if path else None)
         summary = json.loads((run_dir / SUMMARY_FILE).read_text(encoding="utf-8"))
         path = summary["parameters"]["mission"]
+    except RunDirError as err:
+        raise ReportError(str(err)) from None
     except (OSError, KeyError, ValueError) as err:
         raise ReportError(
             f"{run_dir} is not a phasebal run directory: it has no {METADATA_FILE} (a flight) "
@@ -120,6 +128,12 @@ def make_report(run_dir: str | Path) -> dict[str, Any]:
     except FileNotFoundError:
         telemetry = None
     except TelemetryError as err:
+        raise ReportError(str(err)) from None
+    try:
+        check_together(run_dir, mission, meta,
+                       None if telemetry is None else list(telemetry.columns),
+                       None if telemetry is None else set(telemetry["agent"].tolist()))
+    except RunDirError as err:
         raise ReportError(str(err)) from None
 
     summary: dict[str, Any]

@@ -3,15 +3,20 @@
 One virtual Crazyflie per agent of the mission (or ``--count N``), drone i
 on ``udp://HOST:(BASE_PORT + i)``, each running the app in the lock-step
 swarm simulation; the drones' MoCap is streamed as a QTM RT server on
-``HOST:MOCAP_PORT`` (read it with ``--mocap qtm:HOST:MOCAP_PORT``). It runs
-until SIGINT or SIGTERM and exits 0. Bad input (a missing or invalid
-mission, a port in use, a count out of range) prints one ``error:`` line and
-exits 2.
+``HOST:MOCAP_PORT`` (read it with ``--mocap qtm:HOST:MOCAP_PORT``). It
+prints the drones, the MoCap address, the arena of the virtual room, the
+swarm file (``crazyflies.yaml`` with the drones' URIs and that arena) that
+``phasebal fly MISSION --swarm FILE`` needs (``--write-swarm FILE`` writes
+it) and the ``phasebal fly`` command line. It runs until SIGINT or SIGTERM
+and exits 0. Bad input (a missing or invalid mission, a port in use, a count
+out of range, an unwritable swarm file) prints one ``error:`` line and exits 2.
 """
 
 from __future__ import annotations
 
 import enum
+import math
+import shlex
 from pathlib import Path
 from typing import Annotated
 
@@ -25,6 +30,7 @@ sitl_app = typer.Typer(
     add_completion=False,
     no_args_is_help=True,
     pretty_exceptions_enable=False,
+    rich_markup_mode=None,
     help="Virtual Crazyflies running the app (SITL) that cflib and cfclient connect to.",
 )
 
@@ -38,7 +44,8 @@ class MocapMode(str, enum.Enum):
 
 @sitl_app.command("serve")
 def serve_command(
-    mission: Annotated[Path, typer.Argument(help="Mission TOML file (docs/MISSION.md).")],
+    mission: Annotated[Path, typer.Argument(metavar="MISSION",
+                                            help="Mission TOML file (docs/MISSION.md).")],
     count: Annotated[
         int | None, typer.Option("--count", help="Number of drones (default: one per agent).")
     ] = None,
@@ -62,12 +69,21 @@ def serve_command(
             "hardware; internal: the simulation also injects its MoCap itself.",
         ),
     ] = MocapMode.external,
+    write_swarm: Annotated[
+        Path | None,
+        typer.Option(
+            "--write-swarm", metavar="FILE",
+            help="Also write the swarm file (crazyflies.yaml: the drones' udp:// URIs, pads and "
+            "the virtual room's arena) to FILE, for phasebal fly MISSION --swarm FILE.",
+        ),
+    ] = None,
 ) -> None:
     """Serve one virtual Crazyflie per agent of MISSION until SIGINT/SIGTERM."""
     from ..mission import MissionError, load_mission
+    from ..swarmfile import swarm_yaml
     from .backend import SitlError
     from .qtm_rt_server import QtmRtServer, ServedBody
-    from .server import serve_forever
+    from .server import PortInUseError, serve_forever
     from .virtual_swarm import MAX_DRONES, VirtualSwarm
 
     try:
@@ -94,22 +110,63 @@ def serve_command(
         qtm.start()
     except SitlError as exc:
         swarm.close()
-        fail(str(exc))
+        fail(f"{exc} (--mocap-port {mocap_port}: pass --mocap-port PORT, or 0 for any free "
+             "port)")
     swarm.add_frame_listener(qtm.publish)
+
+    arena = virtual_arena(swarm, loaded)
+    uris = [f"udp://{host}:{base_port + i}" for i in range(n)]
+    text = swarm_yaml(
+        [(name, uri, (px, py, 0.0)) for name, uri, (px, py) in
+         zip(swarm.names, uris, swarm.sim.pads, strict=True)],
+        arena,
+        comment=f"Virtual Crazyflies of: phasebal sitl serve {mission}\n"
+        "arena: the virtual room (m, world frame), used by phasebal fly when the mission "
+        "has none")
+    if write_swarm is not None:
+        try:
+            write_swarm.write_text(text, encoding="utf-8")
+        except OSError as exc:
+            qtm.stop()
+            swarm.close()
+            fail(f"cannot write the swarm file {write_swarm}: {exc.strerror or exc}. "
+                 "Choose another --write-swarm FILE")
+    swarm_arg = str(write_swarm) if write_swarm is not None else "crazyflies.yaml"
+    mocap_arg = (f"qtm:{qtm.host}" if qtm.port == DEFAULT_MOCAP_PORT else f"qtm:{qtm.address}")
 
     def ready(server) -> None:
         for name, uri in zip(swarm.names, server.uris, strict=True):
             print(f"{name} {uri}")
         print(f"mocap qtm:{qtm.address} (QTM RT, bodies {' '.join(swarm.names)}; "
               f"estimators fed {mocap.value}ly)")
+        print(f"arena {list(arena[0])} .. {list(arena[1])} m (the virtual room)")
+        if write_swarm is not None:
+            print(f"swarm file written to {write_swarm}")
+        else:
+            print("swarm file (save it as crazyflies.yaml, or pass --write-swarm FILE):")
+            print("\n".join(f"  {line}" for line in text.splitlines()))
+        print(f"fly: phasebal fly {shlex.quote(str(mission))} --swarm {shlex.quote(swarm_arg)} "
+              f"--mocap {mocap_arg}")
         print("serving; stop with Ctrl-C (SIGINT) or SIGTERM", flush=True)
 
     try:
         serve_forever(swarm.backends, base_port, host, clock=swarm.clock,
                       step_s=step_ms / 1000.0, on_ready=ready)
+    except PortInUseError as exc:
+        fail(f"{exc} (--base-port {base_port}: pass --base-port PORT; drone i uses PORT + i)")
     except SitlError as exc:
         fail(str(exc))
     finally:
         qtm.stop()
         swarm.close()
     print("stopped", flush=True)
+
+
+def virtual_arena(swarm, mission) -> tuple[tuple[float, ...], tuple[float, ...]]:
+    """The virtual room: the swarm simulation's arena (curve, tube, starts and pads, with
+    margins), high enough for the mission's flight height, rounded out to 0.1 m."""
+    lo, hi = swarm.sim.arena_min, swarm.sim.arena_max
+    height = mission.values["flight"]["height_m"]
+    top = max(hi[2], height + 1.0)
+    return (tuple(math.floor(10 * v) / 10 for v in lo),
+            tuple(math.ceil(10 * v) / 10 for v in (hi[0], hi[1], top)))
