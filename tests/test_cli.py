@@ -242,8 +242,9 @@ def test_that_sim_help_marks_out_as_required_and_sim_without_it_exits_2():
     assert result.exit_code == 2 and "--out" in result.output
 
 
-def test_that_flash_without_a_target_names_its_options_only():
-    result = run("flash", "cf2.bin")
+def test_that_flash_without_a_target_names_its_options_only(tmp_path, monkeypatch):
+    monkeypatch.setattr("phasebal.flight.cli.check_binary", lambda binary: None)  # a good image
+    result = run("flash", str(tmp_path / "cf2.bin"))
     assert result.exit_code == 2
     assert "--uri" in result.output and "--swarm" in result.output
     assert "MISSION" not in result.output
