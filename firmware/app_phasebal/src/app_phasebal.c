@@ -512,8 +512,9 @@ static void controlStep(uint32_t now) {
       /* Yaw mode starts with yaw = start heading; virtual mode keeps its yaw. */
       const float yaw = (mission.headingMode == HEADING_MODE_YAW) ? mission.startHeading
                                                                    : logGetFloat(idYaw) * DEG_TO_RAD;
-      if (crtpCommanderHighLevelGoTo(fsm.limits.startX, fsm.limits.startY, fsm.limits.height, yaw,
-                                     out.gotoDurationS, false) != 0) {
+      /* GoTo2 (smooth, not linear): 2026.08 marks crtpCommanderHighLevelGoTo for deprecation. */
+      if (crtpCommanderHighLevelGoTo2(fsm.limits.startX, fsm.limits.startY, fsm.limits.height, yaw,
+                                      out.gotoDurationS, false, false) != 0) {
         pbFsmFailsafe(&fsm, PB_APP_ERR_HL, in.nowS);
       }
       break;

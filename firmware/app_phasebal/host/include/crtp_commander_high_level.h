@@ -20,6 +20,8 @@ int crtpCommanderHighLevelLandYaw(const float absoluteHeight_m, const float dura
 int crtpCommanderHighLevelStop();
 int crtpCommanderHighLevelGoTo(const float x, const float y, const float z, const float yaw,
                                const float duration_s, const bool relative);
+int crtpCommanderHighLevelGoTo2(const float x, const float y, const float z, const float yaw,
+                                const float duration_s, const bool relative, const bool linear);
 bool crtpCommanderHighLevelIsTrajectoryFinished();
 
 #endif /* PB_HOST_CRTP_COMMANDER_HIGH_LEVEL_H */

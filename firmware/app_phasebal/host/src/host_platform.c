@@ -770,6 +770,16 @@ int crtpCommanderHighLevelGoTo(const float x, const float y, const float z, cons
   return 0;
 }
 
+/* The go-to that 2026.08 recommends over crtpCommanderHighLevelGoTo (marked for
+ * deprecation). The host plans only the smooth polynomial: a linear go-to is refused. */
+int crtpCommanderHighLevelGoTo2(const float x, const float y, const float z, const float yaw,
+                                const float duration, const bool relative, const bool linear) {
+  if (linear) {
+    return -1;
+  }
+  return crtpCommanderHighLevelGoTo(x, y, z, yaw, duration, relative);
+}
+
 bool crtpCommanderHighLevelIsTrajectoryFinished() {
   if (!plan.active) {
     return true;
