@@ -88,10 +88,16 @@ def _app(law, mode):
     run = [r for r in result.rows if r["state"] == "RUN"]
     last = max(r["t"] for r in run)
     end_e = max(r["e"] for r in run if r["t"] > last - 5.0)
-    return end_e, gap_error([r["psi"] for r in run if r["t"] == last]), max(r["e"] for r in run)
+    # The last telemetry instant that every agent has a row for (their rows interleave).
+    n = len(ELLIPSE["starts"])
+    by_t: dict[float, dict[str, float]] = {}
+    for r in run:
+        by_t.setdefault(r["t"], {})[r["agent"]] = r["psi"]
+    final = by_t[max(t for t, rows in by_t.items() if len(rows) == n)]
+    return end_e, gap_error(list(final.values())), max(r["e"] for r in run)
 
 
-@pytest.mark.parametrize("k", [2, 3, 7, 13, 20])
+@pytest.mark.parametrize("k", [2, 3, 7, 13, 15, 17, 20])
 def test_that_every_supported_rate_flies_the_virtual_heading_like_the_bare_law(k):
     # 1000/3 and 1000/7 Hz are not whole in Hz or in float: the period must still be k ticks.
     law = dataclasses.replace(ELLIPSE["law"], rate_hz=1000.0 / k)
