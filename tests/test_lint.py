@@ -17,3 +17,16 @@ def test_that_ruff_finds_nothing():
     result = subprocess.run([ruff, "check", "ground", "tests", "tools"], cwd=ROOT,
                             capture_output=True, text=True)
     assert result.returncode == 0, result.stdout + result.stderr
+
+
+def test_that_every_test_is_named_as_a_sentence_in_one_style():
+    """``test_that_<what holds>`` in snake case (ruff's N802 checks the case)."""
+    import ast
+
+    odd = []
+    for path in sorted((ROOT / "tests").rglob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef) \
+                    and node.name.startswith("test") and not node.name.startswith("test_that_"):
+                odd.append(f"{path.relative_to(ROOT)}:{node.lineno} {node.name}")
+    assert not odd, "name tests test_that_...:\n" + "\n".join(odd)

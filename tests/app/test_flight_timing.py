@@ -29,7 +29,7 @@ def _seconds_until(sim, state: str, timeout_s: float) -> float:
 
 
 @pytest.mark.parametrize("takeoff_s", [2.0, 3.0])
-def testThatTheConfiguredTakeoffDurationIsFlown(takeoff_s):
+def test_that_the_configured_takeoff_duration_is_flown(takeoff_s):
     sim = make_sim(takeoff_s=takeoff_s)
     try:
         _configured(sim)
@@ -45,7 +45,7 @@ def testThatTheConfiguredTakeoffDurationIsFlown(takeoff_s):
         sim.close()
 
 
-def testThatTheConfiguredGotoSpeedAndLandingDurationAreFlown():
+def test_that_the_configured_goto_speed_and_landing_duration_are_flown():
     durations = {}
     for goto_speed, land_s in ((0.5, 2.5), (1.0, 4.0)):
         sim = make_sim(goto_speed=goto_speed, land_s=land_s)
@@ -71,7 +71,7 @@ def testThatTheConfiguredGotoSpeedAndLandingDurationAreFlown():
     assert durations[1.0] < 0.6 * durations[0.5]
 
 
-def testThatAnUploadWithoutTheTimingPartIsIncomplete():
+def test_that_an_upload_without_the_timing_part_is_incomplete():
     # What a protocol v1 ground station would send: five parts and a commit.
     sim = make_sim()
     try:
@@ -88,7 +88,7 @@ def testThatAnUploadWithoutTheTimingPartIsIncomplete():
         sim.close()
 
 
-def testThatATimingPartOutOfRangeIsNotHeld():
+def test_that_a_timing_part_out_of_range_is_not_held():
     # A frame the ground's encoder refuses to build (take-off 12 s), forged with a good CRC.
     sim = make_sim()
     try:

@@ -19,7 +19,7 @@ import numpy as np
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "app"))
-from app_flights import ELLIPSE, make_sim  # noqa: E402
+from app_flights import ELLIPSE, make_sim
 from phasebal.cli import app
 from phasebal.flight.config import APP_PERIOD_MS, APP_PERIOD_TOLERANCE_MS, app_period_ms
 from phasebal.sim import AgentStart, simulate

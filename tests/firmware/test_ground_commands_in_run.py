@@ -14,8 +14,8 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "app"))
-from app_flights import fly_to_run, make_sim  # noqa: E402
-from phasebal.protocol import Command  # noqa: E402
+from app_flights import fly_to_run, make_sim
+from phasebal.protocol import Command
 
 PRIORITY_EXTRX = 3
 HEIGHT_TOLERANCE_M = 0.1

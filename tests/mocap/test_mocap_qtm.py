@@ -8,7 +8,7 @@ import pytest
 
 pytest.importorskip("qtm_rt")
 
-from phasebal.mocap import (  # noqa: E402
+from phasebal.mocap import (
     MissingBodyError,
     MocapConnectError,
     QtmMocap,
@@ -16,7 +16,7 @@ from phasebal.mocap import (  # noqa: E402
     open_mocap,
     parse_6d_body_names,
 )
-from phasebal.sitl.qtm_rt_server import IDENTITY, QtmRtServer, ServedBody  # noqa: E402
+from phasebal.sitl.qtm_rt_server import IDENTITY, QtmRtServer, ServedBody
 
 RZ90 = ((0.0, -1.0, 0.0), (1.0, 0.0, 0.0), (0.0, 0.0, 1.0))  # +90 deg about z
 RX180 = ((1.0, 0.0, 0.0), (0.0, -1.0, 0.0), (0.0, 0.0, -1.0))

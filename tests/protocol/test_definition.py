@@ -21,18 +21,18 @@ INCLUDES = [
 
 
 @pytest.mark.parametrize("name", sorted(protocol.MESSAGES))
-def testThatEveryMessageFitsItsChannel(name):
+def test_that_every_message_fits_its_channel(name):
     limit = protocol.P2P_MTU if name in P2P_MESSAGES else protocol.APPCHANNEL_MTU
     assert protocol.frame_size(name) <= limit
     assert protocol.frame_size(name) <= protocol.APPCHANNEL_MTU  # any message may use either link
 
 
-def testThatTheBeaconIsSmallEnoughForTwentyHertzFromEveryDrone():
+def test_that_the_beacon_is_small_enough_for_twenty_hertz_from_every_drone():
     # 17 bytes at 20 Hz is 340 B/s per drone: well within one P2P slot per 50 ms.
     assert protocol.frame_size("PB_BEACON") <= 20
 
 
-def testThatTheHelloMessageIsFrozen():
+def test_that_the_hello_message_is_frozen():
     # A drone and a ground station of any two versions must parse each other's
     # PB_HELLO, so its id, layout and CRC_EXTRA never change.
     hello = protocol.MESSAGES["PB_HELLO"]
@@ -41,7 +41,7 @@ def testThatTheHelloMessageIsFrozen():
     assert hello.crc_extra == 14
 
 
-def testThatAMismatchedDroneIsRefusedWithBothVersionsNamed():
+def test_that_a_mismatched_drone_is_refused_with_both_versions_named():
     theirs = protocol.PROTOCOL_VERSION + 1
     fields = dict(
         protocol_version=theirs,
@@ -59,7 +59,7 @@ def testThatAMismatchedDroneIsRefusedWithBothVersionsNamed():
     )
 
 
-def testThatTheDroneHelloReplyIsAccepted():
+def test_that_the_drone_hello_reply_is_accepted():
     reply = protocol.encode(
         "PB_HELLO",
         dict(
@@ -73,7 +73,7 @@ def testThatTheDroneHelloReplyIsAccepted():
     protocol.check_hello_reply(protocol.decode(reply))
 
 
-def testThatTheSenderNumbersItsFramesAndWraps():
+def test_that_the_sender_numbers_its_frames_and_wraps():
     sender = protocol.Sender(system_id=255)
     sender.seq = 255
     first = protocol.decode(sender.command(7, protocol.Command.HEARTBEAT))
@@ -81,7 +81,7 @@ def testThatTheSenderNumbersItsFramesAndWraps():
     assert (first.seq, second.seq) == (255, 0)
 
 
-def testThatOutOfRangeFieldsAreNotSent():
+def test_that_out_of_range_fields_are_not_sent():
     with pytest.raises(protocol.WireError) as err:
         protocol.encode(
             "PB_BEACON", dict(curve_phase=float("nan"), mission_id=1, sender=0, state=0, flags=0)
@@ -93,7 +93,7 @@ def testThatOutOfRangeFieldsAreNotSent():
         )
 
 
-def testThatAMissionConfigBecomesSixPartsAndACheckedCommit():
+def test_that_a_mission_config_becomes_six_parts_and_a_checked_commit():
     from phasebal.core import CurveSpec, LawConfig
 
     law = LawConfig(
@@ -129,7 +129,7 @@ def testThatAMissionConfigBecomesSixPartsAndACheckedCommit():
     )
 
 
-def testThatTheGeneratedCodeIsUpToDate():
+def test_that_the_generated_code_is_up_to_date():
     stamp = (REPO / "protocol" / "generated" / "c" / "STAMP").read_text()
     import hashlib
 
@@ -149,7 +149,7 @@ def testThatTheGeneratedCodeIsUpToDate():
     assert done.returncode == 0, done.stdout + done.stderr
 
 
-def testThatTheDefinitionValidatesAgainstTheMavlinkSchema():
+def test_that_the_definition_validates_against_the_mavlink_schema():
     pytest.importorskip("lxml")
     done = subprocess.run(
         [
@@ -171,7 +171,7 @@ def testThatTheDefinitionValidatesAgainstTheMavlinkSchema():
 
 
 @pytest.mark.skipif(shutil.which("arm-none-eabi-gcc") is None, reason="arm-none-eabi-gcc missing")
-def testThatTheCodecBuildsForTheCrazyflieWithoutDoubleMath(tmp_path):
+def test_that_the_codec_builds_for_the_crazyflie_without_double_math(tmp_path):
     # The firmware's flags and the forbidden symbols live once, in tools/arm_check.py.
     sys.path.insert(0, str(REPO / "tools"))
     import arm_check
@@ -191,7 +191,7 @@ def testThatTheCodecBuildsForTheCrazyflieWithoutDoubleMath(tmp_path):
     assert set(undefined) - {"U"} <= {"memcpy", "memset"}
 
 
-def testThatTheTimingPartFitsAnAppChannelFrame():
+def test_that_the_timing_part_fits_an_app_channel_frame():
     assert protocol.frame_size("PB_CFG_TIMING") == 22
     assert protocol.CONFIG_PARTS[-1] == "PB_CFG_TIMING" and len(protocol.CONFIG_PARTS) == 6
 
@@ -208,7 +208,7 @@ def testThatTheTimingPartFitsAnAppChannelFrame():
         ("goto_speed", float("inf"), "NOT_FINITE"),
     ],
 )
-def testThatTimingOutsideItsRangeIsNotSent(field, value, reason):
+def test_that_timing_outside_its_range_is_not_sent(field, value, reason):
     fields = dict(takeoff_s=2.0, land_s=2.5, goto_speed=0.5, mission_id=1)
     fields[field] = value
     with pytest.raises(protocol.WireError) as err:

@@ -34,14 +34,14 @@ def _sanitizer_runtime() -> str | None:
 ASAN = _sanitizer_runtime()
 
 
-def testThatTheCDecodersAgreeWithPythonOnFuzzedFrames():
+def test_that_the_c_decoders_agree_with_python_on_fuzzed_frames():
     # The full count runs under the sanitizers; without them it runs here.
     n = 10_000 if ASAN else SANITIZED_INPUTS
     assert wire_fuzz.run(n) >= n
 
 
 @pytest.mark.skipif(ASAN is None, reason="gcc with libasan is needed for the sanitizer build")
-def testThatFuzzedFramesCauseNoSanitizerReport(tmp_path):
+def test_that_fuzzed_frames_cause_no_sanitizer_report(tmp_path):
     lib = tmp_path / "libphasebal_protocol_asan.so"
     cmd = [
         "gcc",

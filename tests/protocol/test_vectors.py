@@ -52,11 +52,11 @@ def pytest_generate_tests(metafunc):
             metafunc.parametrize(key, doc[key], ids=_ids(doc[key]))
 
 
-def testThatTheVectorsAreForThisProtocolVersion():
+def test_that_the_vectors_are_for_this_protocol_version():
     assert json.loads(VECTORS.read_text())["protocol_version"] == protocol.PROTOCOL_VERSION
 
 
-def testThatPythonDecodesEveryValidVectorAndReencodesItByteExact(valid):
+def test_that_python_decodes_every_valid_vector_and_reencodes_it_byte_exact(valid):
     frame = bytes.fromhex(valid["hex"])
     packet = protocol.decode(frame)
     assert packet.name == valid["message"]
@@ -76,7 +76,7 @@ def testThatPythonDecodesEveryValidVectorAndReencodesItByteExact(valid):
     assert again == frame
 
 
-def testThatPymavlinkItselfAgreesWithEveryValidVector(valid):
+def test_that_pymavlink_itself_agrees_with_every_valid_vector(valid):
     frame = bytes.fromhex(valid["hex"])
     mav = gen.MAVLink(None, srcSystem=valid["system_id"], srcComponent=valid["component_id"])
     msg = protocol.MESSAGES[valid["message"]](**valid["fields"])
@@ -84,7 +84,7 @@ def testThatPymavlinkItselfAgreesWithEveryValidVector(valid):
     assert msg.pack(mav) == frame
 
 
-def testThatCDecodesEveryValidVectorAndReencodesItByteExact(valid):
+def test_that_c_decodes_every_valid_vector_and_reencodes_it_byte_exact(valid):
     frame = bytes.fromhex(valid["hex"])
     reason, msg = c_wire.decode(frame)
     assert c_wire.LIB.pbWireReasonName(reason).decode() == "OK"
@@ -101,7 +101,7 @@ def testThatCDecodesEveryValidVectorAndReencodesItByteExact(valid):
     assert reason == protocol.Reason.BUFFER
 
 
-def testThatPythonRejectsEveryInvalidVectorWithItsReason(invalid):
+def test_that_python_rejects_every_invalid_vector_with_its_reason(invalid):
     frame = bytes.fromhex(invalid["hex"])
     reason, field = protocol.check(frame)
     assert (reason.name, field) == (invalid["reason"], invalid["field"])
@@ -110,20 +110,20 @@ def testThatPythonRejectsEveryInvalidVectorWithItsReason(invalid):
     assert err.value.reason == reason
 
 
-def testThatCRejectsEveryInvalidVectorWithItsReason(invalid):
+def test_that_c_rejects_every_invalid_vector_with_its_reason(invalid):
     frame = bytes.fromhex(invalid["hex"])
     reason, msg = c_wire.decode(frame)
     assert c_wire.LIB.pbWireReasonName(reason).decode() == invalid["reason"]
     assert c_wire.field_name(msg) == invalid["field"]
 
 
-def testThatBothCodecsComputeTheSameConfigCrc(config_sequences):
+def test_that_both_codecs_compute_the_same_config_crc(config_sequences):
     for hexframe in config_sequences["frames"]:
         payload = bytes.fromhex(hexframe)[6:-2]
         assert c_wire.LIB.pbWireCrc32(payload, len(payload), 0) == zlib.crc32(payload)
 
 
-def testThatTheDroneAssemblesOnlyACompleteUnmixedConfig(config_sequences):
+def test_that_the_drone_assembles_only_a_complete_unmixed_config(config_sequences):
     assembly = c_wire.Assembly()
     c_wire.LIB.pbWireConfigReset(ctypes.byref(assembly))
     *parts, commit_hex = config_sequences["frames"]
@@ -187,7 +187,7 @@ def testThatTheDroneAssemblesOnlyACompleteUnmixedConfig(config_sequences):
     assert got == want
 
 
-def testThatTheMissionConfigStructMirrorMatchesC():
+def test_that_the_mission_config_struct_mirror_matches_c():
     assert ctypes.sizeof(MissionConfig) == c_wire.LIB.pbWireHostSizeof(4)
 
 
@@ -195,7 +195,7 @@ def _doc():
     return json.loads(VECTORS.read_text())
 
 
-def testThatTheTimingPartHasValidAndInvalidVectors():
+def test_that_the_timing_part_has_valid_and_invalid_vectors():
     doc = _doc()
     timing = [v for v in doc["valid"] if v["message"] == "PB_CFG_TIMING"]
     assert len(timing) >= 2
@@ -204,14 +204,14 @@ def testThatTheTimingPartHasValidAndInvalidVectors():
         assert ("RANGE", field) in refused and ("NOT_FINITE", field) in refused
 
 
-def testThatAVersionOneUploadWithoutTheTimingPartIsIncomplete():
+def test_that_a_version_one_upload_without_the_timing_part_is_incomplete():
     seq = {s["name"]: s for s in _doc()["config_sequences"]}["missing_timing"]
     names = [protocol.decode(bytes.fromhex(f)).name for f in seq["frames"]]
     assert "PB_CFG_TIMING" not in names and names[-1] == "PB_CFG_COMMIT"
     assert seq["result"] == "CONFIG_INCOMPLETE"
 
 
-def testThatTheDroneReportsWhichPartsItHeldWhenIncomplete():
+def test_that_the_drone_reports_which_parts_it_held_when_incomplete():
     # PB_CONFIG_ACK's detail for CONFIG_INCOMPLETE is the parts-held mask; timing is bit 5.
     seq = {s["name"]: s for s in _doc()["config_sequences"]}["missing_timing"]
     assembly = c_wire.Assembly()

@@ -37,7 +37,7 @@ def connected(uri: str, rw_cache: str | None = None, timeout: float = CONNECT_TI
             scf.open_link()
             scf.wait_for_params()
             outcome.append(None)
-        except BaseException as error:  # reported below
+        except BaseException as error:  # noqa: BLE001 - re-raised in the caller's thread below
             outcome.append(error)
 
     opener = threading.Thread(target=open_link, daemon=True)

@@ -68,7 +68,7 @@ def test_that_cflib_scan_finds_the_app_drones_on_the_scan_ports(mission):
         assert set(swarm.uris) <= set(found)
 
 
-def test_that_SyncCrazyflie_connects_to_three_app_drones_at_once(swarm10):
+def test_that_sync_crazyflie_connects_to_three_app_drones_at_once(swarm10):
     with contextlib.ExitStack() as stack:
         links = [stack.enter_context(connected(uri)) for uri in swarm10.uris[:3]]
         assert [scf.cf.platform.get_protocol_version() for scf in links] == [12, 12, 12]

@@ -34,7 +34,7 @@ def test_that_cflib_scan_finds_the_drones_on_the_scan_ports():
 
 
 @pytest.mark.parametrize("drones", [3], indirect=True)
-def test_that_SyncCrazyflie_connects_to_three_drones_at_once(drones):
+def test_that_sync_crazyflie_connects_to_three_drones_at_once(drones):
     with contextlib.ExitStack() as stack:
         links = [stack.enter_context(connected(uri)) for uri in drones.uris]
         assert [scf.cf.platform.get_protocol_version() for scf in links] == [12, 12, 12]

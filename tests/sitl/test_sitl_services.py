@@ -120,7 +120,7 @@ def test_that_a_log_block_over_26_bytes_is_refused_with_e2big(vcf):
     assert reply == bytes([6, 1, errno.E2BIG])
 
 
-def test_that_log_values_convert_to_the_fetch_type_as_in_logRunBlock():
+def test_that_log_values_convert_to_the_fetch_type_as_in_log_run_block():
     raw = struct.pack("<f", -2.75)
     assert convert_log_value(raw, VarType.FLOAT, 6) == struct.pack("<i", -2)
     assert convert_log_value(raw, VarType.FLOAT, LOG_FP16) == struct.pack("<e", -2.75)

@@ -96,7 +96,7 @@ def fly_mission(mission: Mission, drones: list[DroneSpec], mocap: MocapSource, m
 def _sigterm_as_interrupt() -> Any:
     """Make SIGTERM land the swarm like Ctrl-C; returns the previous handler (or None)."""
 
-    def handler(signum, frame):  # noqa: ARG001
+    def handler(signum, frame):
         raise KeyboardInterrupt
 
     try:

@@ -174,7 +174,7 @@ class SitlServer:
         def run() -> None:
             try:
                 future.set_result(fn(*args))
-            except BaseException as error:  # handed to the caller
+            except BaseException as error:  # noqa: BLE001 - handed to the caller, who re-raises it
                 future.set_exception(error)
 
         self._loop.call_soon_threadsafe(run)

@@ -470,7 +470,7 @@ class VirtualCrazyflie:
     def __del__(self) -> None:  # pragma: no cover - best effort
         try:
             self.close()
-        except Exception:
+        except Exception:  # noqa: BLE001 - a finalizer must not raise
             pass
 
 
