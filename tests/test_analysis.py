@@ -6,8 +6,12 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from phasebal.analysis import (
     BALANCED_THRESHOLD_RAD,
+    BALANCED_WINDOW_S,
+    balanced_from,
     gap_error,
     gaps_ahead,
     order_parameter,
@@ -107,6 +111,73 @@ def test_that_convergence_time_is_when_the_gap_error_stays_below_the_threshold()
     expected = 2 * math.log(0.5 / BALANCED_THRESHOLD_RAD)
     assert summary["t_balanced_s"] == pytest.approx(expected, abs=0.03)
     assert summary["balanced_threshold_rad"] == BALANCED_THRESHOLD_RAD
+
+
+def test_that_balanced_from_is_the_start_of_the_first_window_below_the_threshold():
+    t = np.arange(10.0)
+    signal = np.array([5, 4, 0.1, 0.1, 0.1, 0.1, 3, 0.05, 0.01, 0.0])
+    assert balanced_from(t, signal, 1.0, 3.0) == 2.0  # [2, 5] is below; the spike at 6 is later
+    assert balanced_from(t, signal, 1.0, 4.0) is None  # spike at 6; [7, 11] ends late
+    assert balanced_from(t, np.zeros(10), 1.0, 9.0) == 0.0  # the whole run is one window
+    assert balanced_from(t, np.zeros(10), 1.0, 9.5) is None  # a window must fit in the run
+    assert balanced_from(t, np.r_[np.zeros(2), np.nan, np.zeros(7)], 1.0, 3.0) == 3.0  # NaN
+
+
+DT = 0.05
+T_LONG = np.arange(0.0, 60.0 + DT / 2, DT)
+
+
+def _noisy_decay(seed: int, spikes: int, noise: float) -> tuple[np.ndarray, float]:
+    """A gap error decaying as 0.5 exp(-t/1.5) plus noise (up to ``noise`` x the threshold)
+    and ``spikes`` single samples just above the threshold after the decay; returns it and
+    the noise-free crossing time."""
+    rng = np.random.default_rng(seed)
+    clean = 0.5 * np.exp(-T_LONG / 1.5)
+    signal = clean + noise * BALANCED_THRESHOLD_RAD * rng.random(T_LONG.size)
+    crossing = 1.5 * math.log(0.5 / BALANCED_THRESHOLD_RAD)
+    late = np.flatnonzero(T_LONG > crossing + BALANCED_WINDOW_S + 2 * 1.5)
+    signal[rng.choice(late, size=spikes, replace=False)] = 1.05 * BALANCED_THRESHOLD_RAD
+    return signal, crossing
+
+
+@settings(max_examples=60, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), spikes=st.integers(0, 5),
+       noise=st.floats(0.0, 0.5))
+def test_that_single_noisy_samples_after_balance_do_not_move_balanced_from(seed, spikes, noise):
+    """What made three identical demos report 19.4, 18.9 and 42.3 s: the old "below to the
+    end" time jumps to the last spike; the window's start stays at the crossing."""
+    signal, crossing = _noisy_decay(seed, spikes, noise)
+    found = balanced_from(T_LONG, signal, BALANCED_THRESHOLD_RAD)
+    # Noise up to half the threshold delays the crossing by at most 1.5 ln 2 s (decay 1.5 s).
+    assert crossing - DT <= found <= crossing + 1.5 * math.log(2) + DT
+    if spikes:
+        assert settle_time(T_LONG, signal, BALANCED_THRESHOLD_RAD) > crossing + BALANCED_WINDOW_S
+
+
+@settings(max_examples=30, deadline=None)
+@given(seeds=st.lists(st.integers(0, 2**32 - 1), min_size=3, max_size=3, unique=True),
+       noise=st.floats(0.0, 0.5))
+def test_that_three_runs_differing_only_by_noise_agree_within_one_second(seeds, noise):
+    found = [balanced_from(T_LONG, _noisy_decay(s, 3, noise)[0], BALANCED_THRESHOLD_RAD)
+             for s in seeds]
+    assert max(found) - min(found) <= 1.0
+
+
+def test_that_the_summary_names_its_clock_and_counts_times_from_the_start_too():
+    psi = splay(T, 3)
+    psi[:, 1] += 0.5 * np.exp(-T / 2)
+    tel = synthetic(psi, T + 9.0)  # as a flight: the maneuver starts 9 s into the run
+    summary = summarize(tel, delta=1.0)
+    assert summary["clock"] == "sim" and "simulation" in summary["clock_note"]
+    assert summary["t_start_s"] == pytest.approx(9.0)
+    assert summary["t_balanced_after_start_s"] == pytest.approx(
+        summary["t_balanced_s"] - 9.0)
+    assert summary["balanced_window_s"] == BALANCED_WINDOW_S
+    tel.columns["t_recv"] = tel["t"] + 0.01
+    flight = summarize(tel, delta=1.0)
+    assert flight["clock"] == "flight" and "phasebal fly" in flight["clock_note"]
+    with pytest.raises(ValueError, match="clock"):
+        summarize(tel, delta=1.0, clock="wall")
 
 
 def test_that_tube_metrics_and_initial_errors_are_reported_per_agent():

@@ -10,8 +10,17 @@ Metrics (rad, m, s):
 - order parameter ``|p| = |mean_k e^{i psi_k}|``: 0 when balanced, 1 when synchronized;
 - sorted phase gaps: the N gaps between neighbours in phase order (sum 2 pi);
   gap error ``max |gap - 2 pi / N|``: 0 in the splay state (equal spacing);
-- ``t_balanced_s``: the time after which the gap error stays below
-  :data:`BALANCED_THRESHOLD_RAD` to the end of the run (``None`` if it never does);
+- ``t_balanced_s`` ("balanced from"): the start of the first window of
+  :data:`BALANCED_WINDOW_S` over which the gap error stays below
+  :data:`BALANCED_THRESHOLD_RAD` (``None`` if no such window fits in the run).
+  A window, not "below to the end": one noisy sample late in a flight must not
+  move the figure by tens of seconds, and a figure must not depend on how long
+  the run went on;
+- times are on the run's clock (``clock``: ``sim``, s since the simulation
+  started; ``flight``, s since ``phasebal fly`` began the flight, before
+  take-off); ``t_start_s`` is the first analysed sample (the start of the
+  maneuver for the app stack and flights), and ``*_after_start_s`` repeat the
+  times counted from it;
 - ``max_e_over_delta``: the largest |e_k| / delta over the run; below 1 means the
   tube guarantee held.
 """
@@ -34,6 +43,15 @@ if TYPE_CHECKING:
 
 #: rad: a run counts as balanced while the largest gap error is below this.
 BALANCED_THRESHOLD_RAD = 1e-2
+#: s: "balanced from" is the start of the first window this long with the gap error below
+#: the threshold throughout.
+BALANCED_WINDOW_S = 5.0
+#: What ``t`` counts, by the run's clock (see the module docstring).
+CLOCKS = {
+    "sim": "s since the simulation started (sim --stack app: before take-off)",
+    "flight": "s since phasebal fly began the flight (ground clock, before take-off; "
+              "metadata.json's timings_s use it too)",
+}
 #: |p| below which the order parameter counts as settled (MATH.md reference table).
 ORDER_SETTLED = 1e-2
 #: m: max |e| below which the agents count as on the curve (MATH.md reference table).
@@ -156,6 +174,33 @@ def settle_time(t: np.ndarray, signal: np.ndarray, threshold: float) -> float | 
     return float(t[above[-1] + 1])
 
 
+def balanced_from(t: np.ndarray, signal: np.ndarray, threshold: float,
+                  window_s: float = BALANCED_WINDOW_S) -> float | None:
+    """Start (s) of the first window of ``window_s`` over which ``signal`` < ``threshold``.
+
+    Every sample with ``t0 <= t <= t0 + window_s`` must be below (NaN is not);
+    the window must end inside the run. None if no such window exists.
+    """
+    t = np.asarray(t, dtype=float)
+    below = np.asarray(signal) < threshold
+    n = t.size
+    if n == 0:
+        return None
+    # next_bad[i]: the first index >= i whose sample is not below the threshold (n: none).
+    bad = np.flatnonzero(~below)
+    pos = np.searchsorted(bad, np.arange(n))
+    next_bad = np.where(pos < bad.size, bad[np.minimum(pos, max(bad.size - 1, 0))]
+                        if bad.size else n, n)
+    end = np.searchsorted(t, t + window_s * (1 + 1e-12), side="right")  # first index after
+    fits = t + window_s <= t[-1] + 1e-9 * max(1.0, abs(t[-1]))
+    ok = below & fits & (next_bad >= end)
+    return float(t[np.argmax(ok)]) if ok.any() else None
+
+
+def _after(t_event: float | None, t_start: float) -> float | None:
+    return None if t_event is None else float(t_event - t_start)
+
+
 def _stats(values: np.ndarray) -> dict[str, float]:
     return {
         "mean": float(np.mean(values)),
@@ -171,13 +216,20 @@ def summarize(
     delta: float,
     u_max: float | None = None,
     parameters: Mapping[str, Any] | None = None,
+    clock: str | None = None,
 ) -> dict[str, Any]:
     """Headline metrics of a run (JSON-ready dict).
 
     ``delta`` (m) is the tube half-width, ``u_max`` (rad/s) the turn-rate
     limit in effect (for the saturation fraction; None to skip it),
-    ``parameters`` what produced the run (copied under ``"parameters"``).
+    ``parameters`` what produced the run (copied under ``"parameters"``),
+    ``clock`` a key of :data:`CLOCKS` (None: ``flight`` if the telemetry has
+    the flight's ``t_recv`` column, else ``sim``).
     """
+    if clock is None:
+        clock = "flight" if "t_recv" in telemetry.columns else "sim"
+    if clock not in CLOCKS:
+        raise ValueError(f"clock must be one of {sorted(CLOCKS)}, not {clock!r}")
     series = swarm_series(telemetry)
     t, psi, e, u = series.t, series.psi, series.e, series.u
     n = len(series.names)
@@ -197,13 +249,19 @@ def summarize(
             "u_last_window": _stats(u[window, k]),
             "rows_per_s": float(rates[name]),
         }
+    t_balanced = balanced_from(t, err, BALANCED_THRESHOLD_RAD, BALANCED_WINDOW_S)
+    t_order = settle_time(t, p, ORDER_SETTLED)
+    t_tube = settle_time(t, np.max(e, axis=1), TUBE_SETTLED_M)
+    t0 = float(t[0])
     saturated = None
     if u_max is not None:
         saturated = float(np.mean(np.abs(u) >= u_max * (1.0 - 1e-6)))
     return {
         "n_agents": n,
         "names": series.names,
-        "t_start_s": float(t[0]),
+        "clock": clock,
+        "clock_note": CLOCKS[clock],
+        "t_start_s": t0,
         "t_end_s": float(t[-1]),
         "samples": int(t.size),
         "resampled": series.resampled,
@@ -213,11 +271,15 @@ def summarize(
         "gap_target_rad": TWO_PI / n,
         "final_gaps_rad": [float(g) for g in final_gaps],
         "balanced_threshold_rad": BALANCED_THRESHOLD_RAD,
-        "t_balanced_s": settle_time(t, err, BALANCED_THRESHOLD_RAD),
+        "balanced_window_s": BALANCED_WINDOW_S,
+        "t_balanced_s": t_balanced,
+        "t_balanced_after_start_s": _after(t_balanced, t0),
         "order_settled_threshold": ORDER_SETTLED,
-        "t_order_settled_s": settle_time(t, p, ORDER_SETTLED),
+        "t_order_settled_s": t_order,
+        "t_order_settled_after_start_s": _after(t_order, t0),
         "tube_settled_threshold_m": TUBE_SETTLED_M,
-        "t_tube_settled_s": settle_time(t, np.max(e, axis=1), TUBE_SETTLED_M),
+        "t_tube_settled_s": t_tube,
+        "t_tube_settled_after_start_s": _after(t_tube, t0),
         "delta_m": float(delta),
         "max_e_m": float(np.max(e)),
         "max_e_over_delta": float(np.max(e) / delta),

@@ -176,15 +176,25 @@ def _fmt(value: float | None, unit: str = "", digits: int = 3) -> str:
     return f"{value:.{digits}g}{(' ' + unit) if unit else ''}"
 
 
+def _when(summary: dict[str, Any], key: str) -> str:
+    """A time of the summary on the run's clock, and counted from the first analysed sample."""
+    at = summary[f"{key}_s"]
+    if at is None or summary["t_start_s"] == 0.0:
+        return _fmt(at, "s")
+    return f"{_fmt(at, 's')} (maneuver +{_fmt(summary[f'{key}_after_start_s'], 's')})"
+
+
 def _print_summary(summary: dict[str, Any], out_dir: Path) -> None:
-    table = Table(title="phasebal run", show_header=True, title_justify="left")
+    table = Table(title="phasebal run", show_header=True, title_justify="left",
+                  caption=f"times on the {summary['clock']} clock: {summary['clock_note']}",
+                  caption_justify="left")
     table.add_column("result")
     table.add_column("value", justify="right")
     rows = [
         ("order parameter |p| at end", _fmt(summary["order_parameter_final"])),
         ("max gap error at end", _fmt(summary["max_gap_error_final"], "rad")),
-        (f"balanced (gap error < {summary['balanced_threshold_rad']:g} rad) from",
-         _fmt(summary["t_balanced_s"], "s")),
+        (f"balanced from (gap error < {summary['balanced_threshold_rad']:g} rad, "
+         f"{summary['balanced_window_s']:g} s)", _when(summary, "t_balanced")),
         ("max |e| / delta over the run", _fmt(summary["max_e_over_delta"])),
         ("max |e| at end", _fmt(summary["max_e_final_m"], "m")),
         (f"mean u, last {summary['u_window_s']:g} s", _fmt(summary["u_last_window"]["mean"],
