@@ -54,9 +54,10 @@ def test_that_sim_succeeds_and_writes_the_run_files(paper_run):
     assert result.exit_code == 0, result.output
     for name in ("telemetry.csv", "summary.json"):
         assert (out / name).stat().st_size > 0
-    for name in ("trajectories.png", "turn_rates.png", "phase_gaps.png"):
+    for name in ("trajectories.png", "turn_rates.png", "phase_gaps.png", "report.png"):
         data = (out / name).read_bytes()
         assert data.startswith(PNG_MAGIC) and len(data) > 10_000, name
+    assert "order parameter |p|" in (out / "figures.md").read_text()
     assert str(out) in result.output and "max gap error at end" in result.output
 
 

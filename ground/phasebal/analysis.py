@@ -11,7 +11,8 @@ Metrics (rad, m, s):
 - sorted phase gaps: the N gaps between neighbours in phase order (sum 2 pi);
   gap error ``max |gap - 2 pi / N|``: 0 in the splay state (equal spacing);
 - ``t_balanced_s`` ("balanced from"): the start of the first window of
-  :data:`BALANCED_WINDOW_S` over which the gap error stays below
+  :data:`BALANCED_WINDOW_S` over which the gap error (its centred running
+  median over :data:`BALANCED_MEDIAN_S`) stays below
   :data:`BALANCED_THRESHOLD_RAD` (``None`` if no such window fits in the run).
   A window, not "below to the end": one noisy sample late in a flight must not
   move the figure by tens of seconds, and a figure must not depend on how long
@@ -46,6 +47,11 @@ BALANCED_THRESHOLD_RAD = 1e-2
 #: s: "balanced from" is the start of the first window this long with the gap error below
 #: the threshold throughout.
 BALANCED_WINDOW_S = 5.0
+#: s: the gap error is judged as its centred running median over this span: a flight's
+#: per-sample gap error carries noise from comparing phases logged a few ms apart, and
+#: single samples above the threshold must not decide the figure. A running median leaves
+#: a monotone signal (a simulation's decay) unchanged.
+BALANCED_MEDIAN_S = 1.0
 #: What ``t`` counts, by the run's clock (see the module docstring).
 CLOCKS = {
     "sim": "s since the simulation started (sim --stack app: before take-off)",
@@ -197,6 +203,18 @@ def balanced_from(t: np.ndarray, signal: np.ndarray, threshold: float,
     return float(t[np.argmax(ok)]) if ok.any() else None
 
 
+def running_median(t: np.ndarray, signal: np.ndarray, span_s: float) -> np.ndarray:
+    """Centred running median of ``signal`` over ``span_s`` (s) of samples ``t``."""
+    from scipy.ndimage import median_filter
+
+    t = np.asarray(t, dtype=float)
+    if t.size < 3 or span_s <= 0:
+        return np.asarray(signal, dtype=float)
+    step = float(np.median(np.diff(t)))
+    size = max(1, int(round(span_s / step))) | 1  # odd, so that it is centred
+    return median_filter(np.asarray(signal, dtype=float), size=size, mode="nearest")
+
+
 def _after(t_event: float | None, t_start: float) -> float | None:
     return None if t_event is None else float(t_event - t_start)
 
@@ -249,7 +267,8 @@ def summarize(
             "u_last_window": _stats(u[window, k]),
             "rows_per_s": float(rates[name]),
         }
-    t_balanced = balanced_from(t, err, BALANCED_THRESHOLD_RAD, BALANCED_WINDOW_S)
+    t_balanced = balanced_from(t, running_median(t, err, BALANCED_MEDIAN_S),
+                               BALANCED_THRESHOLD_RAD, BALANCED_WINDOW_S)
     t_order = settle_time(t, p, ORDER_SETTLED)
     t_tube = settle_time(t, np.max(e, axis=1), TUBE_SETTLED_M)
     t0 = float(t[0])
@@ -272,6 +291,7 @@ def summarize(
         "final_gaps_rad": [float(g) for g in final_gaps],
         "balanced_threshold_rad": BALANCED_THRESHOLD_RAD,
         "balanced_window_s": BALANCED_WINDOW_S,
+        "balanced_median_s": BALANCED_MEDIAN_S,
         "t_balanced_s": t_balanced,
         "t_balanced_after_start_s": _after(t_balanced, t0),
         "order_settled_threshold": ORDER_SETTLED,
@@ -293,13 +313,25 @@ def summarize(
     }
 
 
-#: Files :func:`analyze` writes into the run directory.
+#: Files :func:`analyze` writes into the run directory (plots.py describes the figures).
 SUMMARY_FILE = "summary.json"
-PLOT_FILES = ("trajectories.png", "turn_rates.png", "phase_gaps.png")
+PLOT_FILES = ("trajectories.png", "turn_rates.png", "phase_gaps.png", "report.png")
+CAPTIONS_FILE = "figures.md"
+
+
+def run_title(mission: Mission, n_agents: int) -> str:
+    """A one-line title of the run for figures: mission, N, curve, gains."""
+    c, law = mission.values["curve"], mission.values["law"]
+    shape = (f"circle r = {c['radius']:g} m" if c["kind"] == "circle"
+             else f"ellipse a = {c['a']:g} m, b = {c['b']:g} m")
+    name = mission.path.name if mission.path else "mission"
+    return (f"{name}: {n_agents} agents, {shape}, {c['direction']}, v = {law['speed']:g} m/s, "
+            f"Kc = {law['Kc']:g} m, K = {law['K']:g}, \u03b4 = {law['delta']:g} m, "
+            f"{law['rate_hz']:g} Hz")
 
 
 def analyze(telemetry: Telemetry, mission: Mission, out_dir: str | Path) -> dict[str, Any]:
-    """Summarize a run of ``mission``, write ``summary.json`` and the plots into ``out_dir``.
+    """Summarize a run of ``mission``, write ``summary.json``, the plots and their captions.
 
     Returns the summary (with ``"files"``: the names written, telemetry.csv
     excluded). ``out_dir`` must exist.
@@ -316,9 +348,15 @@ def analyze(telemetry: Telemetry, mission: Mission, out_dir: str | Path) -> dict
         parameters=mission.parameters(),
     )
     series = swarm_series(telemetry)
-    plots.plot_trajectories(series, law.curve, mission.law.delta, out_dir / PLOT_FILES[0])
-    plots.plot_turn_rates(series, law.u_max, out_dir / PLOT_FILES[1])
-    plots.plot_phase_gaps(series, BALANCED_THRESHOLD_RAD, out_dir / PLOT_FILES[2])
-    summary["files"] = [SUMMARY_FILE, *PLOT_FILES]
+    title = run_title(mission, len(series.names))
+    delta = mission.law.delta
+    plots.plot_trajectories(series, law.curve, delta, out_dir / PLOT_FILES[0])
+    plots.plot_turn_rates(series, law.u_max, out_dir / PLOT_FILES[1], summary)
+    plots.plot_phase_gaps(series, BALANCED_THRESHOLD_RAD, out_dir / PLOT_FILES[2], summary)
+    plots.plot_report(series, law.curve, delta, law.u_max, summary, out_dir / PLOT_FILES[3],
+                      title)
+    (out_dir / CAPTIONS_FILE).write_text(plots.captions_markdown(summary, title),
+                                         encoding="utf-8")
+    summary["files"] = [SUMMARY_FILE, *PLOT_FILES, CAPTIONS_FILE]
     (out_dir / SUMMARY_FILE).write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
     return summary

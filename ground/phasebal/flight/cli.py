@@ -290,8 +290,16 @@ def run_demo(out_dir: Path, maneuver_s: float = DEMO_MANEUVER_S, live: bool = Tr
         _err.print(Text(f"3 virtual Crazyflies running the app on {', '.join(swarm.uris)}; "
                         "simulated MoCap"))
         drones = [DroneSpec(n, u, n) for n, u in zip(swarm.names, swarm.uris, strict=True)]
-        return fly_mission(mission, drones, swarm.mocap_source(), "sitl (simulated MoCap)",
+        code = fly_mission(mission, drones, swarm.mocap_source(), "sitl (simulated MoCap)",
                            out_dir, live=live)
+        late = swarm.server.late_steps if swarm.server is not None else 0
+        if late:
+            # Dropped steps mean late poses and beacons: the flight differs from an idle
+            # machine's, so its figures (time to balance first) differ between runs too.
+            _err.print(Text(f"warning: the virtual drones fell behind wall-clock time ({late} "
+                            "simulation steps dropped: the machine was busy); this run's "
+                            "figures differ from an idle machine's"), soft_wrap=True)
+        return code
 
 
 def demo_command(maneuver_s: float = DEMO_MANEUVER_S, out: Path | None = None,
