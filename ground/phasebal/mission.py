@@ -230,6 +230,16 @@ def _between(lo: float, hi: float) -> ValueKind:
     return ValueKind(f"a number {lo}..{hi}", f"{lo}", parse)
 
 
+def _integer_between(lo: int, hi: int) -> ValueKind:
+    def parse(value: Any) -> int:
+        out = _integer(value)
+        if not lo <= out <= hi:
+            raise _WrongValue(f"got {value!r}")
+        return out
+
+    return ValueKind(f"an integer {lo}..{hi}", f"{lo}", parse)
+
+
 NUMBER = ValueKind("a number", "1.0", _number)
 POSITIVE = ValueKind("a number > 0", "60", _positive(_number))
 NON_NEGATIVE = ValueKind("a number >= 0", "0.0", _non_negative(_number))
@@ -257,8 +267,8 @@ class Key:
     ``labels_only`` marks a key that names things without changing behaviour
     (a radio URI): its default is not listed in ``Mission.defaults_applied``.
     ``only_when = (sibling, value)`` makes the key belong to the section only
-    when the sibling key (read before it) has that value: required then if it
-    has no default, and an error otherwise.
+    when the sibling key (read before it) has that value (or one of them, for a
+    tuple of values): required then if it has no default, and an error otherwise.
     """
 
     name: str
@@ -428,6 +438,43 @@ SAFETY = Section(
         Key("battery_min_v", NON_NEGATIVE, "V",
             "battery voltage below which a drone refuses take-off or lands", default=3.3,
             example="3.3"),
+        Key("ground_link", _choice("required", "optional"), "",
+            '"required": a drone lands when the ground heartbeat is older than '
+            'heartbeat_timeout_s; "optional": in RUN a drone that loses the ground keeps flying '
+            "while its positioning, its peers and its RUN time limit allow, then lands by itself "
+            "(docs/POSITIONING.md)", default="required"),
+    ),
+    optional=True,
+)
+
+#: Positioning systems a mission may fly with (docs/POSITIONING.md).
+POSITIONING_SYSTEMS = ("mocap", "lighthouse", "loco")
+#: Systems whose position the drone estimates itself (no poses over the radio).
+ONBOARD_SYSTEMS = ("lighthouse", "loco")
+
+POSITIONING = Section(
+    "positioning",
+    "How the drones know where they are (docs/POSITIONING.md). Optional: a missing section "
+    "flies with motion capture.",
+    (
+        Key("system", _choice(*POSITIONING_SYSTEMS), "",
+            '"mocap": poses streamed by the ground from a motion-capture system; "lighthouse": '
+            "Lighthouse deck and base stations; \"loco\": Loco deck and UWB anchors (TDoA for a "
+            "swarm). With lighthouse or loco nothing streams poses: `phasebal fly` needs no "
+            "--mocap", default="mocap"),
+        Key("std_max_m", POSITIVE, "m",
+            "estimator position std. dev. (the largest of kalman.varX/Y/Z, square-rooted) at "
+            "which a drone in RUN holds its hover; at twice it lands; take-off and the preflight "
+            "need at most half of it", default=0.1, only_when=("system", ONBOARD_SYSTEMS),
+            example="0.1"),
+        Key("health_timeout_s", POSITIVE, "s",
+            "how long the system's own health (Lighthouse: status and active base stations; "
+            "Loco TWR: anchors ranging) may stay bad before a drone in RUN holds its hover; at "
+            "twice it lands", default=0.5, only_when=("system", ONBOARD_SYSTEMS),
+            example="0.5"),
+        Key("min_base_stations", _integer_between(1, 16), "",
+            "base stations that must be active (lighthouse.bsActive) for take-off and in flight",
+            default=2, only_when=("system", "lighthouse"), example="2"),
     ),
     optional=True,
 )
@@ -447,7 +494,7 @@ MOCAP = Section(
 )
 
 #: Every section a mission may hold, in file order.
-SCHEMA: tuple[Section, ...] = (CURVE, LAW, SIM, FLIGHT, SAFETY, MOCAP, AGENTS)
+SCHEMA: tuple[Section, ...] = (CURVE, LAW, SIM, FLIGHT, SAFETY, POSITIONING, MOCAP, AGENTS)
 
 
 def _default_text(key: Key) -> str:
@@ -478,7 +525,7 @@ def reference_markdown() -> str:
         for key in section.keys:
             meaning = key.doc
             if key.only_when:
-                meaning += f" (only with {key.only_when[0]} = \"{key.only_when[1]}\")"
+                meaning += f" (only with {_when_text(key.only_when)})"
             lines.append(
                 f"| `{key.name}` | {key.kind.describe} | {key.unit or '-'} "
                 f"| {_default_text(key)} | {meaning} |"
@@ -545,6 +592,7 @@ class Mission:
             "sim": dict(self.values["sim"]),
             "flight": dict(self.values["flight"]),
             "safety": dict(self.values["safety"]),
+            "positioning": dict(self.values["positioning"]),
             "mocap": dict(self.values["mocap"]),
             "defaults_applied": list(self.defaults_applied),
             "n_agents": len(self.agents),
@@ -608,6 +656,19 @@ def _hint(name: str, known: list[str]) -> str:
     return f'Did you mean "{close}" (names are case-sensitive)? ' if close else ""
 
 
+def _applies(only_when: tuple[str, Any], value: Any) -> bool:
+    """True if a key with ``only_when`` belongs to its section when its sibling is ``value``."""
+    wanted = only_when[1]
+    return value in wanted if isinstance(wanted, tuple) else value == wanted
+
+
+def _when_text(only_when: tuple[str, Any]) -> str:
+    """``kind = "circle"``, or ``system = "lighthouse" or "loco"`` for several values."""
+    sibling, wanted = only_when
+    values = wanted if isinstance(wanted, tuple) else (wanted,)
+    return f"{sibling} = " + " or ".join(f'"{v}"' for v in values)
+
+
 def _check_table(section: Section, table: Any, where: str,
                  problems: _Problems) -> tuple[dict[str, Any], list[str]]:
     """The keys of one table that the schema accepts; each refused key is a problem."""
@@ -633,15 +694,17 @@ def _check_table(section: Section, table: Any, where: str,
             sibling, wanted = key.only_when
             if f"{where}.{sibling}" in problems.refused_keys():
                 continue
-            if values.get(sibling) != wanted:
+            if not _applies(key.only_when, values.get(sibling)):
                 if key.name in table:
-                    others = [k.name for k in section.keys
-                              if k.only_when == (sibling, values.get(sibling))]
+                    others = [k.name for k in section.keys if k.only_when
+                              and k.only_when[0] == sibling
+                              and _applies(k.only_when, values.get(sibling))]
                     fix = (
                         f'; with {sibling} = "{values.get(sibling)}" give {", ".join(others)}'
                         if others else ""
                     )
-                    problems.add(full, f'only applies with {sibling} = "{wanted}": remove it{fix}')
+                    problems.add(full, f"only applies with {_when_text(key.only_when)}: "
+                                       f"remove it{fix}")
                 continue
         if key.name not in table:
             if key.required:
@@ -995,3 +1058,12 @@ def _check_mocap(values: dict[str, Any], problems: _Problems) -> None:
         missing = "address" if mocap["address"] is None else "kind"
         problems.add(f"mocap.{missing}", "missing: give both mocap.kind and mocap.address "
                                          '(e.g. kind = "qtm", address = "192.168.1.10")')
+
+
+@_rule("positioning.system", "mocap.kind")
+def _check_mocap_needs_mocap(values: dict[str, Any], problems: _Problems) -> None:
+    system = values["positioning"]["system"]
+    if system != "mocap" and values["mocap"]["kind"] is not None:
+        problems.add("mocap.kind", f'only applies with positioning.system = "mocap" (this '
+                                   f'mission flies with "{system}", which streams no poses): '
+                                   "remove the [mocap] section")

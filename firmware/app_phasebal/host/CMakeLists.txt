@@ -20,6 +20,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${APP_SRC}/Kbuild
 add_library(phasebal_app SHARED
   ${APP_SOURCES}
   ${CMAKE_CURRENT_SOURCE_DIR}/src/host_platform.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/host_positioning.c
 )
 target_compile_definitions(phasebal_app PRIVATE PB_HOST_PLATFORM)
 target_include_directories(phasebal_app PRIVATE

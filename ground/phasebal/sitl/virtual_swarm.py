@@ -49,6 +49,7 @@ from ..swarm import (
     SwarmSim,
 )
 from ..swarm.driver import MocapPose
+from ..swarm.positioning import PositioningSettings
 from .app_backend import AppBackend
 from .backend import SitlError
 from .server import DEFAULT_BASE_PORT, DEFAULT_HOST, SitlServer
@@ -93,13 +94,16 @@ class VirtualSwarm:
     ``count`` overrides the number of drones. ``mocap`` is ``"external"`` or
     ``"internal"``; ``mocap_settings``, ``p2p``, ``model`` and ``settings``
     go to the :class:`~phasebal.swarm.SwarmSim`; ``seed`` defaults to the
-    mission's ``sim.seed``.
+    mission's ``sim.seed``. ``positioning`` defaults to the mission's
+    ``positioning.system`` in the arena's default room: with Lighthouse or
+    Loco the drones carry the deck and position themselves (no MoCap frames).
     """
 
     def __init__(self, mission: Any, count: int | None = None, *,
                  mocap: str = MOCAP_EXTERNAL, mocap_settings: MocapSettings | None = None,
                  p2p: P2PSettings | None = None, model: ResponseModel | None = None,
-                 settings: AppSettings | None = None, seed: int | None = None):
+                 settings: AppSettings | None = None, seed: int | None = None,
+                 positioning: PositioningSettings | None = None):
         if mocap not in MOCAP_MODES:
             raise ValueError(f"mocap must be one of {MOCAP_MODES}, not {mocap!r}")
         law, starts, names = swarm_layout(mission, count)
@@ -108,10 +112,14 @@ class VirtualSwarm:
         if settings is None:
             values = getattr(mission, "values", {}) or {}
             settings = AppSettings(heading_mode=values.get("law", {}).get("heading_mode", "yaw"))
+        if positioning is None:
+            values = getattr(mission, "values", {}) or {}
+            positioning = PositioningSettings(
+                values.get("positioning", {}).get("system", "mocap"))
         self.mocap_mode = mocap
         self.sim = SwarmSim(law, starts, names=names, settings=settings, mocap=mocap_settings,
                             p2p=p2p, model=model, seed=seed, mocap_mode=mocap,
-                            ground_station=False, record=False)
+                            ground_station=False, record=False, positioning=positioning)
         self.names = list(self.sim.names)
         self.backends = [AppBackend(d, name) for d, name in zip(self.sim.drones, self.names,
                                                                 strict=True)]

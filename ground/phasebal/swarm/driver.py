@@ -40,6 +40,7 @@ from ..core import Law, LawConfig
 from ..protocol import Command, MissionConfig, Sender, State, config_packets, decode
 from ..protocol.wire import WireError
 from .backend import ResponseModel, VirtualCrazyflie
+from .positioning import DronePositioning, PositioningSettings, default_room
 
 #: P2P port of the phase beacons (app_phasebal.c BEACON_P2P_PORT).
 BEACON_PORT = 5
@@ -190,6 +191,12 @@ class SwarmSim:
     reading of the drones' app-channel replies; :meth:`fly` refuses), for a
     real ground station on the app channel. ``record=False`` keeps no
     telemetry rows (a server running for hours).
+
+    ``positioning`` (:class:`~phasebal.swarm.positioning.PositioningSettings`)
+    gives every drone a Lighthouse or Loco deck in that room (none given: the
+    :func:`~phasebal.swarm.positioning.default_room` of the arena): the drones
+    then position themselves (no MoCap poses, none published) and
+    :attr:`positioning_models` holds each drone's model, to degrade it.
     """
 
     def __init__(
@@ -205,6 +212,7 @@ class SwarmSim:
         mocap_mode: str = MOCAP_INTERNAL,
         ground_station: bool = True,
         record: bool = True,
+        positioning: PositioningSettings | None = None,
     ):
         if mocap_mode not in (MOCAP_INTERNAL, MOCAP_EXTERNAL):
             raise ValueError(
@@ -241,6 +249,18 @@ class SwarmSim:
             d.place(px, py, 0.0, float(self.rng.uniform(-math.pi, math.pi)))
             self.drones.append(d)
         self.boot = [d.tick for d in self.drones]
+        self.positioning = positioning or PositioningSettings()
+        if self.positioning.onboard and not (self.positioning.base_stations
+                                             or self.positioning.anchors):
+            # A system without a room: base stations / anchors around the arena.
+            self.positioning = default_room(self.positioning.system, self.arena_min,
+                                            self.arena_max, self.positioning.loco_mode)
+        #: Each drone's positioning model (empty with MoCap).
+        self.positioning_models: list[DronePositioning] = []
+        if self.positioning.onboard:
+            for d in self.drones:
+                seed = int(self.rng.integers(0, 2**31))
+                self.positioning_models.append(DronePositioning(d, self.positioning, seed))
         self.ground = [Sender() for _ in range(self.n)]
         self.mocap_enabled = [True] * self.n
         self.beacons_enabled = [True] * self.n
@@ -302,6 +322,8 @@ class SwarmSim:
 
     # ---- the world -------------------------------------------------------------------------
     def _mocap(self, k: int, now: int) -> None:
+        if self.positioning.onboard:
+            return  # the drones position themselves: no MoCap in the room
         m = self.mocap
         period = max(1, int(round(1000.0 / m.rate_hz)))
         if now % period == 0:

@@ -39,6 +39,7 @@
 #include "console.h"
 #include "crtp_commander_high_level.h"
 #include "host_platform.h"
+#include "host_positioning.h"
 #include "log.h"
 #include "param.h"
 #include "pm.h"
@@ -636,6 +637,8 @@ static void resetEstimationCb(void) {
     if (poseEver) {
       memcpy(est, lastPose, sizeof(est));
     }
+    const double initial[3] = {0.0, 0.0, 0.0}; /* kalman.initialX/Y/Z */
+    hostPosEstimatorReset(initial, quad.p);
     resetEstimation = 0;
   }
 }
@@ -978,6 +981,8 @@ static void physicsStep(double dt) {
     est[i] += quad.v[i] * dt;
   }
   estYaw = wrapPi(estYaw + quad.yawRate * dt);
+  /* The positioning model: the covariance always, the estimate when a deck positions. */
+  hostPosTick(simTick, quad.p, est);
 
   const double sincePoseS = poseEver ? (double)(simTick - poseTick) * 0.001 : 1e3;
   const double variance = fmin(1e-4 + 1e-2 * sincePoseS, 100.0);
@@ -1040,6 +1045,7 @@ void pbHostPlace(double x, double y, double z, double yawRad) {
   est[1] = y;
   est[2] = z;
   estYaw = quad.yaw;
+  hostPosPlace();
 }
 
 int32_t pbHostStart(void) {
@@ -1131,6 +1137,7 @@ void pbHostExtPose(float x, float y, float z, float qx, float qy, float qz, floa
     estYaw = wrapPi(estYaw + k * wrapPi(yaw - estYaw));
   }
   memcpy(lastPose, meas, sizeof(lastPose));
+  hostPosExternalPose((double)extPosStdDev);
   poseEver = true;
   poseTick = simTick;
   tickOfLastPacket = (uint16_t)simTick;
