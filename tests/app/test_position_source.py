@@ -156,7 +156,7 @@ def test_that_health_timing_survives_the_tick_wrap(lib):
     assert step(lib, pos, start + 1001, bs=0) == LOST
 
 
-def test_bit_count(lib):
+def test_that_the_bit_count_counts_every_set_bit(lib):
     for m in (0, 1, 0b1011, 0xFFFF, 0x8001):
         assert lib.pbPosBitCount(m) == bin(m).count("1")
 
