@@ -10,7 +10,7 @@ from __future__ import annotations
 import ctypes
 import math
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Literal
 
@@ -361,6 +361,16 @@ class LawConfig:
 def default_u_max(config: LawConfig) -> float:
     """Default turn-rate limit, rad/s: 1.5 v kappa_max."""
     return float(_lib.pbLawDefaultUMax(ctypes.byref(config._c())))
+
+
+def with_effective_u_max(config: LawConfig) -> LawConfig:
+    """``config`` with ``u_max`` set to the limit the law flies (its own, else the default).
+
+    What a drone is sent: the wire carries a number, and the default is the C core's.
+    """
+    if config.u_max is not None:
+        return config
+    return replace(config, u_max=default_u_max(config))
 
 
 @dataclass(frozen=True)

@@ -5,6 +5,7 @@ from __future__ import annotations
 import shutil
 import subprocess
 import sys
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -94,7 +95,7 @@ def test_that_out_of_range_fields_are_not_sent():
 
 
 def test_that_a_mission_config_becomes_six_parts_and_a_checked_commit():
-    from phasebal.core import CurveSpec, LawConfig
+    from phasebal.core import CurveSpec, LawConfig, default_u_max, with_effective_u_max
 
     law = LawConfig(
         CurveSpec("ellipse", 1.5, 1.0),
@@ -107,7 +108,7 @@ def test_that_a_mission_config_becomes_six_parts_and_a_checked_commit():
     )
     cfg = protocol.MissionConfig(
         mission_id=9,
-        law=law,
+        law=with_effective_u_max(law),
         agent_index=1,
         height=1.0,
         start=(1.5, 0.0, 1.5707964),
@@ -121,7 +122,10 @@ def test_that_a_mission_config_becomes_six_parts_and_a_checked_commit():
     names = [protocol.decode(f).name for f in frames]
     assert names == [*protocol.CONFIG_PARTS, "PB_CFG_COMMIT"]
     assert all(len(f) <= protocol.APPCHANNEL_MTU for f in frames)
-    assert protocol.decode(frames[1])["u_max"] > 0  # the default limit was filled in
+    sent = protocol.decode(frames[1])["u_max"]
+    assert sent == pytest.approx(default_u_max(law), rel=1e-7)  # the default, resolved before
+    with pytest.raises(protocol.WireError, match="u_max"):  # the codec does not guess it
+        protocol.config_parts(replace(cfg, law=law))
     timing = protocol.decode(frames[5])
     assert (timing["takeoff_s"], timing["land_s"], timing["goto_speed"]) == (3.0, 4.0, 0.25)
     assert protocol.decode(frames[-1])["config_crc"] == protocol.config_crc(

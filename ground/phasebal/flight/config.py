@@ -13,6 +13,7 @@ import hashlib
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
+from ..core import with_effective_u_max
 from ..mission import MissionError
 from ..protocol import MissionConfig
 
@@ -142,10 +143,11 @@ def mission_configs(mission: Mission, mission_id: int) -> list[MissionConfig]:
             "stay in (every drone lands by itself if it leaves it). Add to the mission e.g.\n"
             "  [safety]\n  arena_min = [-3.0, -3.0, -0.5]\n  arena_max = [3.0, 3.0, 2.0]"
         )
+    law = with_effective_u_max(mission.law)
     return [
         MissionConfig(
             mission_id=mission_id,
-            law=mission.law,
+            law=law,
             agent_index=k,
             height=plan.height,
             start=(agent.x, agent.y, agent.theta),

@@ -21,7 +21,7 @@ from typing import TYPE_CHECKING, Any, Literal
 
 from .generated import phasebal as gen
 
-if TYPE_CHECKING:  # the core binding is needed only to build a configuration
+if TYPE_CHECKING:  # a configuration carries the core's law record; the codec only reads it
     from phasebal.core import LawConfig
 
 PROTOCOL_VERSION: int = gen.PB_PROTOCOL_VERSION
@@ -379,7 +379,9 @@ def check_hello_reply(packet: Packet) -> None:
 class MissionConfig:
     """What one drone needs for a mission: the law plus its app fields.
 
-    ``law.u_max`` of ``None`` is sent as :func:`phasebal.core.default_u_max`.
+    ``law.u_max`` is the turn-rate limit in effect (rad/s), never ``None``: the
+    mapping from a mission resolves the default (:func:`phasebal.core.with_effective_u_max`),
+    so the codec encodes what it is given and needs no law library.
     Arena box (m, world frame), timeouts (s), tube margin (m) and battery
     threshold (V) are rounded to mm, ms and mV on the wire. ``takeoff_s`` and
     ``land_s`` (s, 0.5..10) are the high-level take-off and landing durations,
@@ -405,11 +407,10 @@ class MissionConfig:
 
 def config_parts(cfg: MissionConfig) -> list[tuple[str, dict[str, Any]]]:
     """The six configuration messages of ``cfg`` (name, fields), in part order."""
-    from phasebal.core import HARMONICS_SPLAY as SPLAY
-    from phasebal.core import default_u_max
-
     law, curve = cfg.law, cfg.law.curve
-    u_max = default_u_max(law) if law.u_max is None else law.u_max
+    if law.u_max is None:
+        raise WireError(Reason.NOT_FINITE, "u_max", "the configuration must carry the turn-rate "
+                        "limit in effect: resolve the default with core.with_effective_u_max")
     mm = lambda x: int(round(x * 1000.0))  # noqa: E731
     mid = cfg.mission_id
     return [
@@ -426,7 +427,8 @@ def config_parts(cfg: MissionConfig) -> list[tuple[str, dict[str, Any]]]:
         ),
         (
             "PB_CFG_LAW",
-            dict(kc=law.kc, k=law.k, delta=law.delta, speed=law.speed, u_max=u_max, mission_id=mid),
+            dict(kc=law.kc, k=law.k, delta=law.delta, speed=law.speed, u_max=law.u_max,
+                 mission_id=mid),
         ),
         (
             "PB_CFG_FLIGHT",
@@ -439,7 +441,7 @@ def config_parts(cfg: MissionConfig) -> list[tuple[str, dict[str, Any]]]:
                 direction=1 if curve.direction == "ccw" else -1,
                 n_agents=law.n_agents,
                 agent_index=cfg.agent_index,
-                harmonics=SPLAY if law.harmonics == "splay" else int(law.harmonics),
+                harmonics=HARMONICS_SPLAY if law.harmonics == "splay" else int(law.harmonics),
                 heading_mode=int(HeadingMode[cfg.heading_mode.upper()]),
                 sampled_correction=1 if law.sampled_correction else 0,
             ),

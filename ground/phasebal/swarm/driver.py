@@ -36,7 +36,7 @@ from typing import Any
 import numpy as np
 
 from .. import analysis
-from ..core import Law, LawConfig
+from ..core import Law, LawConfig, with_effective_u_max
 from ..protocol import Command, MissionConfig, Sender, State, config_packets, decode
 from ..protocol.wire import WireError
 from .backend import ResponseModel, VirtualCrazyflie
@@ -288,7 +288,7 @@ class SwarmSim:
         s = self.settings
         return MissionConfig(
             mission_id=s.mission_id,
-            law=self.law,
+            law=with_effective_u_max(self.law),
             agent_index=k,
             height=s.height,
             start=self.starts[k],
