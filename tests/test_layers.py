@@ -20,10 +20,7 @@ SKIP = ("phasebal.protocol.generated",)
 
 #: Edges still to cut, each with what cuts it; the test fails once one is gone, so
 #: that the exception goes with it.
-PENDING: dict[tuple[str, str], str] = {
-    ("phasebal.analysis", "phasebal.plots"): "report writing moves out of analysis",
-    ("phasebal.flight.cli", "phasebal.cli"): "the run summary and packaged missions move below",
-}
+PENDING: dict[tuple[str, str], str] = {}
 
 
 def module_name(path: Path) -> str:
@@ -157,6 +154,28 @@ def test_that_the_import_graph_has_no_cycle():
         if node not in state:
             visit(node)
     assert not cycles, "import cycles:\n" + "\n".join(cycles)
+
+
+def apart_table() -> list[tuple[str, str]]:
+    """Pairs of packages that must not import each other, from the doc."""
+    row = re.compile(r"^\|\s*`([\w.]+)`,\s*`([\w.]+)`\s*\|")
+    pairs = [m.groups() for line in DOC.read_text(encoding="utf-8").splitlines()
+             if (m := row.match(line))]
+    assert pairs, "docs/ARCHITECTURE.md has no table of packages kept apart"
+    return pairs
+
+
+def test_that_the_packages_kept_apart_do_not_import_each_other():
+    def inside(module: str, package: str) -> bool:
+        return module == package or module.startswith(package + ".")
+
+    crossing = []
+    for a, b in apart_table():
+        for module, targets in graph().items():
+            for one, other in ((a, b), (b, a)):
+                if inside(module, one):
+                    crossing += [f"{module} imports {t}" for t in targets if inside(t, other)]
+    assert not crossing, "\n".join(crossing)
 
 
 def test_that_every_pending_edge_still_exists():

@@ -1,9 +1,11 @@
-"""Analysis of a run (simulated or flown): headline metrics, summary.json and plots.
+"""Analysis of a run (simulated or flown): its headline metrics.
 
 One analysis for every run: its input is a :class:`~phasebal.telemetry.Telemetry`
 table, whether it came from the simulator (``phasebal sim``) or from a
 flight log (``phasebal report``). The phase and gap arithmetic here is plain
 numpy over the recorded curve phases; the law itself is not recomputed.
+:mod:`phasebal.plots` draws these metrics and :mod:`phasebal.run_report`
+writes them (summary.json and the figures) into a run directory.
 
 Metrics (rad, m, s):
 
@@ -28,19 +30,14 @@ Metrics (rad, m, s):
 
 from __future__ import annotations
 
-import json
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
-from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
 from .telemetry import Telemetry, rows_per_second
-
-if TYPE_CHECKING:
-    from .mission import Mission
 
 #: rad: a run counts as balanced while the largest gap error is below this.
 BALANCED_THRESHOLD_RAD = 1e-2
@@ -311,52 +308,3 @@ def summarize(
         "agents": agents,
         "parameters": dict(parameters or {}),
     }
-
-
-#: Files :func:`analyze` writes into the run directory (plots.py describes the figures).
-SUMMARY_FILE = "summary.json"
-PLOT_FILES = ("trajectories.png", "turn_rates.png", "phase_gaps.png", "report.png")
-CAPTIONS_FILE = "figures.md"
-
-
-def run_title(mission: Mission, n_agents: int) -> str:
-    """A one-line title of the run for figures: mission, N, curve, gains."""
-    c, law = mission.values["curve"], mission.values["law"]
-    shape = (f"circle r = {c['radius']:g} m" if c["kind"] == "circle"
-             else f"ellipse a = {c['a']:g} m, b = {c['b']:g} m")
-    name = mission.path.name if mission.path else "mission"
-    return (f"{name}: {n_agents} agents, {shape}, {c['direction']}, v = {law['speed']:g} m/s, "
-            f"Kc = {law['Kc']:g} m, K = {law['K']:g}, \u03b4 = {law['delta']:g} m, "
-            f"{law['rate_hz']:g} Hz")
-
-
-def analyze(telemetry: Telemetry, mission: Mission, out_dir: str | Path) -> dict[str, Any]:
-    """Summarize a run of ``mission``, write ``summary.json``, the plots and their captions.
-
-    Returns the summary (with ``"files"``: the names written, telemetry.csv
-    excluded). ``out_dir`` must exist.
-    """
-    from . import plots  # matplotlib is imported only when plots are drawn
-    from .core import Law
-
-    out_dir = Path(out_dir)
-    law = Law(mission.law)
-    summary = summarize(
-        telemetry,
-        delta=mission.law.delta,
-        u_max=law.u_max,
-        parameters=mission.parameters(),
-    )
-    series = swarm_series(telemetry)
-    title = run_title(mission, len(series.names))
-    delta = mission.law.delta
-    plots.plot_trajectories(series, law.curve, delta, out_dir / PLOT_FILES[0])
-    plots.plot_turn_rates(series, law.u_max, out_dir / PLOT_FILES[1], summary)
-    plots.plot_phase_gaps(series, BALANCED_THRESHOLD_RAD, out_dir / PLOT_FILES[2], summary)
-    plots.plot_report(series, law.curve, delta, law.u_max, summary, out_dir / PLOT_FILES[3],
-                      title)
-    (out_dir / CAPTIONS_FILE).write_text(plots.captions_markdown(summary, title),
-                                         encoding="utf-8")
-    summary["files"] = [SUMMARY_FILE, *PLOT_FILES, CAPTIONS_FILE]
-    (out_dir / SUMMARY_FILE).write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
-    return summary

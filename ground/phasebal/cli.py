@@ -20,19 +20,20 @@ fix, nothing flew); 130 interrupted (Ctrl-C or SIGTERM, every drone landed).
 from __future__ import annotations
 
 import enum
-import importlib.resources
 from pathlib import Path
 from typing import Annotated, Any
 
 import typer
 from rich.console import Console
 from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
-from rich.table import Table
 from rich.text import Text
 
-from .analysis import analyze
 from .core import CoreError
-from .mission import Mission, MissionError, load_mission, parse_mission
+from .mission import Mission, MissionError, load_mission
+from .missions import paper_mission
+from .run_dir import TELEMETRY_FILE
+from .run_report import write_report, write_summary
+from .run_summary import print_run_summary
 from .sim import simulate
 from .sitl.cli import sitl_app
 from .telemetry import (
@@ -53,9 +54,6 @@ class Stack(str, enum.Enum):
 
 #: Runs of more agent-steps than this show a progress bar (smaller ones finish in well under 1 s).
 PROGRESS_MIN_AGENT_STEPS = 300_000
-#: The paper missions shipped in the package (identical to examples/).
-PAPER_MISSIONS = ("circle_paper.toml", "ellipse_paper.toml")
-TELEMETRY_FILE = "telemetry.csv"
 
 app = typer.Typer(
     add_completion=False,
@@ -96,12 +94,6 @@ def main(
     """Phase-balanced Crazyflie formations on closed curves: simulate, fly and report."""
 
 
-def packaged_mission(name: str) -> Mission:
-    """Load one of :data:`PAPER_MISSIONS` from the installed package."""
-    resource = importlib.resources.files("phasebal") / "missions" / name
-    return parse_mission(resource.read_text(encoding="utf-8"), path=Path(str(resource)))
-
-
 def run_sim(mission: Mission, out_dir: Path, show_progress: bool = True) -> dict[str, Any]:
     """Simulate ``mission`` and write telemetry.csv, summary.json and the plots into ``out_dir``.
 
@@ -125,7 +117,7 @@ def run_sim(mission: Mission, out_dir: Path, show_progress: bool = True) -> dict
         result = simulate(**sim_args)
     telemetry = telemetry_from_sim(result)
     write_telemetry_csv(telemetry, out_dir / TELEMETRY_FILE)
-    return analyze(telemetry, mission, out_dir)
+    return write_report(telemetry, mission, out_dir)
 
 
 def run_app_sim(mission: Mission, out_dir: Path, show_progress: bool = True) -> dict[str, Any]:
@@ -160,59 +152,12 @@ def run_app_sim(mission: Mission, out_dir: Path, show_progress: bool = True) -> 
     in_run = columns["state"] == "RUN"
     if not np.any(in_run):
         raise TelemetryError(f"the swarm never reached RUN; ground events: {result.events[-6:]}")
-    summary = analyze(Telemetry({k: v[in_run] for k, v in columns.items()}), mission, out_dir)
+    summary = write_report(Telemetry({k: v[in_run] for k, v in columns.items()}), mission, out_dir)
     summary["stack"] = "app"
     summary["heading_mode"] = settings.heading_mode
     summary["ground_events"] = [list(event) for event in result.events]
-    import json
-
-    (out_dir / "summary.json").write_text(json.dumps(summary, indent=2) + "\n", encoding="utf-8")
+    write_summary(summary, out_dir)
     return summary
-
-
-def _fmt(value: float | None, unit: str = "", digits: int = 3) -> str:
-    if value is None:
-        return "never"
-    return f"{value:.{digits}g}{(' ' + unit) if unit else ''}"
-
-
-def _when(summary: dict[str, Any], key: str) -> str:
-    """A time of the summary on the run's clock, and counted from the first analysed sample."""
-    at = summary[f"{key}_s"]
-    if at is None or summary["t_start_s"] == 0.0:
-        return _fmt(at, "s")
-    return f"{_fmt(at, 's')} (maneuver +{_fmt(summary[f'{key}_after_start_s'], 's')})"
-
-
-def _print_summary(summary: dict[str, Any], out_dir: Path) -> None:
-    table = Table(title="phasebal run", show_header=True, title_justify="left",
-                  caption=f"times on the {summary['clock']} clock: {summary['clock_note']}",
-                  caption_justify="left")
-    table.add_column("result")
-    table.add_column("value", justify="right")
-    rows = [
-        ("order parameter |p| at end", _fmt(summary["order_parameter_final"])),
-        ("max gap error at end", _fmt(summary["max_gap_error_final"], "rad")),
-        (f"balanced from (gap error < {summary['balanced_threshold_rad']:g} rad, "
-         f"{summary['balanced_window_s']:g} s)", _when(summary, "t_balanced")),
-        ("max |e| / delta over the run", _fmt(summary["max_e_over_delta"])),
-        ("max |e| at end", _fmt(summary["max_e_final_m"], "m")),
-        (f"mean u, last {summary['u_window_s']:g} s", _fmt(summary["u_last_window"]["mean"],
-                                                            "rad/s")),
-        ("u_max in effect", _fmt(summary["u_max_effective"], "rad/s")),
-    ]
-    for name, agent in summary["agents"].items():
-        rows.append((f"{name}: initial |e|", _fmt(agent["initial_e"], "m")))
-    for label, value in rows:
-        table.add_row(Text(label), Text(value))
-    _out.print(table)
-    held = summary["max_e_over_delta"] < 1.0
-    _out.print(Text(
-        f"Tube guarantee {'held' if held else 'VIOLATED'}; "
-        + ("balanced." if summary["t_balanced_s"] is not None else "not balanced by the end."),
-    ))
-    files = ", ".join([TELEMETRY_FILE, *summary["files"]])
-    _out.print(Text(f"Report written to {out_dir}/ ({files})"), soft_wrap=True)
 
 
 def _run(mission_loader, out_dir: Path, stack: Stack = Stack.law, force: bool = False) -> None:
@@ -236,7 +181,7 @@ def _run(mission_loader, out_dir: Path, stack: Stack = Stack.law, force: bool = 
         fail(f"the C core refused the mission: {exc}")
     except (OSError, TelemetryError) as exc:
         fail(f"cannot write the run into {out_dir}: {exc}")
-    _print_summary(summary, out_dir)
+    print_run_summary(summary, out_dir)
 
 
 class Paper(str, enum.Enum):
@@ -276,8 +221,7 @@ def sim(
     if (mission is None) == (paper is None):
         fail("give either a MISSION file or --paper circle|ellipse (not both)")
     if paper is not None:
-        name = PAPER_MISSIONS[0] if paper is Paper.circle else PAPER_MISSIONS[1]
-        _run(lambda: packaged_mission(name), out, stack, force)
+        _run(lambda: paper_mission(paper.value), out, stack, force)
     else:
         _run(lambda: load_mission(mission), out, stack, force)
 
@@ -298,7 +242,7 @@ def demo(
     landing), writes the report into --out (default: a fresh folder in the
     temporary directory) and prints where it is.
     """
-    from .flight.cli import demo_command
+    from .demo import demo_command
 
     demo_command(maneuver_s, out, force)
 

@@ -29,8 +29,11 @@ if TYPE_CHECKING:
 
 RUN_FILE = "run.json"
 RUN_FORMAT = "phasebal-run-dir/1"
+#: Every run's telemetry table and summary (the figures are named in phasebal.plots).
+TELEMETRY_FILE = "telemetry.csv"
+SUMMARY_FILE = "summary.json"
 #: What a run directory can hold; any one of them means the directory holds a run.
-RUN_FILES = (RUN_FILE, "metadata.json", "telemetry.csv", "summary.json", "mocap.csv",
+RUN_FILES = (RUN_FILE, "metadata.json", TELEMETRY_FILE, SUMMARY_FILE, "mocap.csv",
              "status.csv", "cflib.log")
 #: Kinds of run: a simulation writes telemetry.csv and the report; a flight also
 #: metadata.json, mocap.csv, status.csv and cflib.log.

@@ -1,4 +1,4 @@
-"""The flight commands: ``phasebal fly``, ``report``, ``stop``, ``flash``, and the system demo.
+"""The flight commands: ``phasebal fly``, ``report``, ``stop`` and ``flash``.
 
 Registered on the main ``phasebal`` app by :func:`register`. Exit codes: 0
 done; 1 a failure during the run (the flight was aborted in the air, every
@@ -11,7 +11,6 @@ or SIGTERM, every drone landed).
 from __future__ import annotations
 
 import signal
-import tempfile
 import time
 from pathlib import Path
 from typing import Annotated, Any
@@ -20,8 +19,9 @@ import typer
 from rich.console import Console
 from rich.text import Text
 
-from ..mission import Mission, MissionError, load_mission, parse_mission
+from ..mission import Mission, MissionError, load_mission
 from ..mocap import MocapError, MocapSource, open_mocap
+from ..run_summary import print_run_summary
 from ..user_errors import claim_run_dir, fail
 from .config import FlightConfigError
 from .flash import FlashError, check_binary, emergency_stop, find_binary, flash, stale_sources
@@ -30,11 +30,6 @@ from .report import ReportError, failsafe_lines, make_report
 
 EXIT_ABORTED = 1
 EXIT_INTERRUPTED = 130
-#: Demo: maneuver (s), arena (m) and the prefix of its default run directory (in the
-#: system's temporary directory, so that running the demo leaves nothing where it ran).
-DEMO_MANEUVER_S = 35.0
-DEMO_ARENA = ([-3.5, -3.5, -0.5], [3.5, 3.5, 2.0])
-DEMO_DIR = "phasebal-demo"
 
 _out = Console(highlight=False)
 _err = Console(stderr=True, highlight=False)
@@ -48,10 +43,8 @@ def _run_dir(out: Path | None, prefix: str, mission: Mission, force: bool = Fals
 
 def print_report(summary: dict[str, Any], run_dir: Path) -> None:
     """The summary table (as ``phasebal sim``), the flight's outcome and failsafes."""
-    from ..cli import _print_summary
-
     if summary.get("analysis", True) is not None and "max_gap_error_final" in summary:
-        _print_summary(summary, run_dir)
+        print_run_summary(summary, run_dir)
     else:
         _out.print(Text(f"No analysis: {summary.get('note')}. Report written to {run_dir}/"))
     flight = summary.get("flight")
@@ -257,71 +250,6 @@ def flash_command(
     except FlashError as err:
         fail(str(err))
     _out.print(Text(f"flashed {binary} to {', '.join(uris)}"))
-
-
-# ---- the demo: the whole system, no hardware -------------------------------------------------
-
-
-def _free_base_port(count: int, start: int = 19850) -> int:
-    from ..sitl.server import PortInUseError, free_base_port
-
-    try:
-        return free_base_port(count, range(start, start + 2000, 10))
-    except PortInUseError:
-        raise PreflightError("no free UDP ports for the virtual Crazyflies near 19850") from None
-
-
-def demo_mission(maneuver_s: float = DEMO_MANEUVER_S) -> Mission:
-    """The packaged paper circle with an arena and a demo-length maneuver."""
-    from ..cli import PAPER_MISSIONS, packaged_mission
-
-    base = packaged_mission(PAPER_MISSIONS[0])
-    text = base.text + (
-        "\n# Added by phasebal demo: a flight needs an arena, and the demo is short.\n"
-        f"[flight]\nmaneuver_s = {maneuver_s:g}\n\n"
-        f"[safety]\narena_min = {DEMO_ARENA[0]}\narena_max = {DEMO_ARENA[1]}\n")
-    return parse_mission(text, path=base.path)
-
-
-def run_demo(out_dir: Path, maneuver_s: float = DEMO_MANEUVER_S, live: bool = True) -> int:
-    """Start 3 virtual Crazyflies, fly the circle through cflib, report; returns the exit code."""
-    from ..sitl.virtual_swarm import VirtualSwarm
-
-    mission = demo_mission(maneuver_s)
-    with VirtualSwarm(mission) as swarm:
-        base = _free_base_port(len(mission.agents))
-        swarm.serve(base_port=base)
-        _err.print(Text(f"3 virtual Crazyflies running the app on {', '.join(swarm.uris)}; "
-                        "simulated MoCap"))
-        drones = [DroneSpec(n, u, n) for n, u in zip(swarm.names, swarm.uris, strict=True)]
-        code = fly_mission(mission, drones, swarm.mocap_source(), "sitl (simulated MoCap)",
-                           out_dir, live=live)
-        late = swarm.server.late_steps if swarm.server is not None else 0
-        if late:
-            # Dropped steps mean late poses and beacons: the flight differs from an idle
-            # machine's, so its figures (time to balance first) differ between runs too.
-            _err.print(Text(f"warning: the virtual drones fell behind wall-clock time ({late} "
-                            "simulation steps dropped: the machine was busy); this run's "
-                            "figures differ from an idle machine's"), soft_wrap=True)
-        return code
-
-
-def demo_command(maneuver_s: float = DEMO_MANEUVER_S, out: Path | None = None,
-                 force: bool = False) -> None:
-    """Body of ``phasebal demo`` (see the main CLI): report into ``out`` or a fresh folder."""
-    if out is None:
-        out = Path(tempfile.mkdtemp(prefix=time.strftime(f"{DEMO_DIR}-%Y%m%d-%H%M%S-")))
-    out_dir = _run_dir(out, "demo", demo_mission(maneuver_s), force)
-    _err.print(Text(f"phasebal demo: the report goes to {out_dir}/"), soft_wrap=True)
-    try:
-        code = run_demo(out_dir, maneuver_s)
-    except PreflightError as err:
-        fail(f"the demo could not start: {err}")
-    except KeyboardInterrupt:
-        fail("interrupted before take-off", EXIT_INTERRUPTED)
-    _out.print(Text(f"Demo report: {out_dir}/summary.json (plots next to it; "
-                    f"phasebal report {out_dir} rebuilds it)"), soft_wrap=True)
-    raise typer.Exit(code)
 
 
 def register(app: typer.Typer) -> None:

@@ -1,6 +1,6 @@
 """``phasebal report RUN_DIR``: the summary and plots of a run, plus link and MoCap statistics.
 
-The analysis is :func:`phasebal.analysis.analyze`, the one ``phasebal sim``
+The report is :func:`phasebal.run_report.write_report`, the one ``phasebal sim``
 uses, over the telemetry rows in RUN (where the law flies). A flight's run
 directory holds:
 
@@ -31,15 +31,14 @@ from typing import Any
 
 import numpy as np
 
-from ..analysis import SUMMARY_FILE, analyze
 from ..mission import Mission, MissionError, load_mission, parse_mission
 from ..mocap import MocapError, ReplayMocap
-from ..run_dir import RunDirError, check_together, read_run_file
+from ..run_dir import SUMMARY_FILE, TELEMETRY_FILE, RunDirError, check_together, read_run_file
+from ..run_report import write_report, write_summary
 from ..telemetry import Telemetry, TelemetryError, read_telemetry_csv
 from .link import error_text
 
 METADATA_FILE = "metadata.json"
-TELEMETRY_FILE = "telemetry.csv"
 
 
 class ReportError(RuntimeError):
@@ -146,7 +145,7 @@ def make_report(run_dir: str | Path) -> dict[str, Any]:
         else:
             run_rows = telemetry
     if run_rows is not None and len(run_rows.names) == len(mission.agents):
-        summary = analyze(run_rows, mission, run_dir)
+        summary = write_report(run_rows, mission, run_dir)
     else:
         summary = {"analysis": None, "files": [],
                    "note": "the swarm never flew the law (no telemetry rows in RUN)"}
@@ -161,8 +160,7 @@ def make_report(run_dir: str | Path) -> dict[str, Any]:
         summary["links"] = {"counters": meta.get("links", {}),
                             "in_run": status_statistics(run_dir)}
         summary["mocap"] = mocap_statistics(run_dir)
-    (run_dir / SUMMARY_FILE).write_text(json.dumps(summary, indent=2, default=_json) + "\n",
-                                        encoding="utf-8")
+    write_summary(summary, run_dir, default=_json)
     return summary
 
 
