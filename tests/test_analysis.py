@@ -151,7 +151,8 @@ def test_that_single_noisy_samples_after_balance_do_not_move_balanced_from(seed,
     # Noise up to half the threshold delays the crossing by at most 1.5 ln 2 s (decay 1.5 s).
     assert crossing - DT <= found <= crossing + 1.5 * math.log(2) + DT
     if spikes:
-        assert settle_time(T_LONG, signal, BALANCED_THRESHOLD_RAD) > crossing + BALANCED_WINDOW_S
+        old = settle_time(T_LONG, signal, BALANCED_THRESHOLD_RAD)  # None: a spike at the end
+        assert old is None or old > crossing + BALANCED_WINDOW_S
 
 
 @settings(max_examples=30, deadline=None)

@@ -199,7 +199,8 @@ def include_table() -> dict[str, set[str] | None]:
 def test_that_each_drone_module_includes_only_what_the_doc_allows():
     allowed = include_table()
     sources = sorted(APP_SRC.glob("*.[ch]"))
-    assert {p.stem for p in sources} == set(allowed), "docs/ARCHITECTURE.md's drone module table"
+    unlisted = sorted({p.stem for p in sources} ^ set(allowed))
+    assert not unlisted, f"docs/ARCHITECTURE.md's drone module table differs from src/: {unlisted}"
     wrong = []
     for path in sources:
         may = allowed[path.stem]
