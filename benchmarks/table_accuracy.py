@@ -38,7 +38,7 @@ def exact_phase_of_eccentric(a: float, b: float, t: np.ndarray) -> np.ndarray:
 
 
 def exact_phase_of_heading(a: float, b: float, theta: np.ndarray) -> np.ndarray:
-    """psi at local CCW headings theta (MATH.md: t = atan2(-b cos, a sin))."""
+    """psi at local CCW headings theta (docs/FORMULAS.md: t = atan2(-b cos, a sin))."""
     t = np.mod(np.arctan2(-b * np.cos(theta), a * np.sin(theta)), TWO_PI)
     return exact_phase_of_eccentric(a, b, t)
 

@@ -1,7 +1,7 @@
 """Exact curve geometry in numpy/scipy: the oracle the C tables are checked against.
 
 Not a second control law: only contact points, curvature and the arc-length
-phase from the complete and incomplete elliptic integrals (MATH.md).
+phase from the complete and incomplete elliptic integrals (docs/FORMULAS.md).
 """
 
 from __future__ import annotations

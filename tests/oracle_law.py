@@ -4,13 +4,13 @@ A slow, straightforward twin of the C core, vectorised over agents, in
 float64 with the exact arc length (scipy.special.ellipeinc) instead of the
 phase table. It exists only to check the C law (tests/test_oracle_law.py)
 and as the numpy side of the host benchmark (benchmarks/host_bench.py); the
-ground station never uses it (STYLE.md: the law exists once, in C).
+ground station never uses it (docs/ARCHITECTURE.md: the law exists once, in C).
 
 Semantics copied from phase_law.c / curve.c, rule by rule:
 
 - local frame: centre removed, rotated by -rotation, mirrored about the
   curve's x axis for clockwise travel (y and heading change sign);
-- contact point, curvature and phase at the local heading (MATH.md), the
+- contact point, curvature and phase at the local heading (docs/FORMULAS.md), the
   phase being 2 pi sigma(t) / perimeter at the eccentric angle t = atan2;
 - the law is evaluated at the measured pose, or, with the sampled
   correction, at the pose reached after half a period along the arc flown

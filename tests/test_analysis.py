@@ -79,7 +79,7 @@ def test_that_synchronized_phases_have_order_one_and_never_balance():
 
 
 def test_that_balanced_is_not_equally_spaced_for_four_agents():
-    # (0, pi, a, a + pi): |p| = 0 but the gaps are a and pi - a (MATH.md).
+    # (0, pi, a, a + pi): |p| = 0 but the gaps are a and pi - a (docs/FORMULAS.md).
     a = 0.3
     psi = np.array([[0.0, math.pi, a, a + math.pi]])
     assert order_parameter(psi)[0] == pytest.approx(0.0, abs=1e-12)

@@ -1,4 +1,4 @@
-"""On-target budget of the control step, counted under QEMU (issue 7).
+"""On-target budget of the control step, counted under QEMU (docs/BENCHMARKS.md).
 
 Builds the C core for the Cortex-M4F with the firmware's flags, runs it on
 QEMU's netduinoplus2 (STM32F405) with -icount shift=0 and counts executed

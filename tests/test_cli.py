@@ -32,7 +32,7 @@ SUMMARY_KEYS = {
     "u_max_effective",
     "parameters",
 }
-#: MATH.md reference (continuous time): |p| stays < 0.01 after, max |e| stays < 0.01 m after.
+#: docs/FORMULAS.md's reference (continuous time): |p| stays < 0.01 after, max |e| < 0.01 m after.
 REFERENCE_SETTLE_S = {"circle_paper": (8.9, 9.8), "ellipse_paper": (11.0, 12.2)}
 
 runner = CliRunner()

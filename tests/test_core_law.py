@@ -51,7 +51,7 @@ def test_that_the_paper_missions_end_equally_spaced_inside_the_tube(curve, table
     result = simulate(config(curve, 3), starts(table), 60.0)
     assert gap_error(result.psi[-1]) < 1e-3
     assert result.e.max() < 1.0
-    # The paper's stated initial errors (MATH.md).
+    # The paper's stated initial errors (docs/FORMULAS.md).
     want = (0.50, 0.20, 0.41) if curve is CIRCLE else (0.2, 0.5, 0.5)
     assert np.allclose(result.e[0], want, atol=6e-3)
 
@@ -75,7 +75,7 @@ def test_that_the_ellipse_turn_rate_stays_between_its_curvature_bounds():
 def test_that_the_sampled_correction_cuts_the_ellipse_residual():
     plain = simulate(config(ELLIPSE, 3, sampled_correction=False), starts(PAPER_ELLIPSE), 60.0)
     fixed = simulate(config(ELLIPSE, 3), starts(PAPER_ELLIPSE), 60.0)
-    # MATH.md: 3.1e-3 rad / 3.3e-3 m plain, 6e-5 rad / 8e-5 m corrected.
+    # docs/FORMULAS.md: 3.1e-3 rad / 3.3e-3 m plain, 6e-5 rad / 7e-5 m corrected.
     assert 2e-3 < gap_error(plain.psi[-1]) < 5e-3
     assert 2e-3 < plain.e[-1].max() < 5e-3
     assert gap_error(fixed.psi[-1]) < 2e-4
@@ -100,6 +100,7 @@ def test_that_one_harmonic_balances_without_equal_spacing(n):
     agents = random_starts(CIRCLE, n, np.random.default_rng(n))
     result = simulate(config(CIRCLE, n, harmonics=1), agents, 90.0)
     assert order_parameter(result.psi[-1]) < 1e-3
+    assert gap_error(result.psi[-1]) > 0.3  # balanced, and yet far from equal spacing
     assert result.law.harmonics == 1
 
 
@@ -124,7 +125,7 @@ def test_that_a_saturated_10hz_loop_started_heading_outward_stays_in_the_tube(cu
 
 
 def test_that_without_saturation_the_same_loop_leaves_the_tube():
-    # The counter-example that makes saturation necessary (MATH.md, sampling).
+    # The counter-example that makes saturation necessary (docs/FORMULAS.md, sampled data).
     c = Curve(CIRCLE).at(0.0).contact
     agent = AgentStart("a", c[0] + 0.99, c[1], 0.0)
     result = simulate(
@@ -192,7 +193,7 @@ def settling_time(t, x, threshold):
     ids=["circle-1-0.5", "ellipse-1-0.5", "circle-0.5-0.5", "ellipse-0.1-0.1"],
 )
 def test_that_settling_times_match_the_continuous_time_reference(curve, table, gains, want):
-    # MATH.md's reference (continuous time): |p| < 0.01 and max|e| < 0.01 for good.
+    # docs/FORMULAS.md's reference (continuous time): |p| < 0.01 and max|e| < 0.01 for good.
     # 1 kHz sampling is continuous time to the resolution of that table.
     kc, k = gains
     result = simulate(config(curve, 3, kc=kc, k=k, rate_hz=1000), starts(table), want[1] + 10)

@@ -30,3 +30,44 @@ def test_that_every_test_is_named_as_a_sentence_in_one_style():
                     and node.name.startswith("test") and not node.name.startswith("test_that_"):
                 odd.append(f"{path.relative_to(ROOT)}:{node.lineno} {node.name}")
     assert not odd, "name tests test_that_...:\n" + "\n".join(odd)
+
+
+#: Text no tracked file may hold: the docs stand on their own (the design notes outside the
+#: repository are no user's to read) and speak to users, not to the project's own planning.
+OUTSIDE_REFERENCES = {
+    r"\.\./shared": "a path outside the repository",
+    r"\b(?:MATH|CRAZYFLIE|STYLE)\.md\b": "a design note outside the repository "
+                                          "(docs/FORMULAS.md, docs/FIRMWARE_FACTS.md, "
+                                          "docs/ARCHITECTURE.md say it in the repository)",
+    r"\bissues?\s+#?\d+": "an issue number",
+    r"\blater\s+issues?\b": "the project's planning",
+    r"\bformer\s+bare-law\b": "the project's history",
+}
+
+
+def tracked_text_files() -> list[Path]:
+    try:
+        names = subprocess.run(["git", "ls-files", "-z"], cwd=ROOT, capture_output=True,
+                               check=True).stdout.decode().split("\0")
+        files = [ROOT / n for n in names if n]
+    except (OSError, subprocess.CalledProcessError):  # not a git checkout (an sdist)
+        files = [p for p in ROOT.rglob("*") if p.is_file() and ".git" not in p.parts]
+    return [p for p in files if p.is_file() and b"\0" not in p.read_bytes()[:4096]]
+
+
+def test_that_nothing_sends_the_reader_outside_the_repository():
+    """Tests and CI may call the machine's firmware tools script; nothing else looks outside."""
+    import re
+
+    found = []
+    for path in tracked_text_files():
+        rel = path.relative_to(ROOT).as_posix()
+        text = path.read_text(encoding="utf-8", errors="replace")
+        for pattern, what in OUTSIDE_REFERENCES.items():
+            for m in re.finditer(pattern, text, re.IGNORECASE):
+                uses_tools = text.startswith("/tools/", m.end()) and rel.startswith(
+                    ("tests/", ".ci/"))
+                if not uses_tools:
+                    line = text.count("\n", 0, m.start()) + 1
+                    found.append(f"{rel}:{line}: {m.group(0)!r} ({what})")
+    assert not found, "\n".join(found)

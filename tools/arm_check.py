@@ -28,7 +28,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 SRC = ROOT / "firmware/app_phasebal/src"
 
-#: crazyflie-firmware's compiler flags for the Crazyflie 2.x (CRAZYFLIE.md), plus -Wextra.
+#: crazyflie-firmware's compiler flags for the Crazyflie 2.x (docs/FIRMWARE_FACTS.md), plus -Wextra.
 FIRMWARE_FLAGS = [
     "-mcpu=cortex-m4",
     "-mthumb",

@@ -5,7 +5,7 @@
  * series (Carlson 1995). ERRTOL 0.08 (R_F) and 0.05 (R_D) are the classic
  * single-precision choices: truncation error ~1e-7 relative.
  *
- * Arc length from the +a vertex (MATH.md): sigma(t) = b E(t | 1 - a^2/b^2);
+ * Arc length from the +a vertex (docs/FORMULAS.md): sigma(t) = b E(t | 1 - a^2/b^2);
  * E(phi + k pi) = 2 k E(m) + E(phi), with E odd in phi.
  */
 #include "carlson_phase.h"

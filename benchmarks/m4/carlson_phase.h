@@ -4,7 +4,7 @@
  * phase computed on the fly from the incomplete elliptic integral of the
  * second kind, in float, through Carlson's symmetric integrals R_F and R_D
  * (the approach of the source paper, with the eccentric angle taken by
- * atan2 as MATH.md requires). Benchmark code only: the core does not use it.
+ * atan2 as docs/FORMULAS.md requires). Benchmark code only: the core does not use it.
  */
 #ifndef CARLSON_PHASE_H
 #define CARLSON_PHASE_H

@@ -55,9 +55,9 @@ CLOCKS = {
     "flight": "s since phasebal fly began the flight (ground clock, before take-off; "
               "metadata.json's timings_s use it too)",
 }
-#: |p| below which the order parameter counts as settled (MATH.md reference table).
+#: |p| below which the order parameter counts as settled (docs/FORMULAS.md's reference table).
 ORDER_SETTLED = 1e-2
-#: m: max |e| below which the agents count as on the curve (MATH.md reference table).
+#: m: max |e| below which the agents count as on the curve (docs/FORMULAS.md's reference table).
 TUBE_SETTLED_M = 1e-2
 #: s: turn-rate statistics are over this final window of the run.
 U_WINDOW_S = 10.0

@@ -212,7 +212,7 @@ def sim(
     paper: Annotated[
         Paper | None,
         typer.Option("--paper", help="Simulate a packaged paper mission instead of MISSION "
-                     "(the former bare-law demo is: phasebal sim --paper circle --out DIR)."),
+                     "(the bare law only: phasebal sim --paper circle --out DIR)."),
     ] = None,
     force: Annotated[bool, typer.Option(
         "--force", help="If --out holds another run, clear it first.")] = False,

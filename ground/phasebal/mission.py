@@ -316,7 +316,7 @@ CURVE = Section(
 
 LAW = Section(
     "law",
-    "The turn-rate law (MATH.md) and its control loop.",
+    "The turn-rate law (docs/FORMULAS.md) and its control loop.",
     (
         Key("Kc", NUMBER, "m", "barrier gain (a length: scale it with the curve)"),
         Key("K", NUMBER, "", "phase coupling gain (> 0 balances, < 0 synchronizes)",
@@ -326,8 +326,9 @@ LAW = Section(
         Key("speed", NUMBER, "m/s", "constant forward speed v"),
         Key("harmonics", HARMONICS, "",
             'coupling harmonics M: "splay" = floor(N/2) (equal spacing for any N), 1 = the paper'),
-        Key("rate_hz", NUMBER, "Hz", "control rate (MATH.md: run the law at >= 50 Hz); the "
-            "Crazyflie app (sim --stack app, fly) runs 1000/k Hz for whole k from 2 to 20",
+        Key("rate_hz", NUMBER, "Hz", "control rate (50 Hz or more: docs/FORMULAS.md, sampled "
+            "data); the Crazyflie app (sim --stack app, fly) runs 1000/k Hz for whole k from 2 "
+            "to 20",
             example="50"),
         Key("u_max", NUMBER, "rad/s", "turn-rate limit; must be >= speed * kappa_max",
             default=None, example="2.0"),

@@ -1,4 +1,4 @@
-"""Shared missions and flights for the app-in-the-loop tests (MATH.md's paper missions)."""
+"""Shared missions and flights for the app-in-the-loop tests (the paper's two missions)."""
 
 from __future__ import annotations
 

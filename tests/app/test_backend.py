@@ -95,7 +95,8 @@ def test_that_relaxing_priority_before_landing_drops_the_drone():
         cf.advance(3000)
         cf.send_hover_setpoint(0.0, 0.0, 0.0, 1.0)
         cf.advance(5)
-        cf._lib.commanderRelaxPriority()  # the trap of CRAZYFLIE.md: planner stopped, motors off
+        # The hand-over trap (docs/FIRMWARE_FACTS.md): the planner stopped, motors off.
+        cf._lib.commanderRelaxPriority()
         cf.advance(1000)
         assert cf.truth()["crashed"]
 

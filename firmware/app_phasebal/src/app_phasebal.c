@@ -400,7 +400,7 @@ static void handleGround(uint32_t now, const pbFsmInput_t* in) {
   }
 }
 
-/* Safe hand-over to the HL planner (CRAZYFLIE.md): the caller has already
+/* Safe hand-over to the HL planner (docs/FIRMWARE_FACTS.md): the caller has already
  * stopped streaming; land first, relax the priority last. The duration is the
  * mission's (checked > 0 by pbFsmCheckLimits when it was accepted). */
 static void landNow(void) {

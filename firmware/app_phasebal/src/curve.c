@@ -1,6 +1,6 @@
 /**
  * @file curve.c
- * Contact point, curvature and curve phase of circles and ellipses (MATH.md).
+ * Contact point, curvature and curve phase of circles and ellipses (docs/FORMULAS.md).
  */
 #include "curve.h"
 

@@ -1,6 +1,6 @@
 /**
  * @file curve.h
- * Closed strictly convex curves indexed by heading (MATH.md): for a heading
+ * Closed strictly convex curves indexed by heading (docs/FORMULAS.md): for a heading
  * theta, the contact point c(theta) is the one point of the curve whose unit
  * tangent in the travel direction is e^{i theta}. The curve phase psi(theta)
  * is the arc length from the +a vertex, scaled to [0, 2 pi).

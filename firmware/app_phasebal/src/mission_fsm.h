@@ -121,7 +121,7 @@ typedef enum {
   PB_FSM_ACT_NONE = 0,
   PB_FSM_ACT_TAKEOFF,       /**< HL takeoff to height */
   PB_FSM_ACT_GOTO_START,    /**< HL go-to (startX, startY, height), yaw startHeading */
-  PB_FSM_ACT_LAND,          /**< stop streaming, HL land, relax priority (CRAZYFLIE.md order) */
+  PB_FSM_ACT_LAND,          /**< stop streaming, HL land, relax priority (the safe hand-over) */
 } pbFsmAction_t;
 
 /** What is streamed at the control rate. */

@@ -71,7 +71,7 @@ int32_t pbLawInit(pbLaw_t* law, const pbLawConfig_t* config) {
     return PB_ERR_SPEED;
   }
   /* Below v kappa_max the agent cannot follow the curve's tightest bend and
-   * the barrier guarantee is lost (MATH.md, saturation). */
+   * the barrier guarantee is lost (docs/FORMULAS.md, saturation). */
   if (!pbIsFinite(config->uMax) || config->uMax < config->speed * law->curve.kappaMax) {
     return PB_ERR_U_MAX;
   }

@@ -1,6 +1,6 @@
 /**
  * @file phase_law.h
- * The barrier-Lyapunov curve-phase balancing turn-rate law (MATH.md):
+ * The barrier-Lyapunov curve-phase balancing turn-rate law (docs/FORMULAS.md):
  *
  *   e_k    = r_k - c(theta_k)
  *   g_k    = <e_k, e^{i theta_k}> / max(delta^2 - |e_k|^2, PB_BARRIER_FLOOR delta^2)
@@ -29,7 +29,7 @@
  * Sampled data. The law is evaluated once per control period T and held. With
  * sampledCorrection = 1 it is evaluated at the state predicted half a period
  * ahead along the arc being flown (with the turn rate being applied), which
- * removes most of the zero-order-hold residual on an ellipse (MATH.md).
+ * removes most of the zero-order-hold residual on an ellipse (docs/FORMULAS.md).
  */
 #ifndef PHASE_LAW_H
 #define PHASE_LAW_H
@@ -113,7 +113,7 @@ typedef struct {
 int32_t pbLawInit(pbLaw_t* law, const pbLawConfig_t* config);
 
 /**
- * Default turn-rate limit for a configuration: 1.5 v kappa_max (MATH.md:
+ * Default turn-rate limit for a configuration: 1.5 v kappa_max (docs/FORMULAS.md:
  * saturation below v kappa_max breaks the barrier guarantee).
  * @return rad/s, or a negative value if the curve is invalid.
  */

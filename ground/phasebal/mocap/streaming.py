@@ -27,7 +27,7 @@ LOCALIZATION_TYPE_EXT_POSE = 8
 EXT_POSE = struct.Struct("<Bfffffff")  # type, x, y, z, qx, qy, qz, qw
 CRTP_MAX_PAYLOAD = 30
 
-# Radio capacity in packets/s for the whole radio (all drones on it); CRAZYFLIE.md.
+# Radio capacity in packets/s for the whole radio (all drones on it); docs/FIRMWARE_FACTS.md.
 # The Crazyradio PA manages ~300-400/s over legacy USB: budget with the low end.
 RADIO_CAPACITY_PPS = {
     "crazyradio-pa": 300.0,

@@ -5,7 +5,7 @@
  * MoCap-fed estimator and a lock-step scheduler (host_platform.h).
  *
  * Host-only: double precision and pthreads are fine here. Nothing in this
- * file is firmware code; behaviour follows CRAZYFLIE.md:
+ * file is firmware code; behaviour follows docs/FIRMWARE_FACTS.md:
  *  - commander: the highest priority wins; a setpoint at priority > HIGHLEVEL
  *    stops the HL planner; commanderRelaxPriority drops to LOWEST; a stopped
  *    planner outputs "motors off"; a streamed setpoint older than 500 ms
