@@ -1,5 +1,7 @@
-"""Cheap gates in the test run: ruff over the Python sources (config in pyproject.toml)."""
+"""Cheap gates in the test run: ruff and mypy over the Python sources (config in pyproject.toml),
+one test-name style, docs that stand on their own."""
 
+import importlib.util
 import shutil
 import subprocess
 import sys
@@ -16,6 +18,14 @@ def test_that_ruff_finds_nothing():
     ruff = shutil.which("ruff") or "ruff"
     result = subprocess.run([ruff, "check", "ground", "tests", "tools"], cwd=ROOT,
                             capture_output=True, text=True)
+    assert result.returncode == 0, result.stdout + result.stderr
+
+
+@pytest.mark.skipif(importlib.util.find_spec("mypy") is None, reason="mypy is in the test extras")
+def test_that_mypy_finds_nothing_in_the_ground_package():
+    """The configuration ([tool.mypy]) names the files; untyped libraries are listed there."""
+    result = subprocess.run([sys.executable, "-m", "mypy"], cwd=ROOT, capture_output=True,
+                            text=True)
     assert result.returncode == 0, result.stdout + result.stderr
 
 

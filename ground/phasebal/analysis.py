@@ -36,6 +36,7 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .telemetry import Telemetry, rows_per_second
 
@@ -128,12 +129,12 @@ def swarm_series(telemetry: Telemetry) -> SwarmSeries:
     return SwarmSeries(names=names, t=t, resampled=not same, **cols)
 
 
-def order_parameter(psi: np.ndarray) -> np.ndarray:
+def order_parameter(psi: ArrayLike) -> np.ndarray:
     """|p| = |mean_k e^{i psi_k}| per sample, for phases ``psi`` (samples, N) in rad."""
     return np.abs(np.mean(np.exp(1j * np.asarray(psi)), axis=-1))
 
 
-def sorted_gaps(psi: np.ndarray) -> np.ndarray:
+def sorted_gaps(psi: ArrayLike) -> np.ndarray:
     """Gaps (rad) between phase-sorted neighbours, (samples, N); each row sums to 2 pi.
 
     Gap j runs from the j-th smallest phase to the next one; the last gap
@@ -144,7 +145,7 @@ def sorted_gaps(psi: np.ndarray) -> np.ndarray:
     return np.concatenate([np.diff(s, axis=-1), wrap], axis=-1)
 
 
-def gaps_ahead(psi: np.ndarray) -> np.ndarray:
+def gaps_ahead(psi: ArrayLike) -> np.ndarray:
     """Gap (rad) from each agent to the next agent ahead in phase, (samples, N).
 
     The same N gaps as :func:`sorted_gaps`, but column k belongs to agent k,
@@ -161,7 +162,7 @@ def gaps_ahead(psi: np.ndarray) -> np.ndarray:
     return np.min(ahead, axis=-1)
 
 
-def gap_error(psi: np.ndarray) -> np.ndarray:
+def gap_error(psi: ArrayLike) -> np.ndarray:
     """max_j |gap_j - 2 pi / N| per sample (rad): 0 in the splay state."""
     gaps = sorted_gaps(psi)
     return np.max(np.abs(gaps - TWO_PI / gaps.shape[-1]), axis=-1)

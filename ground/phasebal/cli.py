@@ -100,7 +100,7 @@ def run_sim(mission: Mission, out_dir: Path, show_progress: bool = True) -> dict
     ``out_dir`` must exist and be writable. Returns the summary.
     """
     steps = int(round(mission.sim.duration_s * mission.law.rate_hz)) + 1
-    sim_args = dict(
+    sim_args: dict[str, Any] = dict(
         config=mission.law,
         agents=mission.agents,
         duration_s=mission.sim.duration_s,
@@ -135,8 +135,8 @@ def run_app_sim(mission: Mission, out_dir: Path, show_progress: bool = True) -> 
     settings = app_settings(mission)
     run_s = flight_plan(mission).maneuver_s
     if show_progress:
-        columns = (TextColumn("flying"), BarColumn(), TextColumn("{task.percentage:>3.0f}%"))
-        with Progress(*columns, console=_err, transient=True) as bar:
+        bar_columns = (TextColumn("flying"), BarColumn(), TextColumn("{task.percentage:>3.0f}%"))
+        with Progress(*bar_columns, console=_err, transient=True) as bar:
             task = bar.add_task("app", total=1)
             result = run_app_mission(
                 mission,
@@ -218,12 +218,14 @@ def sim(
         "--force", help="If --out holds another run, clear it first.")] = False,
 ) -> None:
     """Simulate MISSION and write telemetry.csv, summary.json and plots into --out."""
-    if (mission is None) == (paper is None):
-        fail("give either a MISSION file or --paper circle|ellipse (not both)")
-    if paper is not None:
-        _run(lambda: paper_mission(paper.value), out, stack, force)
+    if mission is not None and paper is None:
+        path = mission
+        _run(lambda: load_mission(path), out, stack, force)
+    elif paper is not None and mission is None:
+        name = paper.value
+        _run(lambda: paper_mission(name), out, stack, force)
     else:
-        _run(lambda: load_mission(mission), out, stack, force)
+        fail("give either a MISSION file or --paper circle|ellipse (not both)")
 
 
 @app.command()

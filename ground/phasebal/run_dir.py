@@ -174,7 +174,7 @@ def check_together(run_dir: Path, mission: Mission, metadata: dict[str, Any] | N
             raise RunDirError(f"{mixed}: run.json names another mission than "
                               f"{'metadata.json' if is_flight else 'the report uses'}; {fix}")
     agents = set(mission.names)
-    if is_flight:
+    if metadata is not None:  # a flight
         drones = metadata.get("drones") or []
         names = {d.get("name") for d in drones} or agents
         bodies = {d.get("body") for d in drones}

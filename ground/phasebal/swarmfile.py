@@ -222,7 +222,7 @@ def parse_swarm_arena(text: str, source: str = "<swarm file>") -> Arena | None:
     usage = "write it as 'arena: {min: [x, y, z], max: [x, y, z]}' (m, world frame)"
     if not isinstance(arena, dict) or set(arena) != {"min", "max"}:
         raise SwarmFileError(f"{source}: 'arena' must have exactly 'min' and 'max'; {usage}")
-    corners = []
+    corners: list[tuple[float, float, float]] = []
     for key in ("min", "max"):
         value = arena[key]
         if (not isinstance(value, list) or len(value) != 3
@@ -230,13 +230,14 @@ def parse_swarm_arena(text: str, source: str = "<swarm file>") -> Arena | None:
                            and math.isfinite(v) for v in value)):
             raise SwarmFileError(f"{source}: arena {key} {value!r} must be three finite numbers;"
                                  f" {usage}")
-        corners.append(tuple(float(v) for v in value))
+        x, y, z = (float(v) for v in value)
+        corners.append((x, y, z))
     lo, hi = corners
     for axis, a, b in zip("xyz", lo, hi, strict=True):
         if not a < b:
             raise SwarmFileError(f"{source}: the arena's {axis} range is empty (min {a:g} m is "
                                  f"not below max {b:g} m)")
-    return lo, hi  # type: ignore[return-value]
+    return lo, hi
 
 
 def load_swarm_arena(path: str | Path) -> Arena | None:
@@ -276,9 +277,9 @@ def radio_groups(members: list[SwarmMember]) -> dict[str, list[SwarmMember]]:
 def _volts(value: object) -> float | None:
     if value is None:
         return None
-    if isinstance(value, bool):
-        raise TypeError("a boolean is not a voltage")
-    return float(value)  # type: ignore[arg-type]
+    if isinstance(value, bool) or not isinstance(value, int | float | str):
+        raise TypeError(f"{value!r} is not a voltage")
+    return float(value)
 
 
 def _robot_lines(root: yaml.Node | None) -> tuple[dict[str, str], list[str]]:

@@ -153,7 +153,7 @@ def mission_configs(mission: Mission, mission_id: int) -> list[MissionConfig]:
             start=(agent.x, agent.y, agent.theta),
             arena_min=plan.arena_min,
             arena_max=plan.arena_max,
-            heading_mode=plan.heading_mode,  # type: ignore[arg-type]
+            heading_mode=plan.heading_mode,
             mocap_timeout_s=plan.mocap_timeout_s,
             heartbeat_timeout_s=plan.heartbeat_timeout_s,
             tube_margin=plan.tube_margin,

@@ -15,6 +15,7 @@ real cflib pointed at virtual Crazyflies, or a wrapper that breaks a link).
 
 from __future__ import annotations
 
+import functools
 import math
 import threading
 import time
@@ -260,7 +261,7 @@ class DroneLink:
         """Send ``command`` and wait for its ack (resent on silence); returns the ack."""
         for _ in range(tries):
             seq = self._send(lambda: self.sender.command(mission_id, command))
-            ack = self._wait(lambda s=seq: self._acks.pop(s, None), timeout)
+            ack = self._wait(functools.partial(self._acks.pop, seq, None), timeout)
             if ack is not None:
                 return ack
         raise LinkError(self.name, f"no ack to {command.name} within {tries} x {timeout:g} s")

@@ -84,9 +84,10 @@ class PositioningReading:
     def std_m(self) -> float:
         """The estimator's position std. dev. (m): sqrt of the largest of kalman.varX/Y/Z."""
         values = [self.get(n) for n in VARIANCES]
-        if any(v is None or not math.isfinite(v) or v < 0 for v in values):
+        known = [v for v in values if v is not None and math.isfinite(v) and v >= 0]
+        if len(known) < len(values):
             return math.nan
-        return math.sqrt(max(values))  # type: ignore[type-var]
+        return math.sqrt(max(known))
 
 
 @dataclass(frozen=True)

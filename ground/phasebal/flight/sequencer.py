@@ -234,7 +234,7 @@ class Flight:
             law, pose = self.telemetry.snapshot(link.name)
             state = self.drone_state(link)
             in_run = law is not None and state == State.FLYING
-            e = law[1]["phasebal.e"] / self.mission.law.delta if in_run else math.nan
+            e = law[1]["phasebal.e"] / self.mission.law.delta if in_run and law else math.nan
             seen = self.poses.last_seen.get(link.name) if self.poses else None
             rows.append(DroneRow(
                 name=link.name,
@@ -662,11 +662,12 @@ class Flight:
         with (self.run_dir / "status.csv").open("w", newline="", encoding="utf-8") as f:
             w = csv.writer(f, lineterminator="\n")
             w.writerow(("t", "agent", *fields))
-            rows = []
+            rows: list[tuple[Any, ...]] = []
             for link in self.link_list:
                 for t, pkt in list(link.history):
                     rows.append((round(t - self.t0, 4), link.name, *(pkt[k] for k in fields)))
-            w.writerows(sorted(rows, key=lambda r: r[0]))
+            rows.sort(key=lambda r: r[0])
+            w.writerows(rows)
 
     def write_metadata(self, outcome: str, reason: str, airborne: bool) -> dict[str, Any]:
         """metadata.json: mission, versions, drones, timings, events, failsafes, links."""

@@ -13,7 +13,7 @@ from __future__ import annotations
 import csv
 import math
 import time
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
 from pathlib import Path
 from typing import TextIO
 
@@ -90,7 +90,7 @@ class ReplayMocap(MocapSource):
         self.realtime = realtime
         self.speed = speed
         self._file: TextIO | None = None
-        self._rows = None
+        self._rows: Iterator[list[str]] | None = None
         self._pending: list[str] | None = None
         self._line = 1
         self._clock_origin: tuple[float, float] | None = None
@@ -102,8 +102,9 @@ class ReplayMocap(MocapSource):
             raise MocapConnectError(str(self.path), exc.strerror or str(exc),
                                     "Give a run directory holding mocap.csv or the CSV file"
                                     " itself") from None
-        self._rows = csv.reader(self._file)
-        header = next(self._rows, None)
+        rows = csv.reader(self._file)
+        self._rows = rows
+        header = next(rows, None)
         if header is None or tuple(h.strip() for h in header) != COLUMNS:
             self._file.close()
             raise MocapConnectError(str(self.path), f"the header is {header}, not"

@@ -132,7 +132,7 @@ class MocapStats:
         lines = [f"{self.frames} frames, {self.frame_rate_hz():.1f} Hz, "
                  f"{self.queue_overflows} dropped by a slow consumer"]
         for s in self.bodies().values():
-            lat = ("" if s.latency_max_s is None
+            lat = ("" if s.latency_max_s is None or s.latency_mean_s is None
                    else f", delay above best {1e3 * s.latency_mean_s:.1f} ms mean "
                         f"{1e3 * s.latency_max_s:.1f} ms max")
             lines.append(f"  {s.name}: {s.frames_seen} tracked, {s.frames_missing} missing "

@@ -18,6 +18,7 @@ from __future__ import annotations
 import struct
 from collections.abc import Mapping
 from dataclasses import dataclass, field
+from typing import Any
 
 from .frame import BodyPose, Frame
 
@@ -60,8 +61,11 @@ def extpose_sends(frame: Frame, body_to_drone: Mapping[str, str]) -> list[ExtPos
     return sends
 
 
-def send_extposes(sends: list[ExtPoseSend], crazyflies: Mapping[str, object]) -> None:
-    """Send each pose through cflib: ``crazyflies[drone].extpos.send_extpose(...)``."""
+def send_extposes(sends: list[ExtPoseSend], crazyflies: Mapping[str, Any]) -> None:
+    """Send each pose through cflib: ``crazyflies[drone].extpos.send_extpose(...)``.
+
+    ``crazyflies`` maps a drone name to its cflib ``Crazyflie`` (cflib has no type hints).
+    """
     for send in sends:
         crazyflies[send.drone].extpos.send_extpose(*send.args())
 

@@ -15,9 +15,9 @@ import enum
 import math
 import struct
 import zlib
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING, Any, Literal
+from typing import TYPE_CHECKING, Any
 
 from .generated import phasebal as gen
 
@@ -49,13 +49,23 @@ HL_DURATION_RANGE_S: tuple[float, float] = (_f32(0.5), _f32(10.0))
 GOTO_SPEED_RANGE: tuple[float, float] = (_f32(0.1), _f32(2.0))
 
 
-def _int_enum(name: str, enum_name: str, prefix: str) -> Any:
-    entries = {
+def _entries(enum_name: str, prefix: str) -> dict[str, int]:
+    """The definition's entries of ``enum_name``, named without ``prefix``."""
+    return {
         e.name[len(prefix) :]: value
         for value, e in gen.enums[enum_name].items()
         if not e.name.endswith("_ENUM_END")
     }
-    return enum.IntEnum(name, entries)
+
+
+# The enums are built from the generated definition at import, so a type checker sees them
+# as values: annotations say int (every member is one).
+def _int_enum(name: str, enum_name: str, prefix: str) -> Any:
+    return enum.IntEnum(name, _entries(enum_name, prefix))
+
+
+def _int_flag(name: str, enum_name: str, prefix: str) -> Any:
+    return enum.IntFlag(name, _entries(enum_name, prefix))
 
 
 Reason = _int_enum("Reason", "PB_WIRE_REASON", "PB_WIRE_REASON_")
@@ -65,19 +75,13 @@ Command = _int_enum("Command", "PB_CMD", "PB_CMD_")
 Role = _int_enum("Role", "PB_ROLE", "PB_ROLE_")
 CurveKind = _int_enum("CurveKind", "PB_CURVE_KIND", "PB_CURVE_KIND_")
 HeadingMode = _int_enum("HeadingMode", "PB_HEADING_MODE", "PB_HEADING_MODE_")
-AgentFlag = enum.IntFlag(
-    "AgentFlag",
-    {
-        e.name[len("PB_AGENT_FLAG_") :]: v
-        for v, e in gen.enums["PB_AGENT_FLAG"].items()
-        if not e.name.endswith("_ENUM_END")
-    },
-)
+AgentFlag = _int_flag("AgentFlag", "PB_AGENT_FLAG", "PB_AGENT_FLAG_")
 AGENT_FLAG_MASK = int(sum(AgentFlag))
 
 #: Message classes by message name, e.g. ``MESSAGES["PB_BEACON"]``.
-MESSAGES: dict[str, type] = {cls.msgname: cls for cls in gen.mavlink_map.values()}
-_BY_ID: dict[int, type] = dict(gen.mavlink_map)
+MESSAGES: dict[str, type[gen.MAVLink_message]] = {
+    cls.msgname: cls for cls in gen.mavlink_map.values()}
+_BY_ID: dict[int, type[gen.MAVLink_message]] = dict(gen.mavlink_map)
 
 #: Configuration parts in the order their payloads enter the configuration CRC.
 CONFIG_PARTS = (
@@ -277,8 +281,8 @@ def _parse(data: bytes) -> tuple[int, str, Packet | None]:
     return reason, bad, packet
 
 
-def check(data: bytes) -> tuple[Reason, str]:
-    """Reason code (and offending field) a decoder gives ``data``; never raises."""
+def check(data: bytes) -> tuple[int, str]:
+    """:data:`Reason` code (and offending field) a decoder gives ``data``; never raises."""
     reason, bad, _ = _parse(data)
     return Reason(reason), bad
 
@@ -354,8 +358,8 @@ class Sender:
             result=Result.OK,
         )
 
-    def command(self, mission_id: int, command: Command) -> bytes:
-        """A PB_COMMAND for ``mission_id``."""
+    def command(self, mission_id: int, command: int) -> bytes:
+        """A PB_COMMAND (a :data:`Command`) for ``mission_id``."""
         return self.encode(
             "PB_COMMAND",
             mission_id=mission_id,
@@ -395,7 +399,7 @@ class MissionConfig:
     start: tuple[float, float, float]  # x (m), y (m), heading (rad)
     arena_min: tuple[float, float, float]
     arena_max: tuple[float, float, float]
-    heading_mode: Literal["yaw", "virtual"] = "virtual"
+    heading_mode: str = "virtual"  # a HeadingMode name, any case
     mocap_timeout_s: float = 0.3
     heartbeat_timeout_s: float = 1.0
     tube_margin: float = 0.1
@@ -408,6 +412,9 @@ class MissionConfig:
 def config_parts(cfg: MissionConfig) -> list[tuple[str, dict[str, Any]]]:
     """The six configuration messages of ``cfg`` (name, fields), in part order."""
     law, curve = cfg.law, cfg.law.curve
+    if cfg.heading_mode.upper() not in HeadingMode.__members__:
+        raise WireError(Reason.RANGE, "heading_mode", f"{cfg.heading_mode!r} is not one of "
+                        f"{', '.join(m.lower() for m in HeadingMode.__members__)}")
     if law.u_max is None:
         raise WireError(Reason.NOT_FINITE, "u_max", "the configuration must carry the turn-rate "
                         "limit in effect: resolve the default with core.with_effective_u_max")
@@ -483,7 +490,7 @@ def config_parts(cfg: MissionConfig) -> list[tuple[str, dict[str, Any]]]:
     ]
 
 
-def config_crc(parts: list[tuple[str, Mapping[str, Any]]]) -> int:
+def config_crc(parts: Sequence[tuple[str, Mapping[str, Any]]]) -> int:
     """CRC-32 (zlib) of the part payloads in part order: what PB_CFG_COMMIT carries."""
     if [name for name, _ in parts] != list(CONFIG_PARTS):
         raise WireError(Reason.UNKNOWN_MESSAGE, "", f"parts must be {CONFIG_PARTS}")

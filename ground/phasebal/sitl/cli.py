@@ -18,11 +18,14 @@ import enum
 import math
 import shlex
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
 from ..user_errors import fail
+
+if TYPE_CHECKING:
+    from ..swarmfile import Arena
 
 DEFAULT_MOCAP_PORT = 22223
 
@@ -162,11 +165,17 @@ def serve_command(
     print("stopped", flush=True)
 
 
-def virtual_arena(swarm, mission) -> tuple[tuple[float, ...], tuple[float, ...]]:
+def virtual_arena(swarm, mission) -> Arena:
     """The virtual room: the swarm simulation's arena (curve, tube, starts and pads, with
     margins), high enough for the mission's flight height, rounded out to 0.1 m."""
     lo, hi = swarm.sim.arena_min, swarm.sim.arena_max
     height = mission.values["flight"]["height_m"]
     top = max(hi[2], height + 1.0)
-    return (tuple(math.floor(10 * v) / 10 for v in lo),
-            tuple(math.ceil(10 * v) / 10 for v in (hi[0], hi[1], top)))
+
+    def down(v: float) -> float:
+        return math.floor(10 * v) / 10
+
+    def up(v: float) -> float:
+        return math.ceil(10 * v) / 10
+
+    return ((down(lo[0]), down(lo[1]), down(lo[2])), (up(hi[0]), up(hi[1]), up(top)))

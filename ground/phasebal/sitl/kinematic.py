@@ -30,7 +30,7 @@ line and supervisor events.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from .backend import (
@@ -281,7 +281,8 @@ class KinematicCrazyflie:
               linear: bool = False, lands: bool = False) -> None:
         if self.locked or not self.armed:
             return
-        self.segment = _Segment(start=(*self.pos, self.yaw), end=end, t0=self.t,
+        x, y, z = self.pos
+        self.segment = _Segment(start=(x, y, z, self.yaw), end=end, t0=self.t,
                                 duration=max(duration, 0.0), linear=linear, lands=lands)
         self.planner_stopped = False
         self.motors_on = True
@@ -410,9 +411,9 @@ class KinematicCrazyflie:
             return
         target, feed_forward, yaw_rate = self._setpoint()
         velocity = list(feed_forward)
-        for axis in range(3):
-            if target[axis] is not None:
-                velocity[axis] += (target[axis] - self.pos[axis]) / TRACKING_TAU_S
+        for axis, goal in enumerate(target):
+            if goal is not None:
+                velocity[axis] += (goal - self.pos[axis]) / TRACKING_TAU_S
         speed = math.sqrt(sum(v * v for v in velocity))
         if speed > MAX_SPEED:
             velocity = [v * MAX_SPEED / speed for v in velocity]
@@ -435,7 +436,7 @@ class KinematicCrazyflie:
             self.streaming = None
             self._motors_off()
 
-    def _setpoint(self) -> tuple[list[float | None], list[float], float]:
+    def _setpoint(self) -> tuple[Sequence[float | None], Sequence[float], float]:
         """Position target (None = free axis), feed-forward velocity, yaw rate (deg/s)."""
         if self.streaming is None:
             if self.segment is None:

@@ -120,7 +120,8 @@ def served_bodies(frame: Frame, names: Sequence[str]) -> list[ServedBody]:
         if pose is None or not pose.is_finite():
             out.append(ServedBody(name, None))
         else:
-            out.append(ServedBody(name, tuple(v * MM_PER_M for v in pose.position),
+            x, y, z = pose.position
+            out.append(ServedBody(name, (x * MM_PER_M, y * MM_PER_M, z * MM_PER_M),
                                   matrix_from_quaternion(*pose.orientation)))
     return out
 

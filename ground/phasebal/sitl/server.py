@@ -28,7 +28,7 @@ import socket
 import threading
 import time
 from collections.abc import Callable, Iterable, Sequence
-from typing import Any, TypeVar
+from typing import Any, TypeVar, cast
 
 from .backend import DroneBackend, SitlError
 from .virtual_crazyflie import VirtualCrazyflie
@@ -61,7 +61,7 @@ class _DroneProtocol(asyncio.DatagramProtocol):
         self.send_errors = 0
 
     def connection_made(self, transport: asyncio.BaseTransport) -> None:
-        self.transport = transport  # type: ignore[assignment]
+        self.transport = cast(asyncio.DatagramTransport, transport)  # a datagram endpoint's
 
     def datagram_received(self, data: bytes, addr: tuple[str, int]) -> None:
         self.send(self.drone.handle_datagram(data, addr, time.monotonic()))
@@ -76,6 +76,11 @@ class _DroneProtocol(asyncio.DatagramProtocol):
             return
         for data, addr in datagrams:
             self.transport.sendto(data, addr)
+
+
+def _handing_over(protocol: _DroneProtocol) -> Callable[[], _DroneProtocol]:
+    """An asyncio protocol factory that hands over ``protocol`` (one per drone socket)."""
+    return lambda: protocol
 
 
 class SitlServer:
@@ -221,7 +226,7 @@ class SitlServer:
         self._protocols = []
         for drone, sock in zip(self.drones, sockets, strict=True):
             protocol = _DroneProtocol(drone)
-            await loop.create_datagram_endpoint(lambda p=protocol: p, sock=sock)
+            await loop.create_datagram_endpoint(_handing_over(protocol), sock=sock)
             self._protocols.append(protocol)
         clock = asyncio.create_task(self._clock())
         self._started.set()
@@ -314,7 +319,7 @@ def serve_forever(backends: Sequence[DroneBackend], base_port: int = DEFAULT_BAS
     thread, and the previous handlers are restored on return.
     """
     stop = threading.Event()
-    previous: dict[int, Any] = {}
+    previous: dict[signal.Signals, Any] = {}
     if threading.current_thread() is threading.main_thread():
         for signum in (signal.SIGINT, signal.SIGTERM):
             previous[signum] = signal.signal(signum, lambda *_: stop.set())

@@ -251,12 +251,13 @@ class VirtualCrazyflie:
             g, n, t = ctypes.c_char_p(), ctypes.c_char_p(), ctypes.c_int32()
             info(i, ctypes.byref(g), ctypes.byref(n), ctypes.byref(t))
             code = t.value
+            group, name = (g.value or b"").decode(), (n.value or b"").decode()
             if is_param:
                 fmt = _PARAM_FORMATS[code & 0x0F]
                 entry = RegistryEntry(
                     i,
-                    g.value.decode(),
-                    n.value.decode(),
+                    group,
+                    name,
                     code,
                     struct.calcsize(fmt),
                     fmt,
@@ -265,9 +266,7 @@ class VirtualCrazyflie:
                 )
             else:
                 fmt = _LOG_FORMATS[code & 0x0F]
-                entry = RegistryEntry(
-                    i, g.value.decode(), n.value.decode(), code, struct.calcsize(fmt), fmt
-                )
+                entry = RegistryEntry(i, group, name, code, struct.calcsize(fmt), fmt)
             out.append(entry)
         return out
 
@@ -425,7 +424,7 @@ class VirtualCrazyflie:
 
     def appchannel_receive(self) -> list[bytes]:
         """Drone -> ground app-channel packets sent since the last call."""
-        out = []
+        out: list[bytes] = []
         while True:
             n = self._lib.pbHostAppPop(self._buf)
             if n < 0:
@@ -434,7 +433,7 @@ class VirtualCrazyflie:
 
     def p2p_pop(self) -> list[tuple[int, int, bytes]]:
         """P2P broadcasts sent since the last call: (drone tick, port, data)."""
-        out = []
+        out: list[tuple[int, int, bytes]] = []
         tick = ctypes.c_uint32()
         while True:
             n = self._lib.pbHostP2PPop(self._buf, ctypes.byref(tick))

@@ -227,7 +227,7 @@ class SwarmSim:
         self.n = len(starts)
         if self.n != law.n_agents:
             raise ValueError(f"{self.n} starts given but the law is configured for {law.n_agents}")
-        self.starts = [tuple(map(float, s)) for s in starts]
+        self.starts = [(float(x), float(y), float(heading)) for x, y, heading in starts]
         self.names = list(names) if names else [f"cf{k + 1}" for k in range(self.n)]
         self.settings = settings or AppSettings()
         self.mocap = mocap or MocapSettings()
@@ -399,7 +399,7 @@ class SwarmSim:
 
     def _publish_mocap(self) -> None:
         captured, self._released_at = self._released_at, None
-        if self.mocap_listeners:
+        if self.mocap_listeners and captured is not None:
             poses = list(self._released)
             for listener in self.mocap_listeners:
                 listener(captured / 1000.0, poses)
@@ -426,14 +426,13 @@ class SwarmSim:
         t = now / 1000.0
         for k, d in enumerate(self.drones):
             tr = d.truth()
-            st = int(d.log_get("phasebal.state"))
-            name = state_name(st)
+            name = state_name(int(d.log_get("phasebal.state")))
             u = d.log_get("phasebal.u")
             psi = d.log_get("phasebal.psi")
             if name == "RUN":
                 # The onboard values belong to the last law step: carry heading and
                 # phase to this instant along the turn being applied.
-                lag = ((d.tick - d.log_get("phasebal.lawTick")) & 0xFFFFFFFF) / 1000.0
+                lag = ((d.tick - int(d.log_get("phasebal.lawTick"))) & 0xFFFFFFFF) / 1000.0
                 theta = d.log_get("phasebal.theta") + u * lag
                 kappa = self._law.curve.at(theta).kappa
                 psi = (psi + 2 * math.pi / (self._law.curve.perimeter * kappa) * u * lag) % (
@@ -460,7 +459,7 @@ class SwarmSim:
     # ---- queries ------------------------------------------------------------------------------
     def states(self) -> list[str]:
         """Onboard state names now."""
-        return [state_name(d.log_get("phasebal.state")) for d in self.drones]
+        return [state_name(int(d.log_get("phasebal.state"))) for d in self.drones]
 
     def wait_for(self, predicate: Callable[[list[str]], bool], timeout_s: float) -> bool:
         """Advance until ``predicate(states)`` holds (checked every 20 ms) or the timeout."""

@@ -18,6 +18,10 @@ from __future__ import annotations
 import ctypes
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from .backend import VirtualCrazyflie
 
 #: host_positioning.h PB_HOST_POS_* and the model's capacity (Kconfig defaults).
 DECKS = {"mocap": 0, "lighthouse": 1, "loco": 2}
@@ -138,13 +142,13 @@ class DronePositioning:
     reproducible. Call before the drone starts flying.
     """
 
-    drone: object
+    drone: VirtualCrazyflie
     settings: PositioningSettings
     seed: int = 0
     blocked: set[int] = field(default_factory=set)
 
     def __post_init__(self) -> None:
-        lib = self.drone._lib  # type: ignore[attr-defined]
+        lib = self.drone._lib
         _bind(lib)
         self._lib = lib
         s = self.settings
