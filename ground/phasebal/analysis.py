@@ -32,12 +32,13 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike
 
+from .core import SIM_FIELDS
+from .sim import SwarmSeries
 from .telemetry import Telemetry, rows_per_second
 
 #: rad: a run counts as balanced while the largest gap error is below this.
@@ -66,27 +67,7 @@ U_WINDOW_S = 10.0
 TWO_PI = 2.0 * math.pi
 
 
-@dataclass
-class SwarmSeries:
-    """A telemetry table as (samples, N) arrays on one time grid ``t`` (s).
-
-    ``x``, ``y`` (m), ``theta`` (rad), ``psi`` (rad, [0, 2 pi)), ``u`` (rad/s),
-    ``e`` (m); columns in the order of ``names``. ``resampled`` is True when
-    the agents' samples were not simultaneous and were interpolated.
-    """
-
-    names: list[str]
-    t: np.ndarray
-    x: np.ndarray
-    y: np.ndarray
-    theta: np.ndarray
-    psi: np.ndarray
-    u: np.ndarray
-    e: np.ndarray
-    resampled: bool
-
-
-_SERIES = ("x", "y", "theta", "psi", "u", "e")
+_SERIES = SIM_FIELDS
 _ANGLES = ("theta", "psi")
 
 

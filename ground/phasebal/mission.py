@@ -220,24 +220,22 @@ def _positive(parse: Callable[[Any], Any]) -> Callable[[Any], Any]:
     return checked
 
 
-def _between(lo: float, hi: float) -> ValueKind:
-    def parse(value: Any) -> float:
-        out = _number(value)
+def _within(parse: Callable[[Any], Any], lo: float, hi: float) -> Callable[[Any], Any]:
+    def checked(value: Any) -> Any:
+        out = parse(value)
         if not lo <= out <= hi:
             raise _WrongValue(f"got {value!r}")
         return out
 
-    return ValueKind(f"a number {lo}..{hi}", f"{lo}", parse)
+    return checked
+
+
+def _between(lo: float, hi: float) -> ValueKind:
+    return ValueKind(f"a number {lo}..{hi}", f"{lo}", _within(_number, lo, hi))
 
 
 def _integer_between(lo: int, hi: int) -> ValueKind:
-    def parse(value: Any) -> int:
-        out = _integer(value)
-        if not lo <= out <= hi:
-            raise _WrongValue(f"got {value!r}")
-        return out
-
-    return ValueKind(f"an integer {lo}..{hi}", f"{lo}", parse)
+    return ValueKind(f"an integer {lo}..{hi}", f"{lo}", _within(_integer, lo, hi))
 
 
 NUMBER = ValueKind("a number", "1.0", _number)

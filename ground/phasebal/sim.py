@@ -32,16 +32,15 @@ class AgentStart:
 
 
 @dataclass
-class SimResult:
-    """Record of a simulation, one row per control sample (or several per
-    sample when the control rate is below :data:`MIN_RECORD_RATE_HZ`).
+class SwarmSeries:
+    """A swarm's run as (samples, N) arrays on one time grid ``t`` (samples,), in s.
 
-    Arrays are (steps, N): ``x``, ``y`` (m), ``theta`` (rad), ``psi`` (curve
-    phase, rad), ``u`` (commanded turn rate, rad/s), ``e`` (|e_k|, m); ``t``
-    (steps,) in s.
+    The :data:`~phasebal.core.SIM_FIELDS`: ``x``, ``y`` (m), ``theta`` (rad),
+    ``psi`` (curve phase, rad, [0, 2 pi)), ``u`` (turn rate, rad/s), ``e``
+    (|e_k|, m); columns in the order of ``names``. ``resampled`` is True when
+    the agents' samples were not simultaneous and were interpolated (a flight).
     """
 
-    law: Law
     names: list[str]
     t: np.ndarray
     x: np.ndarray
@@ -50,6 +49,17 @@ class SimResult:
     psi: np.ndarray
     u: np.ndarray
     e: np.ndarray
+    resampled: bool
+
+
+@dataclass
+class SimResult(SwarmSeries):
+    """Record of a simulation and the law that flew it: one row per control
+    sample (or several per sample when the control rate is below
+    :data:`MIN_RECORD_RATE_HZ`); never resampled.
+    """
+
+    law: Law
 
 
 def simulate(
@@ -94,4 +104,4 @@ def simulate(
     keep = t <= duration_s + 1e-9
     t, record = t[keep], record[keep]
     fields = {name: record[:, :, i] for i, name in enumerate(SIM_FIELDS)}
-    return SimResult(law=law, names=[a.name for a in agents], t=t, **fields)
+    return SimResult(law=law, names=[a.name for a in agents], t=t, resampled=False, **fields)

@@ -21,10 +21,11 @@ from pathlib import Path
 
 import numpy as np
 
+from .core import SIM_FIELDS
 from .sim import SimResult
 
 #: The columns every telemetry table has, in file order.
-BASE_COLUMNS = ("t", "agent", "x", "y", "theta", "psi", "u", "e")
+BASE_COLUMNS = ("t", "agent", *SIM_FIELDS)
 
 #: Unit of each base column.
 COLUMN_UNITS = {

@@ -2,45 +2,18 @@
 
 from __future__ import annotations
 
-import math
-
-from phasebal.core import CurveSpec, LawConfig
+from phasebal.missions import paper_mission
 from phasebal.swarm import AppSettings, P2PSettings, SwarmSim
 
-CIRCLE = dict(
-    law=LawConfig(
-        CurveSpec("circle", 1.0, 1.0),
-        kc=1.0,
-        k=0.5,
-        delta=1.0,
-        speed=1.0,
-        rate_hz=50,
-        n_agents=3,
-        harmonics=1,
-    ),
-    starts=[
-        (1.5, 0.0, math.radians(90)),
-        (0.0, 1.2, math.radians(180)),
-        (-1.0, -1.0, math.radians(-45)),
-    ],
-)
-ELLIPSE = dict(
-    law=LawConfig(
-        CurveSpec("ellipse", 1.25, 1.0),
-        kc=1.0,
-        k=0.5,
-        delta=1.0,
-        speed=1.0,
-        rate_hz=50,
-        n_agents=3,
-        harmonics=1,
-    ),
-    starts=[
-        (0.0, 1.2, math.radians(180)),
-        (0.0, -1.5, math.radians(0)),
-        (1.75, 0.0, math.radians(90)),
-    ],
-)
+
+def _paper(name: str) -> dict:
+    """The law and the starts (x m, y m, heading rad) of a packaged paper mission."""
+    mission = paper_mission(name)
+    return dict(law=mission.law, starts=[(a.x, a.y, a.theta) for a in mission.agents])
+
+
+CIRCLE = _paper("circle")
+ELLIPSE = _paper("ellipse")
 MISSIONS = {"circle": CIRCLE, "ellipse": ELLIPSE}
 
 
