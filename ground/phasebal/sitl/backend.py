@@ -85,6 +85,11 @@ class ParamSpec:
 
     ``group`` + ``name`` must be at most 24 characters, as on the drone.
     ``persistent`` params answer cflib's persistent-storage requests.
+    ``core`` is the firmware's ``PARAM_CORE`` flag (part of the TOC type byte
+    and so of the TOC CRC). ``block`` numbers the ``PARAM_GROUP_START`` ..
+    ``STOP`` table an entry comes from: a group can be opened by several
+    tables (the firmware's ``deck`` group is), and the TOC CRC is chained over
+    each table's start and stop markers.
     """
 
     group: str
@@ -92,15 +97,24 @@ class ParamSpec:
     type: VarType
     readonly: bool = False
     persistent: bool = False
+    core: bool = False
+    block: int = 0
 
 
 @dataclass(frozen=True)
 class LogSpec:
-    """One entry of the log registry (one ``LOG_ADD`` in the firmware)."""
+    """One entry of the log registry (one ``LOG_ADD`` in the firmware).
+
+    ``core`` and ``by_function`` are the firmware's ``LOG_CORE`` and
+    ``LOG_BY_FUNCTION`` flags; ``block`` as for :class:`ParamSpec`.
+    """
 
     group: str
     name: str
     type: VarType
+    core: bool = False
+    by_function: bool = False
+    block: int = 0
 
 
 @runtime_checkable

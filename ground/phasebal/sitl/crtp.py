@@ -86,6 +86,7 @@ PARAM_TYPE_CODE = {
     VarType.UINT8: 0x08, VarType.UINT16: 0x09, VarType.UINT32: 0x0A,
 }
 PARAM_EXTENDED = 0x10
+PARAM_CORE = 0x20
 PARAM_RONLY = 0x40
 #: ``extended_type`` of a persistent param (``PARAM_PERSISTENT >> 8``).
 PARAM_EXTENDED_PERSISTENT = 1
@@ -96,35 +97,58 @@ LOG_TYPE_CODE = {
     VarType.INT8: 4, VarType.INT16: 5, VarType.INT32: 6, VarType.FLOAT: 7,
 }
 LOG_FP16 = 8
+LOG_CORE = 0x20
+LOG_BY_FUNCTION = 0x40
 #: Bytes per log fetch type code.
 LOG_TYPE_SIZE = {1: 1, 2: 2, 3: 4, 4: 1, 5: 2, 6: 4, 7: 4, 8: 2}
-_GROUP_START = 0x81  # PARAM_GROUP | PARAM_START == LOG_GROUP | LOG_START
+#: Type bytes of a table's group markers (PARAM_GROUP | PARAM_START, .. | PARAM_STOP;
+#: the log markers have the same values).
+GROUP_START, GROUP_STOP = 0x81, 0x80
 
 
 def param_type_byte(spec: ParamSpec) -> int:
-    """TOC type byte of a param: type code, read-only and extended flags."""
+    """TOC type byte of a param: type code, read-only, extended and core flags."""
     code = PARAM_TYPE_CODE[spec.type]
     if spec.readonly:
         code |= PARAM_RONLY
     if spec.persistent:
         code |= PARAM_EXTENDED
+    if spec.core:
+        code |= PARAM_CORE
     return code
 
 
-def toc_crc(type_bytes: Sequence[int], specs: Sequence[ParamSpec | LogSpec]) -> int:
-    """TOC CRC the firmware's way: crc32 chained over (crc, type, name) of each entry.
+def log_type_byte(spec: LogSpec) -> int:
+    """Type byte of a log table entry (the TOC item carries only its low 4 bits)."""
+    return (LOG_TYPE_CODE[spec.type] | (LOG_CORE if spec.core else 0)
+            | (LOG_BY_FUNCTION if spec.by_function else 0))
 
-    Group boundaries enter the chain as group-start entries, as the linker
-    sections do on the drone, so any change of names, types or order changes
-    the CRC (and with it cflib's TOC cache file).
+
+def toc_crc(type_bytes: Sequence[int], specs: Sequence[ParamSpec | LogSpec]) -> int:
+    """TOC CRC the firmware's way (``paramLogicInit``, ``logInit``).
+
+    crc32 chained over ``(crc, type byte, name)`` of every table entry in
+    order, the group markers included: a table opens with a start marker
+    named after its group and closes with a stop marker ``stop_<group>``.
+    A new table begins where the group or the ``block`` changes. Any change
+    of names, types or order changes the CRC (and cflib's TOC cache file).
     """
     crc = 0
-    group = None
+
+    def chain(type_byte: int, name: str) -> None:
+        nonlocal crc
+        crc = zlib.crc32(struct.pack("<IB", crc, type_byte) + name.encode("ascii"))
+
+    table = None
     for type_byte, spec in zip(type_bytes, specs, strict=True):
-        if spec.group != group:
-            group = spec.group
-            crc = zlib.crc32(struct.pack("<IB", crc, _GROUP_START) + group.encode("ascii"))
-        crc = zlib.crc32(struct.pack("<IB", crc, type_byte) + spec.name.encode("ascii"))
+        if (spec.group, spec.block) != table:
+            if table is not None:
+                chain(GROUP_STOP, "stop_" + table[0])
+            table = (spec.group, spec.block)
+            chain(GROUP_START, spec.group)
+        chain(type_byte, spec.name)
+    if table is not None:
+        chain(GROUP_STOP, "stop_" + table[0])
     return crc
 
 
