@@ -98,7 +98,10 @@ def test_that_relaxing_priority_before_landing_drops_the_drone():
         # The hand-over trap (docs/FIRMWARE_FACTS.md): the planner stopped, motors off.
         cf._lib.commanderRelaxPriority()
         cf.advance(1000)
-        assert cf.truth()["crashed"]
+        t = cf.truth()
+        # It fell: the motors are off and it is on the floor. The firmware calls a crash
+        # only from a tumble, and a drone falling flat lands upright: not crashed.
+        assert t["z"] == 0.0 and not t["motors_on"] and not t["crashed"]
 
 
 def test_that_the_watchdog_locks_the_motors_after_2_s_without_setpoints():

@@ -84,7 +84,9 @@ def stops_a_real_crazyflie(datagram: bytes) -> bool:
         return False
     port, channel, first = datagram[0] >> 4, datagram[0] & 3, datagram[1]
     return (port == 3  # RPYT: thrust 0 stops the motors
-            or (port == 7 and (channel == 1 or first == 0))  # notify-stop, stop setpoint
+            # notify-stop, stop setpoint, manual (a thrust), and unknown types, which the
+            # firmware's decoder turns into a null setpoint
+            or (port == 7 and (channel == 1 or first == 0 or first >= 11))
             or (port == 8 and first in (3, 8))  # high-level stop, land
             or (port == 9 and channel == 1)  # emergency stop, disarm
             or (port == 6 and channel == 1 and first in (3, 4))  # legacy emergency stop

@@ -148,6 +148,9 @@ def test_that_external_poses_reach_the_app_estimator(swarm10):
 def test_that_take_off_and_landing_move_the_simulated_app_drone(swarm10):
     pad = truth(swarm10, 5)
     with connected(swarm10.uris[5]) as scf:
+        # An earlier test's close_link left a thrust-0 setpoint at CRTP priority: as on
+        # a real 2026.08 drone, the high-level commander drives only after notify-stop.
+        scf.cf.commander.send_notify_setpoint_stop()
         hl = scf.cf.high_level_commander
         hl.takeoff(0.5, 1.0, yaw=None)
         assert wait_until(lambda: abs(truth(swarm10, 5)["z"] - 0.5) < 0.03, timeout=4.0)
@@ -186,6 +189,7 @@ def test_that_ten_thousand_random_datagrams_leave_an_app_drone_in_flight(swarm10
     k = 7
     vcf = swarm10.server.drones[k]
     with connected(swarm10.uris[k]) as scf:
+        scf.cf.commander.send_notify_setpoint_stop()  # an earlier close_link's CRTP priority
         scf.cf.high_level_commander.takeoff(0.5, 0.5, yaw=None)
         assert wait_until(lambda: abs(truth(swarm10, k)["z"] - 0.5) < 0.03, timeout=4.0)
         t_before = swarm10.server.call(swarm10.backends[k].time_ms)

@@ -33,13 +33,20 @@ def index_of(backend: AppBackend, name: str) -> int:
     return [f"{p.group}.{p.name}" for p in backend.param_toc()].index(name)
 
 
-def test_that_the_registries_are_the_apps_own_in_host_order(app):
-    backend, _ = app
+def test_that_the_tocs_are_the_firmwares_and_hold_every_host_entry(app):
+    from phasebal.sitl import firmware_toc
+
+    backend, services = app
     assert isinstance(backend, DroneBackend)
-    assert [f"{p.group}.{p.name}" for p in backend.param_toc()] == [
-        e.full_name for e in backend.drone.params]
-    assert [f"{s.group}.{s.name}" for s in backend.log_toc()] == [
-        e.full_name for e in backend.drone.logs]
+    toc = firmware_toc.load()
+    assert backend.param_toc() == list(toc.params) and backend.log_toc() == list(toc.logs)
+    assert (services.param_crc, services.log_crc) == (toc.param_crc, toc.log_crc)
+    names = {f"{p.group}.{p.name}": p for p in backend.param_toc()}
+    for entry in backend.drone.params:  # the app's and the host platform's, same types
+        assert names[entry.full_name].type.value[0] == entry.fmt, entry.full_name
+    logs = {f"{s.group}.{s.name}": s for s in backend.log_toc()}
+    for entry in backend.drone.logs:
+        assert logs[entry.full_name].type.value[0] == entry.fmt, entry.full_name
     status = backend.param_toc()[index_of(backend, "phasebal.status")]
     assert status.readonly and status.type.size == 4
     assert backend.time_ms() == 7000
@@ -66,16 +73,21 @@ def test_that_streamed_setpoints_take_crtp_priority_and_notify_stop_relaxes_it(a
     assert backend.drone.truth()["priority"] == 1  # COMMANDER_PRIORITY_LOWEST
 
 
-def test_that_a_stale_crtp_stream_on_the_ground_hands_back_to_the_high_level_commander(app):
+def test_that_a_stale_crtp_stream_keeps_the_commander_until_notify_setpoint_stop(app):
     backend, services = app
-    # cflib's close_link: a thrust-0 RPYT setpoint, then silence.
+    # cflib's close_link: a thrust-0 RPYT setpoint, then silence. The 2026.08
+    # commander keeps CRTP priority until notify-setpoint-stop; on the ground the
+    # supervisor does not lock (only a flying drone's watchdog does).
     send(services, Port.COMMANDER, 0, struct.pack("<fffH", 0.0, 0.0, 0.0, 0))
-    backend.advance(0.1)
-    assert backend.drone.truth()["priority"] == 2
-    for _ in range(300):  # 3 s: the host watchdog alone would lock the drone at 2 s
+    for _ in range(300):
         backend.advance(0.01)
     truth = backend.drone.truth()
-    assert truth["priority"] == 1 and not truth["locked"]
+    assert truth["priority"] == 2 and not truth["locked"]
+    assert backend.hl_takeoff(0.4, 1.0, None, 0) == 0  # planned, but the commander is CRTP's
+    for _ in range(100):
+        backend.advance(0.01)
+    assert backend.drone.truth()["z"] == 0.0
+    send(services, Port.COMMANDER_GENERIC, 1, struct.pack("<BI", 0, 0))
     assert backend.hl_takeoff(0.4, 1.0, None, 0) == 0
     for _ in range(200):
         backend.advance(0.01)

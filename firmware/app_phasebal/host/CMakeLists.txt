@@ -21,6 +21,8 @@ add_library(phasebal_app SHARED
   ${APP_SOURCES}
   ${CMAKE_CURRENT_SOURCE_DIR}/src/host_platform.c
   ${CMAKE_CURRENT_SOURCE_DIR}/src/host_positioning.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/host_supervisor.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/host_trajectory.c
 )
 target_compile_definitions(phasebal_app PRIVATE PB_HOST_PLATFORM)
 target_include_directories(phasebal_app PRIVATE

@@ -2,10 +2,16 @@
 
 :class:`AppBackend` adapts one :class:`phasebal.swarm.VirtualCrazyflie` (a
 private copy of ``libphasebal_app.so``: app_phasebal plus the host platform)
-to :class:`~phasebal.sitl.backend.DroneBackend`. The registries are the
-app's own (``PARAM_ADD`` / ``LOG_ADD`` of the app and the host platform, in
-registry order, so the TOC id is the host registry index); every CRTP
-command becomes the firmware call the CRTP service would make:
+to :class:`~phasebal.sitl.backend.DroneBackend`. The param and log TOCs are
+a real Crazyflie 2.1's with the app (:mod:`phasebal.sitl.firmware_toc`, in
+the firmware's order, with its CRCs): an entry the host registry also has
+(the app's own, and what the host platform models: estimate, attitude,
+thrust, motors, battery, supervisor, ...) is read and written there, by
+name; every other param is stored here (a write sticks and reads back, the
+default is the firmware's) and every other log variable is a constant, its
+value at boot or a documented one (:data:`DOCUMENTED_PARAMS`,
+:data:`DOCUMENTED_LOGS`). Every CRTP command becomes the firmware call the
+CRTP service would make:
 
 - streamed setpoints -> ``commanderSetSetpoint`` with the ``setpoint_t`` the
   firmware's decoder builds (``crtp_commander_generic.c``), at priority CRTP;
@@ -25,7 +31,9 @@ called. Every call comes from the server's loop thread.
 from __future__ import annotations
 
 import errno
+import logging
 import math
+import struct
 
 from ..swarm.backend import (
     MODE_ABS,
@@ -36,6 +44,7 @@ from ..swarm.backend import (
     Setpoint,
     VirtualCrazyflie,
 )
+from . import firmware_toc, memory
 from .backend import (
     BadValueError,
     LogSpec,
@@ -45,16 +54,57 @@ from .backend import (
     VarType,
 )
 
+logger = logging.getLogger(__name__)
+
+#: Params whose value the firmware sets at run time (not in its image), with
+#: the value a Crazyflie 2.1 reports. ``cpu.id0`` is the radio id (set per drone).
+DOCUMENTED_PARAMS = {
+    "cpu.flash": 1024,               # kB of flash of the STM32F405
+    "cpu.id1": 0x5449_4953,          # "SITL": the virtual drone's MCU id words
+    "cpu.id2": 0x4C41_4250,          # "PBAL"
+    "firmware.revision0": 0x2A18FC29,  # the 2026.08 release commit (2a18fc29)
+    "firmware.revision1": 0,
+    "firmware.modified": 1,          # not a stock build: the app, and the host platform
+    "system.selftestPassed": 1,
+    "imu_sensors.BMP3XX": 1,         # the Crazyflie 2.1's barometer (BMP388) is found
+}
+#: Log variables the host does not model, held at a documented value.
+DOCUMENTED_LOGS = {
+    "radio.isConnected": 1,          # read only over a link, which is then up
+    "radio.rssi": 40,                # dBm below 0: a good link
+    "sensfusion6.isInit": 1,
+    "sensfusion6.isCalibrated": 1,
+    "stabilizer.rtStab": 1000.0,     # Hz, the stabilizer loop rate
+}
+
 #: Struct code of a host registry entry -> the SITL's type.
 _VAR_TYPES = {t.value[0]: t for t in VarType}
-#: supervisor.info bit of a crashed drone (supervisor.c).
-_BIT_CRASHED = 7
 #: High-level "all groups" mask.
 _ALL_GROUPS = 0
+#: RPYT thrust limits (crtp_commander_rpyt.c): below the minimum, motors off.
+_RPYT_MIN_THRUST, _RPYT_MAX_THRUST = 1000, 60000
+#: TRAJECTORY_LOCATION_MEM (crtp_commander_high_level.c).
+_TRAJECTORY_LOCATION_MEM = 1
 
 
 def _var_type(entry: RegistryEntry) -> VarType:
     return _VAR_TYPES[entry.fmt]
+
+
+def _check_type(full_name: str, entry: RegistryEntry, firmware_type: VarType) -> None:
+    if _var_type(entry) is not firmware_type:
+        raise ImportError(f"the host platform's {full_name} is {_var_type(entry).name}, the "
+                          f"firmware's is {firmware_type.name}: make host_platform.c agree")
+
+
+_stale_warned: set[str] = set()
+
+
+def _warn_stale(full_name: str) -> None:
+    if full_name not in _stale_warned:
+        _stale_warned.add(full_name)
+        logger.warning("%s is not in %s: appended to the TOC; regenerate the file with "
+                       "tools/firmware_toc.py", full_name, firmware_toc.DATA_FILE.name)
 
 
 def _hl_status(rc: int) -> int:
@@ -69,14 +119,15 @@ class AppBackend:
     not own it (close it, or the :class:`~phasebal.swarm.SwarmSim` holding it).
     """
 
-    def __init__(self, drone: VirtualCrazyflie, name: str = ""):
+    def __init__(self, drone: VirtualCrazyflie, name: str = "",
+                 toc: firmware_toc.FirmwareToc | None = None):
         self.drone = drone
         self.name = name or f"cf{drone.radio_id}"
         self.radio_id = drone.radio_id
-        self._params = [ParamSpec(e.group, e.name, _var_type(e), readonly=e.read_only,
-                                  persistent=e.persistent) for e in drone.params]
-        self._logs = [LogSpec(e.group, e.name, _var_type(e)) for e in drone.logs]
-        self._group_mask = 0
+        toc = toc or firmware_toc.load()
+        self._bind_params(toc)
+        self._bind_logs(toc)
+        self._memories = self._bare_crazyflie_21_memories(toc)
         #: External poses / positions received over CRTP.
         self.pose_count = 0
         #: Peer positions from packed localization packets: radio id -> (x, y, z) m.
@@ -86,9 +137,89 @@ class AppBackend:
         self.app_rx_dropped = 0
 
     # --- registries ----------------------------------------------------------
+    def _bind_params(self, toc: firmware_toc.FirmwareToc) -> None:
+        host = {e.full_name: e for e in self.drone.params}
+        documented = dict(DOCUMENTED_PARAMS, **{"cpu.id0": self.radio_id})
+        self._params: list[ParamSpec] = list(toc.params)
+        #: TOC id -> host registry index, for the params the host platform has.
+        self._param_host: dict[int, int] = {}
+        #: TOC id -> value (bytes) of every other param.
+        self._param_store: dict[int, bytes] = {}
+        self._param_defaults: list[bytes] = []
+        for index, spec in enumerate(toc.params):
+            full = f"{spec.group}.{spec.name}"
+            default = toc.param_defaults[index] or bytes(spec.type.size)
+            entry = host.pop(full, None)
+            if entry is not None:
+                _check_type(full, entry, spec.type)
+                self._param_host[index] = entry.index
+            else:
+                self._param_store[index] = (spec.type.pack(documented[full]) if full in documented
+                                            else default)
+            self._param_defaults.append(default)
+        for entry in host.values():  # an app param newer than the data file
+            _warn_stale(entry.full_name)
+            self._param_host[len(self._params)] = entry.index
+            self._params.append(ParamSpec(entry.group, entry.name, _var_type(entry),
+                                          readonly=entry.read_only, persistent=entry.persistent,
+                                          block=-1))
+            self._param_defaults.append(self.drone.param_read(entry.index))
+
+    def _bind_logs(self, toc: firmware_toc.FirmwareToc) -> None:
+        host = {e.full_name: e for e in self.drone.logs}
+        self._logs: list[LogSpec] = list(toc.logs)
+        self._log_host: dict[int, int] = {}
+        self._log_const: dict[int, bytes] = {}
+        #: TOC id -> function giving the value, for what the shim itself models.
+        self._log_fn: dict[int, object] = {}
+        for index, spec in enumerate(toc.logs):
+            full = f"{spec.group}.{spec.name}"
+            entry = host.pop(full, None)
+            if entry is not None:
+                _check_type(full, entry, spec.type)
+                self._log_host[index] = entry.index
+            elif full in DOCUMENTED_LOGS:
+                self._log_const[index] = spec.type.pack(DOCUMENTED_LOGS[full])
+            else:
+                self._log_const[index] = toc.log_boot_values[index] or bytes(spec.type.size)
+        for entry in host.values():
+            _warn_stale(entry.full_name)
+            self._log_host[len(self._logs)] = entry.index
+            self._logs.append(LogSpec(entry.group, entry.name, _var_type(entry), block=-1))
+
+    def _bare_crazyflie_21_memories(self, toc: firmware_toc.FirmwareToc) -> list:
+        reset_w = toc.param_index("memTst.resetW")
+
+        def take_reset_flag() -> bool:
+            if self._param_store[reset_w] != b"\0":
+                self._param_store[reset_w] = b"\0"
+                return True
+            return False
+
+        tester = memory.MemoryTester(take_reset_flag)
+        self._log_fn[toc.log_index("memTst.errCntW")] = lambda: struct.pack(
+            "<I", tester.write_errors & 0xFFFFFFFF)
+        return [
+            memory.EepromMemory(0xE7E7E7E700 | self.radio_id),
+            memory.TrajectoryMemory(self.drone.trajectory_memory_read,
+                                    self.drone.trajectory_memory_write),
+            tester,
+            memory.DeckMemory(),
+            memory.DeckCtrlDfuMemory(),
+        ]
+
+    def memories(self) -> list:
+        """The memories a bare Crazyflie 2.1 registers, in the firmware's order."""
+        return list(self._memories)
+
     def param_toc(self) -> list[ParamSpec]:
-        """The app's param registry, in host registry order."""
+        """The param TOC: the firmware's, in its order."""
         return list(self._params)
+
+    def param_default(self, index: int) -> bytes:
+        """The default cflib reads back for param ``index`` (the firmware's)."""
+        self._param_index(index)
+        return self._param_defaults[index]
 
     def _param_index(self, index: int) -> ParamSpec:
         if not 0 <= index < len(self._params):
@@ -98,30 +229,51 @@ class AppBackend:
     def read_param(self, index: int) -> bytes:
         """Param ``index`` as little-endian bytes."""
         self._param_index(index)
-        return self.drone.param_read(index)
+        host = self._param_host.get(index)
+        return self.drone.param_read(host) if host is not None else self._param_store[index]
 
     def write_param(self, index: int, value: bytes) -> None:
-        """Set param ``index`` (its callback runs, as in the firmware's param task)."""
+        """Set param ``index``: the host's (its callback runs, as in the param task) or stored.
+
+        As on the drone, any value of the right size is taken; checking it is
+        the user's (the app checks its own params).
+        """
         spec = self._param_index(index)
         if spec.readonly:
             raise ReadOnlyParamError(f"{spec.group}.{spec.name} is read-only")
-        decoded = spec.type.unpack(bytes(value))
-        if isinstance(decoded, float) and not math.isfinite(decoded):
-            raise BadValueError(f"{spec.group}.{spec.name} must be finite")
+        spec.type.unpack(bytes(value))  # size check
+        host = self._param_host.get(index)
+        if host is None:
+            self._param_store[index] = bytes(value)
+            return
         try:
-            self.drone.param_write(index, bytes(value))
+            self.drone.param_write(host, bytes(value))
         except BackendError as error:
             raise BadValueError(str(error)) from None
 
+    def param_value(self, full_name: str) -> float | int:
+        """Current value of ``group.name`` as a number (tests, inspection)."""
+        for index, spec in enumerate(self._params):
+            if f"{spec.group}.{spec.name}" == full_name:
+                return spec.type.unpack(self.read_param(index))
+        raise KeyError(full_name)
+
     def log_toc(self) -> list[LogSpec]:
-        """The app's log registry, in host registry order."""
+        """The log TOC: the firmware's, in its order."""
         return list(self._logs)
 
     def read_log(self, index: int) -> bytes:
         """Log variable ``index`` as little-endian bytes."""
-        if not 0 <= index < len(self._logs):
-            raise UnknownVariableError(index)
-        return self.drone.log_read(index)
+        host = self._log_host.get(index)
+        if host is not None:
+            return self.drone.log_read(host)
+        fn = self._log_fn.get(index)
+        if fn is not None:
+            return fn()
+        try:
+            return self._log_const[index]
+        except KeyError:
+            raise UnknownVariableError(index) from None
 
     # --- localization ----------------------------------------------------------
     def inject_pose(self, x: float, y: float, z: float,
@@ -174,17 +326,75 @@ class AppBackend:
 
     def set_attitude_setpoint(self, roll: float, pitch: float, yawrate: float,
                               thrust: int) -> None:
-        """Legacy RPYT (``crtp_commander_rpyt.c``): thrust 0 = motors off.
+        """Legacy RPYT (``crtp_commander_rpyt.c``, angle mode): thrust under 1000 = motors off.
 
-        The host response model has no attitude loop: roll and pitch are
-        ignored, and a non-zero thrust holds the drone where it is.
+        Roll and pitch (deg) tilt the response model, giving it the horizontal
+        force of that tilt; the thrust (hover at ``posCtlPid.thrustBase``, at
+        most 60000) its vertical force.
         """
         sp = Setpoint()
         sp.mode.roll = sp.mode.pitch = MODE_ABS
         sp.attitude.roll, sp.attitude.pitch = roll, pitch
         sp.mode.yaw = MODE_VELOCITY
         sp.attitudeRate.yaw = -yawrate  # RPYT carries the legacy CW-positive yaw rate
-        sp.thrust = float(min(max(thrust, 0), 0xFFFF))
+        sp.thrust = 0.0 if thrust < _RPYT_MIN_THRUST else float(min(thrust, _RPYT_MAX_THRUST))
+        self._stream(sp)
+
+    def set_zdistance_setpoint(self, roll: float, pitch: float, yawrate: float,
+                               z: float) -> None:
+        """Roll and pitch (deg, legacy pitch sign), yaw rate (deg/s, + = CCW) at height z (m)."""
+        sp = Setpoint()
+        sp.mode.z = MODE_ABS
+        sp.position.z = z
+        sp.mode.yaw = MODE_VELOCITY
+        sp.attitudeRate.yaw = yawrate
+        sp.mode.roll = sp.mode.pitch = MODE_ABS
+        sp.attitude.roll, sp.attitude.pitch = roll, pitch
+        self._stream(sp)
+
+    def set_althold_setpoint(self, roll: float, pitch: float, yawrate: float,
+                             vz: float) -> None:
+        """Roll and pitch (deg), yaw rate (deg/s) at vertical velocity vz (m/s)."""
+        sp = Setpoint()
+        sp.mode.z = MODE_VELOCITY
+        sp.velocity.z = vz
+        sp.mode.yaw = MODE_VELOCITY
+        sp.attitudeRate.yaw = yawrate
+        sp.mode.roll = sp.mode.pitch = MODE_ABS
+        sp.attitude.roll, sp.attitude.pitch = roll, pitch
+        self._stream(sp)
+
+    def set_manual_setpoint(self, roll: float, pitch: float, yawrate: float, thrust: int,
+                            rate: bool) -> None:
+        """Manual control: roll/pitch angles (deg) or, with ``rate``, rates; thrust 0..65535.
+
+        The response model has no rate loop: in rate mode it holds level.
+        """
+        sp = Setpoint()
+        if rate:
+            sp.mode.roll = sp.mode.pitch = MODE_VELOCITY
+            sp.attitudeRate.roll, sp.attitudeRate.pitch = roll, pitch
+        else:
+            sp.mode.roll = sp.mode.pitch = MODE_ABS
+            sp.attitude.roll, sp.attitude.pitch = roll, pitch
+        sp.mode.yaw = MODE_VELOCITY
+        sp.attitudeRate.yaw = yawrate
+        sp.thrust = float(thrust)
+        self._stream(sp)
+
+    def set_full_state_setpoint(self, pos: tuple, vel: tuple, acc: tuple,
+                                quat: tuple, rates_deg: tuple) -> None:
+        """Full state (``fullStateDecoder``): position (m), velocity (m/s), acceleration
+        (m/s^2, not used by the response model), attitude quaternion (its yaw is
+        followed), body rates (deg/s)."""
+        sp = Setpoint()
+        sp.mode.x = sp.mode.y = sp.mode.z = MODE_ABS
+        sp.position.x, sp.position.y, sp.position.z = pos
+        sp.velocity.x, sp.velocity.y, sp.velocity.z = vel
+        sp.acceleration.x, sp.acceleration.y, sp.acceleration.z = acc
+        sp.attitudeRate.roll, sp.attitudeRate.pitch, sp.attitudeRate.yaw = rates_deg
+        sp.attitudeQuaternion[:] = list(quat)
+        sp.mode.quat = MODE_ABS
         self._stream(sp)
 
     def set_stop_setpoint(self) -> None:
@@ -197,11 +407,12 @@ class AppBackend:
 
     # --- high-level commander ----------------------------------------------------
     def _in_group(self, group_mask: int) -> bool:
-        return group_mask == _ALL_GROUPS or bool(group_mask & self._group_mask)
+        own = int(self.drone.param_get("hlCommander.groupmask"))
+        return group_mask == _ALL_GROUPS or bool(group_mask & own)
 
     def hl_set_group_mask(self, group_mask: int) -> int:
-        """Set the groups this drone belongs to."""
-        self._group_mask = group_mask & 0xFF
+        """Set the groups this drone belongs to (the ``hlCommander.groupmask`` param)."""
+        self.drone.param_set("hlCommander.groupmask", group_mask & 0xFF)
         return 0
 
     def hl_takeoff(self, height: float, duration: float, yaw: float | None,
@@ -225,6 +436,43 @@ class AppBackend:
             return 0
         return _hl_status(self.drone.hl_go_to(x, y, z, yaw, duration, relative))
 
+    def hl_takeoff_with_velocity(self, height: float, relative: bool, yaw: float | None,
+                                 velocity: float, group_mask: int) -> int:
+        """Take off to ``height`` (m, absolute or relative) at ``velocity`` (m/s; 0: vtoff)."""
+        if not self._in_group(group_mask):
+            return 0
+        return _hl_status(self.drone.hl_takeoff_with_velocity(height, relative, yaw, velocity))
+
+    def hl_land_with_velocity(self, height: float, relative: bool, yaw: float | None,
+                              velocity: float, group_mask: int) -> int:
+        """Land to ``height`` (m, absolute or below now) at ``velocity`` (m/s; 0: vland)."""
+        if not self._in_group(group_mask):
+            return 0
+        return _hl_status(self.drone.hl_land_with_velocity(height, relative, yaw, velocity))
+
+    def hl_define_trajectory(self, trajectory_id: int, location: int, kind: int, offset: int,
+                             n_pieces: int) -> int:
+        """Define a trajectory in the trajectory memory; ENOEXEC for an id out of range."""
+        if location != _TRAJECTORY_LOCATION_MEM:
+            # Only memory trajectories exist; the firmware stores the description anyway.
+            return self.drone.hl_define_trajectory(trajectory_id, 0xFF, offset, n_pieces)
+        return self.drone.hl_define_trajectory(trajectory_id, kind, offset, n_pieces)
+
+    def hl_start_trajectory(self, trajectory_id: int, timescale: float, relative: bool,
+                            relative_yaw: bool, reversed_: bool, group_mask: int) -> int:
+        """Start a defined trajectory (errno as the firmware: ENOEXEC, EBUSY, ...)."""
+        if not self._in_group(group_mask):
+            return 0
+        return self.drone.hl_start_trajectory(trajectory_id, timescale, relative, relative_yaw,
+                                              reversed_)
+
+    def hl_spiral(self, sideways: bool, clockwise: bool, angle: float, r0: float, r_f: float,
+                  ascent: float, duration: float, group_mask: int) -> int:
+        """Spiral from the current setpoint (rad, m, m, m, s)."""
+        if not self._in_group(group_mask):
+            return 0
+        return self.drone.hl_spiral(sideways, clockwise, angle, r0, r_f, ascent, duration)
+
     def hl_stop(self, group_mask: int) -> int:
         """Stop the planner (a stopped planner in control means motors off)."""
         if not self._in_group(group_mask):
@@ -237,12 +485,16 @@ class AppBackend:
         return self.drone.arming_request(do_arm)
 
     def request_crash_recovery(self) -> bool:
-        """The host model's crash is a tumble, which cannot be recovered: True if not crashed."""
-        return not self.supervisor_bitfield() & (1 << _BIT_CRASHED)
+        """``supervisorRequestCrashRecovery(true)``: refused while the drone is still tumbled."""
+        return self.drone.crash_recovery()
 
     def emergency_stop(self) -> None:
         """Motors off; the supervisor locks until reboot."""
         self.drone.emergency_stop()
+
+    def emergency_stop_watchdog(self) -> None:
+        """Emergency-stop watchdog: from the first notification, one is needed every second."""
+        self.drone.emergency_stop_watchdog()
 
     def supervisor_bitfield(self) -> int:
         """``supervisor.info`` as the host platform computes it each tick."""

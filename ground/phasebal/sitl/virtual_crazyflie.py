@@ -45,12 +45,14 @@ from .crtp import (
     MalformedDatagram,
     Packet,
     Port,
+    log_type_byte,
     param_type_byte,
     parse_datagram,
     toc_crc,
     toc_item_name,
 )
 from .log_blocks import MAX_BLOCKS, MAX_OPS, LogBlockTable
+from .memory import SERIAL_LENGTH
 
 logger = logging.getLogger(__name__)
 
@@ -83,15 +85,27 @@ _LOG_CREATE_V2, _LOG_APPEND_V2, _LOG_START_V2 = 6, 7, 8
 # Localization (crtp_localization_service.c).
 _LOC_POSITION, _LOC_GENERIC, _LOC_POSITION_PACKED = 0, 1, 2
 _LOC_EMERGENCY_STOP, _LOC_EMERGENCY_STOP_WATCHDOG = 3, 4
-_LOC_EXT_POSE, _LOC_EXT_POSE_PACKED = 8, 9
+_LOC_LPS_SHORT_LPP, _LOC_EXT_POSE, _LOC_EXT_POSE_PACKED, _LOC_LH_PERSIST_DATA = 2, 8, 9, 11
 # Generic commander (crtp_commander_generic.c, crtp_commander.c).
 _SETPOINT_CH, _META_CH = 0, 1
-_SP_STOP, _SP_VELOCITY_WORLD_LEGACY, _SP_HOVER_LEGACY = 0, 1, 5
-_SP_POSITION, _SP_VELOCITY_WORLD, _SP_HOVER = 7, 8, 10
+_SP_STOP, _SP_VELOCITY_WORLD_LEGACY, _SP_ZDISTANCE_LEGACY, _SP_CPPM_EMU = 0, 1, 2, 3
+_SP_ALTHOLD, _SP_HOVER_LEGACY, _SP_FULL_STATE, _SP_POSITION = 4, 5, 6, 7
+_SP_VELOCITY_WORLD, _SP_ZDISTANCE, _SP_HOVER, _SP_MANUAL = 8, 9, 10, 11
 _META_NOTIFY_SETPOINT_STOP = 0
 # High-level commander (crtp_commander_high_level.c).
-_HL_SET_GROUP_MASK, _HL_STOP, _HL_GO_TO = 0, 3, 4
-_HL_TAKEOFF_2, _HL_LAND_2, _HL_GO_TO_2 = 7, 8, 12
+_HL_SET_GROUP_MASK, _HL_TAKEOFF, _HL_LAND, _HL_STOP, _HL_GO_TO = 0, 1, 2, 3, 4
+_HL_START_TRAJECTORY, _HL_DEFINE_TRAJECTORY = 5, 6
+_HL_TAKEOFF_2, _HL_LAND_2 = 7, 8
+_HL_TAKEOFF_WITH_VELOCITY, _HL_LAND_WITH_VELOCITY, _HL_SPIRAL = 9, 10, 11
+_HL_GO_TO_2, _HL_START_TRAJECTORY_2 = 12, 13
+#: Body layout of each high-level command (crtp_commander_high_level.c's packed structs).
+_HL_FORMATS = {
+    _HL_SET_GROUP_MASK: "<B", _HL_TAKEOFF: "<Bff", _HL_LAND: "<Bff", _HL_STOP: "<B",
+    _HL_GO_TO: "<BBfffff", _HL_START_TRAJECTORY: "<BBBBf", _HL_DEFINE_TRAJECTORY: "<BBBIB",
+    _HL_TAKEOFF_2: "<Bff?f", _HL_LAND_2: "<Bff?f", _HL_TAKEOFF_WITH_VELOCITY: "<Bf?f?f",
+    _HL_LAND_WITH_VELOCITY: "<Bf?f?f", _HL_SPIRAL: "<BBBfffff", _HL_GO_TO_2: "<BBBfffff",
+    _HL_START_TRAJECTORY_2: "<BBBBBf",
+}
 # Supervisor (crtp_supervisor.h).
 _SUP_INFO, _SUP_COMMAND = 0, 1
 _SUP_ARM, _SUP_RECOVER, _SUP_EMERGENCY_STOP, _SUP_EMERGENCY_STOP_WATCHDOG = 1, 2, 3, 4
@@ -105,6 +119,7 @@ _VERSION_PROTOCOL, _VERSION_FIRMWARE, _VERSION_DEVICE_TYPE = 0, 1, 2
 _LINK_ECHO, _LINK_SOURCE, _LINK_SINK, _LINK_NULL = 0, 1, 2, 3
 _LINK_SOURCE_TEXT = b"Bitcraze Crazyflie"
 # Memory (crtp_mem.c).
+_MEM_SETTINGS, _MEM_READ, _MEM_WRITE = 0, 1, 2
 _MEM_GET_NBR, _MEM_GET_INFO = 1, 2
 
 
@@ -165,11 +180,15 @@ class VirtualCrazyflie:
         self._param_names = [toc_item_name(p) for p in self._params]
         self._log_names = [toc_item_name(s) for s in self._logs]
         self._param_type_bytes = [param_type_byte(p) for p in self._params]
+        # A log TOC item carries the type code only; the CRC chains the full type byte.
         self._log_type_bytes = [LOG_TYPE_CODE[s.type] for s in self._logs]
         self.param_crc = toc_crc(self._param_type_bytes, self._params)
-        self.log_crc = toc_crc(self._log_type_bytes, self._logs)
-        # Values at boot are the defaults cflib can ask for.
-        self._defaults = [backend.read_param(i) for i in range(len(self._params))]
+        self.log_crc = toc_crc([log_type_byte(s) for s in self._logs], self._logs)
+        # The defaults cflib can ask for: the backend's own (the firmware's
+        # paramGetDefault), else the values at boot.
+        defaults = getattr(backend, "param_default", None)
+        self._defaults = [(defaults(i) if defaults else None) or backend.read_param(i)
+                          for i in range(len(self._params))]
         self._eeprom: dict[int, bytes] = {}
         self.log_blocks = LogBlockTable(self._logs)
         self._clients: dict[Address, float] = {}
@@ -299,18 +318,21 @@ class VirtualCrazyflie:
                 return [Packet(Port.PARAM, _PARAM_WRITE, pk.data[:2] + bytes([_PARAM_NOT_FOUND]))]
             spec = self._params[index]
             if spec.readonly:
+                # paramWriteProcess returns without an answer (cflib never sends one).
                 raise _Rejected("param: write to a read-only param")
-            if len(pk.data) != 2 + spec.type.size:
-                raise _Rejected("param: write of the wrong size")
-            self._write_param(index, pk.data[2:])
+            # The firmware copies the type's size from the packet buffer whatever
+            # the packet's length, and echoes the packet: answered, always.
+            self._write_param(index, pk.data[2:2 + spec.type.size].ljust(spec.type.size, b"\0"))
             return [Packet(Port.PARAM, _PARAM_WRITE, pk.data)]
         return self._param_misc(pk)
 
     def _write_param(self, index: int, value: bytes) -> None:
+        # A write is always answered (cflib waits for the answer before its next
+        # param request); a backend that keeps its previous value says so itself.
         try:
             self.backend.write_param(index, value)
         except (UnknownVariableError, ReadOnlyParamError, BadValueError) as error:
-            raise _Rejected(f"param: backend refused the write ({type(error).__name__})") from None
+            self.bad_packets[f"param: backend kept its value ({type(error).__name__})"] += 1
 
     def _param_misc(self, pk: Packet) -> list[Packet]:
         _need(pk, 1, "param: empty misc command")
@@ -322,18 +344,20 @@ class VirtualCrazyflie:
         head = pk.data[:3]
         known = index < len(self._params)
         persistent = known and self._params[index].persistent
+        # Only persistent params are extended (PARAM_EXTENDED); read-only ones have no default.
+        has_default = known and not self._params[index].readonly
         if command == _MISC_GET_EXTENDED_TYPE:
-            extended = PARAM_EXTENDED_PERSISTENT if persistent else 0
-            return [self._misc(head + bytes([extended if known else _PARAM_NOT_FOUND]))]
+            return [self._misc(head + bytes([PARAM_EXTENDED_PERSISTENT if persistent
+                                             else _PARAM_NOT_FOUND]))]
         if command == _MISC_GET_EXTENDED_TYPE_V2:
-            if not known:
+            if not persistent:
                 return [self._misc(head + bytes([errno.ENOENT]))]
-            return [self._misc(head + bytes([0, PARAM_EXTENDED_PERSISTENT if persistent else 0]))]
+            return [self._misc(head + bytes([0, PARAM_EXTENDED_PERSISTENT]))]
         if command == _MISC_GET_DEFAULT_VALUE:
-            return [self._misc(head + (self._defaults[index] if known
+            return [self._misc(head + (self._defaults[index] if has_default
                                        else bytes([_PARAM_NOT_FOUND])))]
         if command == _MISC_GET_DEFAULT_VALUE_V2:
-            if not known:
+            if not has_default:
                 return [self._misc(head + bytes([errno.ENOENT]))]
             return [self._misc(head + b"\0" + self._defaults[index])]
         if command == _MISC_PERSISTENT_STORE:
@@ -344,7 +368,7 @@ class VirtualCrazyflie:
             removed = self._eeprom.pop(index, None) is not None
             return [self._misc(head + bytes([0 if removed else errno.ENOENT]))]
         if command == _MISC_PERSISTENT_GET_STATE:
-            if not persistent:
+            if not known:
                 return [self._misc(head + bytes([_PARAM_NOT_FOUND]))]
             if index in self._eeprom:
                 return [self._misc(head + bytes([_PERSISTENT_STORED]) + self._defaults[index]
@@ -369,10 +393,8 @@ class VirtualCrazyflie:
                     status = errno.EINVAL
                 elif spec.readonly:
                     status = errno.EACCES
-                elif len(value) < spec.type.size:
-                    raise _Rejected("param: malformed set-by-name")
                 else:
-                    self._write_param(index, value[:spec.type.size])
+                    self._write_param(index, value[:spec.type.size].ljust(spec.type.size, b"\0"))
                     status = 0
                 break
         return self._misc(bytes([_MISC_SET_BY_NAME]) + group + b"\0" + name + b"\0"
@@ -433,12 +455,45 @@ class VirtualCrazyflie:
 
     # --- memory, port 4 ------------------------------------------------------
     def _mem(self, pk: Packet, source: Address) -> list[Packet]:
-        # The virtual drone has no memories (no decks, no EEPROM, no trajectories).
-        if pk.channel == 0 and pk.data[:1] == bytes([_MEM_GET_NBR]):
-            return [Packet(Port.MEM, 0, bytes([_MEM_GET_NBR, 0]))]
-        if pk.channel == 0 and pk.data[:1] == bytes([_MEM_GET_INFO]) and len(pk.data) >= 2:
-            return [Packet(Port.MEM, 0, pk.data[:2])]
-        raise _Rejected("mem: no memories on a virtual drone")
+        memories = self._memories()
+        if pk.channel == _MEM_SETTINGS:
+            _need(pk, 1, "mem: empty settings command")
+            if pk.data[0] == _MEM_GET_NBR:
+                return [Packet(Port.MEM, _MEM_SETTINGS, bytes([_MEM_GET_NBR, len(memories)]))]
+            if pk.data[0] == _MEM_GET_INFO:
+                _need(pk, 2, "mem: info request without an id")
+                mem_id = pk.data[1]
+                if mem_id >= len(memories):  # the firmware ASSERTs (reboots) here
+                    raise _Rejected("mem: info request for a memory that does not exist")
+                mem = memories[mem_id]
+                return [Packet(Port.MEM, _MEM_SETTINGS, bytes([_MEM_GET_INFO, mem_id, mem.type])
+                               + struct.pack("<I", mem.size & 0xFFFFFFFF)
+                               + bytes(SERIAL_LENGTH))]
+            raise _Rejected("mem: unsupported settings command")
+        if pk.channel == _MEM_READ:
+            _need(pk, 6, "mem: short read request")
+            mem_id, address, length = struct.unpack_from("<BIB", pk.data)
+            if mem_id >= len(memories):
+                raise _Rejected("mem: read of a memory that does not exist")
+            if length > MAX_PAYLOAD - 6:
+                raise _Rejected("mem: read longer than a packet")
+            data = memories[mem_id].read(address, length)
+            head = pk.data[:5]
+            if data is None:
+                return [Packet(Port.MEM, _MEM_READ, head + bytes([errno.EIO]))]
+            return [Packet(Port.MEM, _MEM_READ, head + b"\0" + data)]
+        if pk.channel == _MEM_WRITE:
+            _need(pk, 5, "mem: short write request")
+            mem_id, address = struct.unpack_from("<BI", pk.data)
+            if mem_id >= len(memories):
+                raise _Rejected("mem: write to a memory that does not exist")
+            ok = memories[mem_id].write(address, bytes(pk.data[5:]))
+            return [Packet(Port.MEM, _MEM_WRITE, pk.data[:5] + bytes([0 if ok else errno.EIO]))]
+        raise _Rejected("mem: unsupported channel")
+
+    def _memories(self) -> list:
+        memories = getattr(self.backend, "memories", None)
+        return memories() if memories else []
 
     # --- localization, port 6 ------------------------------------------------
     def _localization(self, pk: Packet, source: Address) -> list[Packet]:
@@ -480,7 +535,17 @@ class VirtualCrazyflie:
             self.backend.emergency_stop()
             return []
         if kind == _LOC_EMERGENCY_STOP_WATCHDOG:
-            raise _Rejected("localization: emergency-stop watchdog is not simulated")
+            self._optional_call("emergency_stop_watchdog")
+            return []
+        if kind == _LOC_LPS_SHORT_LPP:
+            _need(pk, 2, "localization: LPP packet without a destination")
+            # Relayed by a Loco deck only: with none, the firmware answers "not sent".
+            return [Packet(Port.LOCALIZATION, _LOC_GENERIC,
+                           bytes([_LOC_LPS_SHORT_LPP, pk.data[1], 0]))]
+        if kind == _LOC_LH_PERSIST_DATA:
+            _need(pk, 5, "localization: short Lighthouse persist request")
+            # The firmware stores the (empty) Lighthouse geometry and calibration: success.
+            return [Packet(Port.LOCALIZATION, _LOC_GENERIC, bytes([_LOC_LH_PERSIST_DATA, 1]))]
         raise _Rejected("localization: unsupported generic type")
 
     def _packed_position(self, peer_id: int, xmm: int, ymm: int, zmm: int,
@@ -515,9 +580,21 @@ class VirtualCrazyflie:
         if kind == _SP_STOP:
             self.backend.set_stop_setpoint()
             return []
-        if kind not in (_SP_VELOCITY_WORLD_LEGACY, _SP_HOVER_LEGACY, _SP_POSITION,
-                        _SP_VELOCITY_WORLD, _SP_HOVER):
-            raise _Rejected("commander: unsupported setpoint type")
+        if kind == _SP_FULL_STATE:
+            return self._full_state(pk)
+        if kind == _SP_MANUAL:
+            if len(pk.data) != 16:
+                raise _Rejected("commander: setpoint of the wrong size")
+            roll, pitch, yawrate, thrust, rate = struct.unpack_from("<fffHB", pk.data, 1)
+            _finite(roll, pitch, yawrate)
+            self._optional("set_manual_setpoint")(roll, pitch, yawrate, thrust, bool(rate))
+            return []
+        if kind == _SP_CPPM_EMU:
+            raise _Rejected("commander: CPPM emulation is not modelled")
+        if kind > _SP_MANUAL:
+            # The firmware's decoder leaves an unknown type's setpoint zeroed: motors off.
+            self.backend.set_stop_setpoint()
+            return []
         if len(pk.data) != 17:
             raise _Rejected("commander: setpoint of the wrong size")
         a, b, c, d = struct.unpack_from("<ffff", pk.data, 1)
@@ -531,9 +608,39 @@ class VirtualCrazyflie:
             self.backend.set_velocity_world_setpoint(a, b, c, d)
         elif kind == _SP_VELOCITY_WORLD_LEGACY:
             self.backend.set_velocity_world_setpoint(a, b, c, -d)
+        elif kind == _SP_ZDISTANCE:
+            self._optional("set_zdistance_setpoint")(a, b, c, d)
+        elif kind == _SP_ZDISTANCE_LEGACY:
+            self._optional("set_zdistance_setpoint")(a, b, -c, d)
+        elif kind == _SP_ALTHOLD:
+            self._optional("set_althold_setpoint")(a, b, c, d)
         else:
             self.backend.set_position_setpoint(a, b, c, d)
         return []
+
+    def _full_state(self, pk: Packet) -> list[Packet]:
+        if len(pk.data) != 29:
+            raise _Rejected("commander: setpoint of the wrong size")
+        values = struct.unpack_from("<hhhhhhhhhIhhh", pk.data, 1)
+        pos = tuple(v / 1000.0 for v in values[0:3])        # mm
+        vel = tuple(v / 1000.0 for v in values[3:6])        # mm/s
+        acc = tuple(v / 1000.0 for v in values[6:9])        # mm/s^2
+        rates = tuple(math.degrees(v / 1000.0) for v in values[10:13])  # mrad/s -> deg/s
+        self._optional("set_full_state_setpoint")(pos, vel, acc,
+                                                  decompress_quaternion(values[9]), rates)
+        return []
+
+    def _optional_call(self, name: str) -> None:
+        act = getattr(self.backend, name, None)
+        if act is None:
+            raise _Rejected(f"{name} not modelled by this backend")
+        act()
+
+    def _optional(self, name: str) -> Callable[..., None]:
+        act = getattr(self.backend, name, None)
+        if act is None:
+            raise _Rejected(f"commander: {name} not modelled by this backend")
+        return act
 
     # --- high-level commander, port 8 ----------------------------------------
     def _high_level(self, pk: Packet, source: Address) -> list[Packet]:
@@ -545,15 +652,13 @@ class VirtualCrazyflie:
                        + bytes([status & 0xFF]))]
 
     def _high_level_status(self, command: int, body: bytes) -> int:
-        formats = {_HL_SET_GROUP_MASK: "<B", _HL_STOP: "<B", _HL_GO_TO: "<BBfffff",
-                   _HL_TAKEOFF_2: "<Bff?f", _HL_LAND_2: "<Bff?f", _HL_GO_TO_2: "<BBBfffff"}
-        if command not in formats:
+        if command not in _HL_FORMATS:
             self.bad_packets["high-level: unsupported command"] += 1
             return errno.ENOEXEC
-        if len(body) != struct.calcsize(formats[command]):
+        if len(body) != struct.calcsize(_HL_FORMATS[command]):
             self.bad_packets["high-level: command of the wrong size"] += 1
             return errno.EINVAL
-        fields = struct.unpack(formats[command], body)
+        fields = struct.unpack(_HL_FORMATS[command], body)
         if not all(math.isfinite(v) for v in fields if isinstance(v, float)):
             self.bad_packets["non-finite value in a command"] += 1
             return errno.EINVAL
@@ -562,6 +667,10 @@ class VirtualCrazyflie:
             return backend.hl_set_group_mask(fields[0])
         if command == _HL_STOP:
             return backend.hl_stop(fields[0])
+        if command in (_HL_TAKEOFF, _HL_LAND):  # the deprecated forms turn to yaw 0
+            group_mask, height, duration = fields
+            act = backend.hl_takeoff if command == _HL_TAKEOFF else backend.hl_land
+            return act(height, duration, 0.0, group_mask)
         if command in (_HL_TAKEOFF_2, _HL_LAND_2):
             group_mask, height, yaw, use_current_yaw, duration = fields
             act = backend.hl_takeoff if command == _HL_TAKEOFF_2 else backend.hl_land
@@ -569,8 +678,41 @@ class VirtualCrazyflie:
         if command == _HL_GO_TO:
             group_mask, relative, x, y, z, yaw, duration = fields
             return backend.hl_go_to(x, y, z, yaw, duration, bool(relative), False, group_mask)
-        group_mask, relative, linear, x, y, z, yaw, duration = fields
-        return backend.hl_go_to(x, y, z, yaw, duration, bool(relative), bool(linear), group_mask)
+        if command == _HL_GO_TO_2:
+            group_mask, relative, linear, x, y, z, yaw, duration = fields
+            return backend.hl_go_to(x, y, z, yaw, duration, bool(relative), bool(linear),
+                                    group_mask)
+        return self._high_level_extended(command, fields)
+
+    def _high_level_extended(self, command: int, fields: tuple) -> int:
+        """Trajectories, spiral, take-off / landing at a velocity: backends may lack them."""
+        name = {_HL_DEFINE_TRAJECTORY: "hl_define_trajectory",
+                _HL_START_TRAJECTORY: "hl_start_trajectory",
+                _HL_START_TRAJECTORY_2: "hl_start_trajectory",
+                _HL_SPIRAL: "hl_spiral",
+                _HL_TAKEOFF_WITH_VELOCITY: "hl_takeoff_with_velocity",
+                _HL_LAND_WITH_VELOCITY: "hl_land_with_velocity"}[command]
+        act = getattr(self.backend, name, None)
+        if act is None:
+            self.bad_packets[f"high-level: {name} not modelled by this backend"] += 1
+            return errno.ENOEXEC
+        if command == _HL_DEFINE_TRAJECTORY:
+            trajectory_id, location, kind, offset, n_pieces = fields
+            return act(trajectory_id, location, kind, offset, n_pieces)
+        if command == _HL_START_TRAJECTORY:
+            group_mask, relative, reversed_, trajectory_id, timescale = fields
+            return act(trajectory_id, timescale, bool(relative), False, bool(reversed_),
+                       group_mask)
+        if command == _HL_START_TRAJECTORY_2:
+            group_mask, relative, relative_yaw, reversed_, trajectory_id, timescale = fields
+            return act(trajectory_id, timescale, bool(relative), bool(relative_yaw),
+                       bool(reversed_), group_mask)
+        if command == _HL_SPIRAL:
+            group_mask, sideways, clockwise, angle, r0, r_f, ascent, duration = fields
+            return act(bool(sideways), bool(clockwise), angle, r0, r_f, ascent, duration,
+                       group_mask)
+        group_mask, height, relative, yaw, use_current_yaw, velocity = fields
+        return act(height, relative, None if use_current_yaw else yaw, velocity, group_mask)
 
     # --- supervisor, port 9 --------------------------------------------------
     def _supervisor(self, pk: Packet, source: Address) -> list[Packet]:
@@ -599,7 +741,8 @@ class VirtualCrazyflie:
             crashed = bool(self.backend.supervisor_bitfield() & (1 << 7))
             return [self._supervisor_reply(command, success, not crashed)]
         if command == _SUP_EMERGENCY_STOP_WATCHDOG:
-            raise _Rejected("supervisor: emergency-stop watchdog is not simulated")
+            self._optional_call("emergency_stop_watchdog")
+            return []
         raise _Rejected("supervisor: unsupported command")
 
     def _is_armed(self) -> bool:

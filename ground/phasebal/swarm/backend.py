@@ -52,6 +52,23 @@ TRUTH_FIELDS = (
 )
 
 
+#: Supervisor states in the firmware's order (supervisor_state_machine.c).
+SUPERVISOR_STATES = (
+    "Not initialized",
+    "Pre-flight checks not passed",
+    "Pre-flight checks passed",
+    "Arming",
+    "Ready to fly",
+    "Flying",
+    "Landed",
+    "Reset",
+    "Warning, level out",
+    "Exception, free fall",
+    "Locked",
+    "Crashed",
+)
+
+
 class BackendError(RuntimeError):
     """The host platform refused a call (the message says which and why)."""
 
@@ -173,6 +190,21 @@ def _bind(lib: ctypes.CDLL) -> None:
         "pbHostHlStop": (c.c_int32, []),
         "pbHostArm": (c.c_int32, [c.c_int32]),
         "pbHostEmergencyStop": (None, []),
+        "pbHostEmergencyStopWatchdog": (None, []),
+        "pbHostCrashRecovery": (c.c_int32, []),
+        "pbHostSupervisorState": (c.c_int32, []),
+        "pbHostSetUpsideDown": (None, [c.c_int32]),
+        "pbHostHlSpiral": (c.c_int, [c.c_int32, c.c_int32] + [c.c_float] * 5),
+        "pbHostHlTakeoffWithVelocity": (c.c_int, [c.c_float, c.c_int32, c.c_float, c.c_int32,
+                                                  c.c_float]),
+        "pbHostHlLandWithVelocity": (c.c_int, [c.c_float, c.c_int32, c.c_float, c.c_int32,
+                                               c.c_float]),
+        "pbHostTrajMemWrite": (c.c_int32, [c.c_uint32, c.c_char_p, c.c_uint32]),
+        "pbHostTrajMemRead": (c.c_int32, [c.c_uint32, c.c_char_p, c.c_uint32]),
+        "crtpCommanderHighLevelDefineTrajectory": (c.c_int, [c.c_uint8, c.c_uint8, c.c_uint32,
+                                                             c.c_uint8]),
+        "crtpCommanderHighLevelStartTrajectory": (c.c_int, [c.c_uint8, c.c_float, c.c_bool,
+                                                            c.c_bool, c.c_bool]),
         "pbHostParamCount": (c.c_int32, []),
         "pbHostParamInfo": (
             c.c_int32,
@@ -403,6 +435,47 @@ class VirtualCrazyflie:
         """High-level go-to; 0 on success."""
         return int(self._lib.pbHostHlGoTo(x, y, z, yaw_rad, duration_s, 1 if relative else 0))
 
+    def hl_takeoff_with_velocity(self, height: float, relative: bool, yaw_rad: float | None,
+                                 velocity: float) -> int:
+        """Take off to ``height`` (m, absolute or relative) at ``velocity`` (m/s; <= 0: vtoff)."""
+        return int(self._lib.pbHostHlTakeoffWithVelocity(height, 1 if relative else 0,
+                                                         yaw_rad or 0.0, yaw_rad is None, velocity))
+
+    def hl_land_with_velocity(self, height: float, relative: bool, yaw_rad: float | None,
+                              velocity: float) -> int:
+        """Land to ``height`` (m, absolute, or relative: below now) at ``velocity`` (m/s)."""
+        return int(self._lib.pbHostHlLandWithVelocity(height, 1 if relative else 0,
+                                                      yaw_rad or 0.0, yaw_rad is None, velocity))
+
+    def hl_spiral(self, sideways: bool, clockwise: bool, angle: float, r0: float, r_f: float,
+                  ascent: float, duration: float) -> int:
+        """High-level spiral (rad, m, m, m, s) from the current setpoint; errno, 0 on success."""
+        return int(self._lib.pbHostHlSpiral(int(sideways), int(clockwise), angle, r0, r_f, ascent,
+                                            duration))
+
+    def hl_define_trajectory(self, trajectory_id: int, kind: int, offset: int,
+                             n_pieces: int) -> int:
+        """Define a trajectory in the trajectory memory (kind 0 poly4d, 1 compressed)."""
+        return int(self._lib.crtpCommanderHighLevelDefineTrajectory(trajectory_id, kind, offset,
+                                                                    n_pieces))
+
+    def hl_start_trajectory(self, trajectory_id: int, timescale: float, relative_position: bool,
+                            relative_yaw: bool, reversed_: bool) -> int:
+        """Start a defined trajectory; errno as the firmware answers, 0 on success."""
+        return int(self._lib.crtpCommanderHighLevelStartTrajectory(
+            trajectory_id, timescale, relative_position, relative_yaw, reversed_))
+
+    def trajectory_memory_write(self, offset: int, data: bytes) -> bool:
+        """Write the 4 KB trajectory memory; False when out of range."""
+        return self._lib.pbHostTrajMemWrite(offset, bytes(data), len(data)) == 0
+
+    def trajectory_memory_read(self, offset: int, length: int) -> bytes | None:
+        """Read the trajectory memory; None when out of range."""
+        buf = ctypes.create_string_buffer(max(length, 1))
+        if self._lib.pbHostTrajMemRead(offset, buf, length) != 0:
+            return None
+        return buf.raw[:length]
+
     def hl_stop(self) -> int:
         """Stop the high-level planner (motors off if it is in control)."""
         return int(self._lib.pbHostHlStop())
@@ -412,8 +485,25 @@ class VirtualCrazyflie:
         return self._lib.pbHostArm(1 if arm else 0) == 0
 
     def emergency_stop(self) -> None:
-        """Motors off now; the supervisor locks."""
+        """Emergency stop: the supervisor stops the motors and locks within 40 ms."""
         self._lib.pbHostEmergencyStop()
+
+    def emergency_stop_watchdog(self) -> None:
+        """Emergency-stop watchdog notification: from the first, one is needed every second."""
+        self._lib.pbHostEmergencyStopWatchdog()
+
+    def crash_recovery(self) -> bool:
+        """Supervisor crash recovery; True if accepted (refused while still tumbled)."""
+        return self._lib.pbHostCrashRecovery() == 0
+
+    @property
+    def supervisor_state(self) -> str:
+        """The supervisor's state, as the firmware names it (e.g. "Ready to fly")."""
+        return SUPERVISOR_STATES[int(self._lib.pbHostSupervisorState())]
+
+    def set_upside_down(self, flipped: bool) -> None:
+        """Test hook: the accelerometer reads the drone upside down (a tumble) or not."""
+        self._lib.pbHostSetUpsideDown(1 if flipped else 0)
 
     # ---- packets -----------------------------------------------------------------------------
     def appchannel_send(self, data: bytes) -> bool:

@@ -23,5 +23,10 @@ int crtpCommanderHighLevelGoTo(const float x, const float y, const float z, cons
 int crtpCommanderHighLevelGoTo2(const float x, const float y, const float z, const float yaw,
                                 const float duration_s, const bool relative, const bool linear);
 bool crtpCommanderHighLevelIsTrajectoryFinished();
+int crtpCommanderHighLevelDefineTrajectory(const uint8_t trajectoryId, const uint8_t type,
+                                           const uint32_t offset, const uint8_t nPieces);
+int crtpCommanderHighLevelStartTrajectory(const uint8_t trajectoryId, const float timeScale,
+                                          const bool relativePosition, const bool relativeYaw,
+                                          const bool reversed);
 
 #endif /* PB_HOST_CRTP_COMMANDER_HIGH_LEVEL_H */

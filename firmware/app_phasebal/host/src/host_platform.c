@@ -6,13 +6,15 @@
  *
  * Host-only: double precision and pthreads are fine here. Nothing in this
  * file is firmware code; behaviour follows docs/FIRMWARE_FACTS.md:
- *  - commander: the highest priority wins; a setpoint at priority > HIGHLEVEL
- *    stops the HL planner; commanderRelaxPriority drops to LOWEST; a stopped
- *    planner outputs "motors off"; a streamed setpoint older than 500 ms
- *    loses its priority (as the firmware's commander overwrites the priority
- *    with DISABLE) and levels the drone (x/y velocity 0, z held) until a new
- *    stream or an HL command takes over; older than 2000 ms it stops the
- *    motors, and the supervisor locks if the drone was flying.
+ *  - commander: the highest priority wins and keeps the commander until
+ *    commanderRelaxPriority drops it to LOWEST; a setpoint at priority >
+ *    HIGHLEVEL stops the HL planner; while the supervisor lets the drone fly,
+ *    the HL planner feeds the commander at HIGHLEVEL (a stopped planner feeds
+ *    "motors off"), and while it does not, the planner is stopped and its
+ *    commands refused (crtpCommanderBlock).
+ *  - supervisor: host_supervisor.c (the firmware's state machine at 25 Hz):
+ *    a setpoint older than 500 ms in flight levels the drone out, older than
+ *    2 s locks it; a landing with the motors cut is not a crash.
  *  - HL commander: smooth (minimum-jerk) takeoff / go-to / land segments
  *    planned from the current state; a finished landing stops the motors.
  *  - response model: velocity and yaw-rate tracking with first-order lags,
@@ -40,6 +42,8 @@
 #include "crtp_commander_high_level.h"
 #include "host_platform.h"
 #include "host_positioning.h"
+#include "host_supervisor.h"
+#include "host_trajectory.h"
 #include "log.h"
 #include "param.h"
 #include "pm.h"
@@ -56,9 +60,6 @@
 #define APP_QUEUE 64
 #define APP_RX_QUEUE 16 /* firmware app-channel rx queue length */
 #define CONSOLE_SIZE 8192
-#define WATCHDOG_LEVEL_MS 500u
-#define WATCHDOG_SHUTDOWN_MS 2000u
-#define BATTERY_LOW_V 3.2f
 
 /* --- registries ------------------------------------------------------------ */
 static struct param_s* paramGroups[MAX_PARAM_GROUPS];
@@ -585,14 +586,42 @@ static uint16_t tickOfLastPacket;
  * for it to settle. */
 static float kalmanVarLog[3];
 static uint32_t poseTick;
-static float estLog[13];            /* x y z vx vy vz roll pitch yaw(deg) qx qy qz qw */
+static float estLog[16];            /* x y z vx vy vz ax ay az(g) roll pitch yaw(deg) qx qy qz qw */
 static float vbatLog = 4.1f;
-static uint16_t supervisorInfo;
+/* What a Crazyflie 2.1 logs about itself, modelled from the response model:
+ * attitude from the specific force (the tilt that produces the model's
+ * acceleration, legacy pitch sign) plus the estimate's noise; the thrust
+ * command scales posCtlPid.thrustBase by the specific force; the four motors
+ * run at the thrust command (no attitude control to split them). */
+static float stabLog[4];            /* stabilizer.roll pitch yaw (deg), thrust (0..65535) */
+static uint16_t motorLog[4];        /* motor.m1..m4 */
+static float accLog[3];             /* acc.x y z: body-frame specific force, g */
+static float gyroLog[3];            /* gyro.x y z, deg/s */
+static float kalmanStateLog[6];     /* kalman.stateX Y Z, statePX PY PZ (body velocity) */
+static float kalmanQLog[4];         /* kalman.q0..q3 (w x y z) */
+static float locSrvLog[7];          /* locSrv.x y z qx qy qz qw: the last external pose */
+static int8_t pmStateLog;           /* pm.state: 0 battery, 3 low power */
+static uint8_t batteryLevelLog;     /* pm.batteryLevel, % */
+static uint16_t vbatMvLog;          /* pm.vbatMV */
+static float pmLowVoltage = 3.2f;   /* pm.lowVoltage (V) */
+static float pmCriticalLowVoltage = 3.0f;
+static uint16_t thrustBase = 36000; /* posCtlPid.thrustBase: hover thrust */
+static uint16_t thrustMin = 20000;  /* posCtlPid.thrustMin */
+static uint32_t idleThrust;         /* powerDist.idleThrust */
+static float initialPos[4];         /* kalman.initialX Y Z, initialYaw (rad) */
+static uint8_t groupMask;           /* hlCommander.groupmask */
+static float defaultTakeoffVelocity = 0.5f; /* hlCommander.vtoff, m/s */
+static float defaultLandingVelocity = 0.5f; /* hlCommander.vland, m/s */
+static bool upsideDown;             /* test hook: the accelerometer reads the drone flipped */
+static double accWorld[3];          /* last tick's acceleration, m/s^2 */
+static uint32_t noiseState;
+static float targetLog[7];          /* ctrltarget.x y z vx vy vz (setpoint in effect), yaw (deg) */
+static uint32_t batteryLowTick;      /* last pm task tick with the voltage above pm.lowVoltage */
 
 /* --- estimator, response model, commander, HL planner --------------------------------- */
 typedef struct {
   double p[3], v[3], yaw, yawRate;
-  bool motorsOn, crashed, locked, emergency, armed;
+  bool motorsOn;
 } simQuad_t;
 
 typedef struct {
@@ -601,17 +630,16 @@ typedef struct {
   double p0[3], p1[3], yaw0, yaw1;
   uint32_t t0;
   double duration;
+  bool trajectory;   /* the plan is host_trajectory.c's (start_trajectory, spiral) */
 } hlPlan_t;
 
-static simQuad_t quad = {.armed = true};
+static simQuad_t quad;
 static double est[3], estYaw, lastPose[3];
 static bool poseEver;
 static hlPlan_t plan;
 static setpoint_t streamSp;
-static int priority = COMMANDER_PRIORITY_LOWEST;
+static int priority = COMMANDER_PRIORITY_DISABLE;
 static uint32_t streamTick;
-/* The watchdog dropped the stream's priority; its levelled setpoint holds. */
-static bool streamStale;
 static float batteryOverride = -1.0f;
 static double flightSeconds;
 static double model[PB_MODEL_FIELDS] = {
@@ -632,13 +660,17 @@ static double wrapPi(double a) {
   return a - 2.0 * HOST_PI * floor((a + HOST_PI) / (2.0 * HOST_PI));
 }
 
+/* kalman.resetEstimation: the estimate restarts at kalman.initialX/Y/Z/Yaw with
+ * a large covariance, so the next external pose is taken whole (as the
+ * Kalman filter's first update after a reset does). */
 static void resetEstimationCb(void) {
   if (resetEstimation) {
-    if (poseEver) {
-      memcpy(est, lastPose, sizeof(est));
-    }
-    const double initial[3] = {0.0, 0.0, 0.0}; /* kalman.initialX/Y/Z */
-    hostPosEstimatorReset(initial, quad.p);
+    est[0] = initialPos[0];
+    est[1] = initialPos[1];
+    est[2] = initialPos[2];
+    estYaw = wrapPi(initialPos[3]);
+    poseEver = false;
+    hostPosEstimatorReset(est, quad.p);
     resetEstimation = 0;
   }
 }
@@ -653,10 +685,34 @@ static void hlPlanFrom(const double from[3], double fromYaw, const double to[3],
   plan.duration = duration > 0.05 ? duration : 0.05;
   plan.landing = landing;
   plan.active = true;
+  plan.trajectory = false;
 }
+
+/* The last setpoint a trajectory produced (the firmware's `pos`, `yaw`): a new command starts
+ * there, not from a re-evaluation of memory the client may have overwritten since. */
+static double trajLastPos[3], trajLastYaw;
 
 /* Minimum-jerk segment: position, velocity, yaw at the current tick. */
 static void hlEval(double p[3], double v[3], double* yaw, bool* finished) {
+  if (plan.trajectory) {
+    const double t = (double)simTick * 0.001;
+    const pbTrajEval_t ev = pbTrajEvaluate(t);
+    *finished = pbTrajFinished(t);
+    if (!ev.valid) {
+      /* A non-finite evaluation never reaches the controller: the planner stops. */
+      plan.active = false;
+      memcpy(p, est, sizeof(est));
+      memset(v, 0, 3 * sizeof(double));
+      *yaw = estYaw;
+      return;
+    }
+    memcpy(p, ev.pos, sizeof(ev.pos));
+    memcpy(v, ev.vel, sizeof(ev.vel));
+    *yaw = ev.yaw;
+    memcpy(trajLastPos, ev.pos, sizeof(ev.pos));
+    trajLastYaw = ev.yaw;
+    return;
+  }
   double tau = (double)(simTick - plan.t0) * 0.001 / plan.duration;
   *finished = tau >= 1.0;
   if (tau > 1.0) {
@@ -672,7 +728,10 @@ static void hlEval(double p[3], double v[3], double* yaw, bool* finished) {
 }
 
 static void hlCurrent(double p[3], double* yaw) {
-  if (plan.active) {
+  if (plan.active && plan.trajectory) {
+    memcpy(p, trajLastPos, sizeof(trajLastPos));
+    *yaw = trajLastYaw;
+  } else if (plan.active) {
     double v[3];
     bool finished;
     hlEval(p, v, yaw, &finished);
@@ -689,7 +748,6 @@ void commanderSetSetpoint(setpoint_t* setpoint, int prio) {
   streamSp = *setpoint;
   streamSp.timestamp = simTick;
   streamTick = simTick;
-  streamStale = false;
   priority = prio;
   if (prio > COMMANDER_PRIORITY_HIGHLEVEL) {
     plan.active = false; /* streaming stops the HL planner */
@@ -702,7 +760,6 @@ int commanderGetActivePriority(void) {
 
 void commanderRelaxPriority(void) {
   priority = COMMANDER_PRIORITY_LOWEST;
-  streamStale = false;
 }
 
 uint32_t commanderGetInactivityTime(void) {
@@ -714,7 +771,7 @@ bool crtpCommanderHighLevelIsStopped() {
 }
 
 int crtpCommanderHighLevelTakeoffYaw(const float height, const float duration, const float yaw) {
-  if (quad.locked || !(duration > 0.0f)) {
+  if (!supervisorCanFly() || !(duration > 0.0f)) {
     return -1;
   }
   double from[3], fromYaw;
@@ -756,7 +813,7 @@ int crtpCommanderHighLevelStop() {
 
 int crtpCommanderHighLevelGoTo(const float x, const float y, const float z, const float yaw,
                                const float duration, const bool relative) {
-  if (quad.locked || !(duration > 0.0f)) {
+  if (!supervisorCanFly() || !(duration > 0.0f)) {
     return -1;
   }
   double from[3], fromYaw;
@@ -787,39 +844,95 @@ bool crtpCommanderHighLevelIsTrajectoryFinished() {
   if (!plan.active) {
     return true;
   }
+  if (plan.trajectory) {
+    return pbTrajFinished((double)simTick * 0.001);
+  }
   return (double)(simTick - plan.t0) * 0.001 >= plan.duration;
 }
 
-/* --- supervisor and battery ------------------------------------------------------------ */
-static bool isFlying(void) {
-  return quad.motorsOn && quad.p[2] > 0.03;
+/* Trajectories and spirals (host_trajectory.c); errno results as the firmware's CRTP answers. */
+int crtpCommanderHighLevelDefineTrajectory(const uint8_t trajectoryId, const uint8_t type,
+                                           const uint32_t offset, const uint8_t nPieces) {
+  return pbTrajDefine(trajectoryId, PB_TRAJ_LOCATION_MEM, type, offset, nPieces);
 }
 
-bool supervisorCanFly(void) { return !quad.locked && !quad.crashed; }
-bool supervisorIsFlying(void) { return isFlying(); }
-bool supervisorIsTumbled(void) { return quad.crashed; }
-bool supervisorIsArmed() { return quad.armed; }
-bool supervisorIsLocked() { return quad.locked; }
-bool supervisorIsCrashed() { return quad.crashed; }
-
-bool supervisorRequestArming(const bool doArm) {
-  if (quad.locked) {
-    return false;
+int crtpCommanderHighLevelStartTrajectory(const uint8_t trajectoryId, const float timeScale,
+                                          const bool relativePosition, const bool relativeYaw,
+                                          const bool reversed) {
+  if (!supervisorCanFly()) {
+    return 16; /* EBUSY: blocked by the supervisor */
   }
-  quad.armed = doArm;
-  return true;
+  double from[3], fromYaw;
+  hlCurrent(from, &fromYaw);
+  bool started;
+  const int rc = pbTrajStart(trajectoryId, timeScale, relativePosition, relativeYaw, reversed, from,
+                             fromYaw, (double)simTick * 0.001, &started);
+  if (rc == 0 && started) {
+    plan.active = true;
+    plan.landing = false;
+    plan.trajectory = true;
+  }
+  return rc;
 }
 
-uint16_t supervisorGetInfoBitfield(void) {
-  return supervisorInfo;
+int pbHostHlSpiral(int32_t sideways, int32_t clockwise, float phi, float r0, float rF, float dz,
+                   float duration) {
+  if (!supervisorCanFly()) {
+    return 16; /* EBUSY */
+  }
+  double from[3], fromYaw, vel[3] = {0.0, 0.0, 0.0};
+  hlCurrent(from, &fromYaw);
+  const int rc = pbTrajSpiral(sideways != 0, clockwise != 0, phi, r0, rF, dz, duration, from, vel,
+                              fromYaw, (double)simTick * 0.001);
+  if (rc == 0) {
+    plan.active = true;
+    plan.landing = false;
+    plan.trajectory = true;
+  }
+  return rc;
 }
 
+/* COMMAND_TAKEOFF_WITH_VELOCITY / LAND_WITH_VELOCITY: the duration from the height to go at
+ * the velocity (hlCommander.vtoff / vland when it is not positive). */
+int pbHostHlTakeoffWithVelocity(float height, int32_t relative, float yawRad, int32_t useCurrentYaw,
+                                float velocity) {
+  double from[3], fromYaw;
+  hlCurrent(from, &fromYaw);
+  const float target = relative ? height + (float)from[2] : height;
+  const float v = velocity > 0.0f ? velocity : defaultTakeoffVelocity;
+  const float duration = fabsf(target - (float)from[2]) / v;
+  return useCurrentYaw ? crtpCommanderHighLevelTakeoff(target, duration)
+                       : crtpCommanderHighLevelTakeoffYaw(target, duration, yawRad);
+}
+
+int pbHostHlLandWithVelocity(float height, int32_t relative, float yawRad, int32_t useCurrentYaw,
+                             float velocity) {
+  double from[3], fromYaw;
+  hlCurrent(from, &fromYaw);
+  const float target = relative ? (float)from[2] - height : height;
+  const float v = velocity > 0.0f ? velocity : defaultLandingVelocity;
+  const float duration = fabsf(target - (float)from[2]) / v;
+  return useCurrentYaw ? crtpCommanderHighLevelLand(target, duration)
+                       : crtpCommanderHighLevelLandYaw(target, duration, yawRad);
+}
+
+int32_t pbHostTrajMemWrite(uint32_t offset, const uint8_t* data, uint32_t length) {
+  return pbTrajMemWrite(offset, data, length) ? 0 : -1;
+}
+
+int32_t pbHostTrajMemRead(uint32_t offset, uint8_t* out, uint32_t length) {
+  return pbTrajMemRead(offset, out, length) ? 0 : -1;
+}
+
+/* --- battery ---------------------------------------------------------------------------- */
 float pmGetBatteryVoltage(void) {
   return vbatLog;
 }
 
+/* The firmware's pm task: low power once the voltage has stayed below pm.lowVoltage
+ * for 5 s (DEFAULT_BAT_LOW_DURATION_TO_TRIGGER_SEC of a Crazyflie 2.x). */
 bool pmIsBatteryLow(void) {
-  return vbatLog < BATTERY_LOW_V;
+  return pmStateLog == 3;
 }
 
 /* --- one physics tick ------------------------------------------------------------------- */
@@ -828,6 +941,10 @@ typedef struct {
   int modeXY, modeZ, modeYaw;  /* stab_mode_t */
   bool body;
   double pos[3], vel[3], yaw, yawRate;  /* m, m/s, rad, rad/s */
+  /* Attitude setpoints (x/y disabled, roll/pitch absolute): the tilt's horizontal force. */
+  bool tilt;
+  double roll, pitch;                   /* rad; pitch in the legacy sign (nose up +) */
+  double thrust;                        /* z disabled: 0..65535, hover at thrustBase */
 } reference_t;
 
 static void referenceFromSetpoint(const setpoint_t* sp, reference_t* r) {
@@ -844,52 +961,156 @@ static void referenceFromSetpoint(const setpoint_t* sp, reference_t* r) {
   r->yaw = (double)sp->attitude.yaw * HOST_PI / 180.0;
   r->yawRate = (double)sp->attitudeRate.yaw * HOST_PI / 180.0;
   r->motorsOff = sp->mode.z == modeDisable && sp->thrust <= 0.0f;
+  r->thrust = sp->thrust;
+  r->tilt = sp->mode.x == modeDisable && sp->mode.roll == modeAbs && sp->mode.pitch == modeAbs;
+  r->roll = (double)sp->attitude.roll * HOST_PI / 180.0;
+  r->pitch = (double)sp->attitude.pitch * HOST_PI / 180.0;
+  if (sp->mode.quat == modeAbs) {
+    /* Full state: the attitude quaternion's yaw is the yaw setpoint. */
+    const double x = sp->attitudeQuaternion.x, y = sp->attitudeQuaternion.y;
+    const double z = sp->attitudeQuaternion.z, w = sp->attitudeQuaternion.w;
+    r->modeYaw = modeAbs;
+    r->yaw = atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z));
+  }
 }
+
+/* The setpoint the controller gets this tick (stabilizer.c: HL planner,
+ * commander, supervisor override); its age feeds the supervisor. */
+static uint32_t setpointTick;
 
 static void currentReference(reference_t* r) {
   memset(r, 0, sizeof(*r));
-  if (quad.emergency || quad.locked || quad.crashed || !quad.armed) {
-    r->motorsOff = true;
-    return;
+  const bool canFly = supervisorCanFly();
+  if (!canFly) {
+    plan.active = false; /* crtpCommanderBlock stops the planner */
   }
-  const uint32_t age = simTick - streamTick;
-  if (priority > COMMANDER_PRIORITY_HIGHLEVEL && age > WATCHDOG_LEVEL_MS) {
-    priority = COMMANDER_PRIORITY_LOWEST;
-    streamStale = true;
-  }
-  if (priority > COMMANDER_PRIORITY_HIGHLEVEL || (streamStale && !plan.active)) {
-    if (age > WATCHDOG_SHUTDOWN_MS) {
-      if (quad.motorsOn) {
-        quad.locked = true; /* in flight: the supervisor locks until reboot */
-      }
-      streamStale = false;
+  if (canFly && priority <= COMMANDER_PRIORITY_HIGHLEVEL) {
+    /* The HL planner feeds the commander at 100 Hz; stopped, it feeds "motors off". */
+    priority = COMMANDER_PRIORITY_HIGHLEVEL;
+    setpointTick = simTick - simTick % 10u;
+    if (!plan.active) {
       r->motorsOff = true;
-      return;
+    } else {
+      bool finished;
+      hlEval(r->pos, r->vel, &r->yaw, &finished);
+      r->modeXY = modeAbs;
+      r->modeZ = modeAbs;
+      r->modeYaw = modeAbs;
+      if (finished && plan.landing) {
+        plan.active = false; /* a finished landing stops the planner: motors off */
+        r->motorsOff = true;
+      }
     }
+  } else if (priority > COMMANDER_PRIORITY_HIGHLEVEL) {
     referenceFromSetpoint(&streamSp, r);
-    if (age > WATCHDOG_LEVEL_MS) {
-      /* Level out: x/y dropped (velocity 0), z held. */
-      r->modeXY = modeVelocity;
-      r->vel[0] = r->vel[1] = 0.0;
-      r->body = false;
-      r->modeYaw = modeVelocity;
-      r->yawRate = 0.0;
-    }
-    return;
+    setpointTick = streamTick;
+  } else {
+    r->motorsOff = true; /* nothing feeds the commander: the null setpoint */
   }
-  if (!plan.active) {
-    r->motorsOff = true; /* a stopped planner outputs "motors off" */
-    return;
+  if (!canFly) {
+    r->motorsOff = true; /* flight setpoints are not executed */
   }
-  bool finished;
-  hlEval(r->pos, r->vel, &r->yaw, &finished);
-  r->modeXY = modeAbs;
-  r->modeZ = modeAbs;
-  r->modeYaw = modeAbs;
-  if (finished && plan.landing) {
-    plan.active = false; /* a finished landing stops the motors */
+  if (pbSupervisorLevelOut()) {
+    /* Level out: x/y dropped (roll and pitch level: no horizontal force), yaw rate 0, z kept. */
+    r->modeXY = modeDisable;
+    r->modeYaw = modeVelocity;
+    r->yawRate = 0.0;
+  }
+  if (!pbSupervisorMotorsAllowed()) {
     r->motorsOff = true;
   }
+}
+
+/* Uniform in [-1, 1): xorshift32, deterministic per drone (seeded by the radio id). */
+static double noise(void) {
+  noiseState ^= noiseState << 13;
+  noiseState ^= noiseState >> 17;
+  noiseState ^= noiseState << 5;
+  return (double)noiseState / 2147483648.0 - 1.0;
+}
+
+/* Attitude, thrust, motors, IMU, Kalman state and battery as the firmware logs them. */
+static void updateFirmwareLogs(void) {
+  /* Specific force (m/s^2): what thrust must provide; the body z axis points along it. */
+  const double f[3] = {accWorld[0], accWorld[1], accWorld[2] + GRAVITY};
+  const double c = cos(estYaw), sn = sin(estYaw);
+  const double fFwd = c * f[0] + sn * f[1], fLeft = -sn * f[0] + c * f[1];
+  const bool thrusting = quad.motorsOn && quad.p[2] > 0.0;
+  /* On the ground the drone sits level whatever the model's vertical contact force. */
+  const double pitch = thrusting ? atan2(fFwd, f[2]) : 0.0;  /* nose down positive */
+  const double roll = thrusting ? atan2(-fLeft, hypot(fFwd, f[2])) : 0.0;
+  /* Estimator noise of a Crazyflie at rest: a few hundredths of a degree. */
+  const double rollDeg = roll * 180.0 / HOST_PI + 0.03 * noise();
+  const double pitchDeg = pitch * 180.0 / HOST_PI + 0.03 * noise();
+  const double yawDeg = estYaw * 180.0 / HOST_PI;
+  const double fNorm = upsideDown ? -GRAVITY : (quad.p[2] > 0.0 || quad.motorsOn ? sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]) : GRAVITY);
+  const double thrust = quad.motorsOn ? fmin(fmax(thrustBase * fNorm / GRAVITY, thrustMin), 65535.0) : 0.0;
+
+  estLog[0] = (float)est[0];
+  estLog[1] = (float)est[1];
+  estLog[2] = (float)est[2];
+  estLog[3] = (float)quad.v[0];
+  estLog[4] = (float)quad.v[1];
+  estLog[5] = (float)quad.v[2];
+  for (int i = 0; i < 3; i++) {
+    estLog[6 + i] = (float)(accWorld[i] / GRAVITY);
+  }
+  estLog[9] = (float)rollDeg;
+  estLog[10] = (float)-pitchDeg; /* legacy CF2 sign: nose up positive */
+  estLog[11] = (float)yawDeg;
+  /* Quaternion of yaw, pitch, roll (ZYX), not in the legacy convention. */
+  const double cy = cos(0.5 * estYaw), sy = sin(0.5 * estYaw);
+  const double cp = cos(0.5 * pitch), sp = sin(0.5 * pitch);
+  const double cr = cos(0.5 * roll), sr = sin(0.5 * roll);
+  const double qw = cr * cp * cy + sr * sp * sy, qx = sr * cp * cy - cr * sp * sy;
+  const double qy = cr * sp * cy + sr * cp * sy, qz = cr * cp * sy - sr * sp * cy;
+  estLog[12] = (float)qx;
+  estLog[13] = (float)qy;
+  estLog[14] = (float)qz;
+  estLog[15] = (float)qw;
+  kalmanQLog[0] = (float)qw;
+  kalmanQLog[1] = (float)qx;
+  kalmanQLog[2] = (float)qy;
+  kalmanQLog[3] = (float)qz;
+
+  stabLog[0] = estLog[9];
+  stabLog[1] = estLog[10];
+  stabLog[2] = estLog[11];
+  stabLog[3] = (float)thrust;
+  for (int i = 0; i < 4; i++) {
+    motorLog[i] = (uint16_t)thrust;
+  }
+  /* Accelerometer: the specific force along the body z axis, in g. */
+  accLog[0] = 0.0f;
+  accLog[1] = 0.0f;
+  accLog[2] = (float)(fNorm / GRAVITY);
+  gyroLog[0] = 0.0f;
+  gyroLog[1] = 0.0f;
+  gyroLog[2] = (float)(quad.yawRate * 180.0 / HOST_PI);
+  kalmanStateLog[0] = (float)est[0];
+  kalmanStateLog[1] = (float)est[1];
+  kalmanStateLog[2] = (float)est[2];
+  kalmanStateLog[3] = (float)(c * quad.v[0] + sn * quad.v[1]);
+  kalmanStateLog[4] = (float)(-sn * quad.v[0] + c * quad.v[1]);
+  kalmanStateLog[5] = (float)quad.v[2];
+
+  vbatMvLog = (uint16_t)(vbatLog * 1000.0f);
+}
+
+/* The pm task, every 100 ms: charge level and low-power state (pm_stm32f4.c). */
+static void pmTask(void) {
+  /* Charge from voltage by the firmware's LiPo table: 0..90 % in 10 % steps. */
+  static const float chargeCurve[10] = {3.00f, 3.78f, 3.83f, 3.87f, 3.89f,
+                                        3.92f, 3.96f, 4.00f, 4.04f, 4.10f};
+  int charge = 0;
+  while (charge < 9 && vbatLog > chargeCurve[charge]) {
+    charge++;
+  }
+  batteryLevelLog = (uint8_t)(vbatLog < chargeCurve[0] ? 0 : charge * 10);
+  if (vbatLog > pmLowVoltage) {
+    batteryLowTick = simTick;
+  }
+  pmStateLog = simTick - batteryLowTick > 5000u ? 3 : 0; /* lowPower : battery */
 }
 
 static double clampAbs(double x, double limit) {
@@ -899,6 +1120,12 @@ static double clampAbs(double x, double limit) {
 static void physicsStep(double dt) {
   reference_t r;
   currentReference(&r);
+  const double v0[3] = {quad.v[0], quad.v[1], quad.v[2]};
+  for (int i = 0; i < 3; i++) {
+    targetLog[i] = (float)r.pos[i];
+    targetLog[3 + i] = (float)r.vel[i];
+  }
+  targetLog[6] = (float)(r.yaw * 180.0 / HOST_PI);
   quad.motorsOn = !r.motorsOff;
   if (r.motorsOff) {
     if (quad.p[2] > 0.0) {
@@ -909,10 +1136,7 @@ static void physicsStep(double dt) {
         quad.p[i] += quad.v[i] * dt;
       }
       if (quad.p[2] <= 0.0) {
-        if (quad.v[2] < -1.0) {
-          quad.crashed = true; /* fell from height */
-        }
-        quad.p[2] = 0.0;
+        quad.p[2] = 0.0; /* a touchdown: the supervisor judges tumbles, not speed */
         memset(quad.v, 0, sizeof(quad.v));
       }
     } else {
@@ -924,6 +1148,18 @@ static void physicsStep(double dt) {
     if (r.modeXY == modeAbs) {
       vRef[0] = r.vel[0] + model[PB_MODEL_KP_XY] * (r.pos[0] - est[0]);
       vRef[1] = r.vel[1] + model[PB_MODEL_KP_XY] * (r.pos[1] - est[1]);
+    } else if (r.modeXY == modeDisable) {
+      vRef[0] = quad.v[0] * 0.999; /* level: coast */
+      vRef[1] = quad.v[1] * 0.999;
+      if (r.tilt) {
+        /* The tilt's horizontal force: forward for nose down (legacy pitch < 0), right for
+         * roll > 0, in the estimated heading; as a velocity reference one lag ahead. */
+        const double aFwd = -GRAVITY * tan(clampAbs(r.pitch, 1.0));
+        const double aLeft = -GRAVITY * tan(clampAbs(r.roll, 1.0));
+        const double c = cos(estYaw), sn = sin(estYaw);
+        vRef[0] = quad.v[0] + (c * aFwd - sn * aLeft) * model[PB_MODEL_TAU_XY];
+        vRef[1] = quad.v[1] + (sn * aFwd + c * aLeft) * model[PB_MODEL_TAU_XY];
+      }
     } else if (r.modeXY == modeVelocity) {
       if (r.body) {
         const double c = cos(estYaw), s = sin(estYaw);
@@ -943,6 +1179,10 @@ static void physicsStep(double dt) {
       vRef[2] = r.vel[2] + model[PB_MODEL_KP_Z] * (r.pos[2] - est[2]);
     } else if (r.modeZ == modeVelocity) {
       vRef[2] = r.vel[2];
+    } else {
+      /* Thrust: vertical force against gravity, hovering at posCtlPid.thrustBase. */
+      const double az = GRAVITY * (r.thrust / (double)thrustBase - 1.0);
+      vRef[2] = quad.v[2] + az * model[PB_MODEL_TAU_Z];
     }
     vRef[2] = clampAbs(vRef[2], model[PB_MODEL_VZ_MAX]);
     double yawRateRef = 0.0;
@@ -989,26 +1229,23 @@ static void physicsStep(double dt) {
   for (int i = 0; i < 3; i++) {
     kalmanVarLog[i] = (float)variance;
   }
-  estLog[0] = (float)est[0];
-  estLog[1] = (float)est[1];
-  estLog[2] = (float)est[2];
-  estLog[3] = (float)quad.v[0];
-  estLog[4] = (float)quad.v[1];
-  estLog[5] = (float)quad.v[2];
-  estLog[6] = 0.0f;
-  estLog[7] = 0.0f;
-  estLog[8] = (float)(estYaw * 180.0 / HOST_PI);
-  estLog[9] = 0.0f;
-  estLog[10] = 0.0f;
-  estLog[11] = (float)sin(0.5 * estYaw);
-  estLog[12] = (float)cos(0.5 * estYaw);
+  for (int i = 0; i < 3; i++) {
+    accWorld[i] = (quad.v[i] - v0[i]) / dt;
+  }
+  updateFirmwareLogs();
   vbatLog = batteryOverride > 0.0f ? batteryOverride : (float)(4.1 - 0.004 * flightSeconds);
-  supervisorInfo = (uint16_t)((supervisorCanFly() ? 0x0001 : 0) | (quad.armed ? 0x0002 : 0) | 0x0004 |
-                              (supervisorCanFly() ? 0x0008 : 0) | (isFlying() ? 0x0010 : 0) |
-                              (quad.crashed ? 0x0020 : 0) | (quad.locked ? 0x0040 : 0) |
-                              (quad.crashed ? 0x0080 : 0) | (plan.active ? 0x0100 : 0) |
-                              (crtpCommanderHighLevelIsTrajectoryFinished() ? 0x0200 : 0) |
-                              (!plan.active ? 0x0400 : 0));
+  if (simTick % 100u == 0u) {
+    pmTask();
+  }
+  if (simTick % PB_SUPERVISOR_PERIOD_MS == 0u) {
+    pbSupervisorInput_t in;
+    memcpy(in.acc, accLog, sizeof(in.acc));
+    in.thrustOverIdle = quad.motorsOn && (uint32_t)stabLog[3] > idleThrust;
+    in.setpointAgeMs = simTick - setpointTick;
+    in.hlPlannerState = plan.active ? (plan.landing ? 3 : 2) : 1;
+    in.hlTrajectoryFinished = crtpCommanderHighLevelIsTrajectoryFinished();
+    pbSupervisorUpdate(simTick, &in);
+  }
 }
 
 /* --- exports for the simulation --------------------------------------------------------- */
@@ -1018,6 +1255,7 @@ int32_t pbHostInit(uint32_t bootTick, uint8_t id) {
   }
   simTick = bootTick;
   radioId = id;
+  noiseState = 0x9E3779B9u ^ ((uint32_t)id * 2654435761u);
   sem_init(&semApp, 0, 0);
   sem_init(&semHost, 0, 0);
   return 0;
@@ -1052,6 +1290,16 @@ int32_t pbHostStart(void) {
   if (started) {
     return -1;
   }
+  /* The boot (sensor calibration, self-test, auto-arming) is over before simulated
+   * time starts: the supervisor runs at rest until it is ready to fly. */
+  const pbSupervisorInput_t atRest = {.acc = {0.0f, 0.0f, 1.0f}, .hlPlannerState = 1,
+                                      .hlTrajectoryFinished = true};
+  for (int i = 0; i < 8; i++) {
+    pbSupervisorUpdate(simTick, &atRest);
+  }
+  batteryLowTick = simTick;
+  pmTask();
+  updateFirmwareLogs(); /* the logs show the placed drone before its first tick */
   if (pthread_create(&appThread, NULL, appThreadMain, NULL) != 0) {
     return -2;
   }
@@ -1117,8 +1365,8 @@ void pbHostGetTruth(double* out) {
   out[PB_TRUTH_YAW] = quad.yaw;
   out[PB_TRUTH_YAW_RATE] = quad.yawRate;
   out[PB_TRUTH_MOTORS_ON] = quad.motorsOn ? 1.0 : 0.0;
-  out[PB_TRUTH_CRASHED] = quad.crashed ? 1.0 : 0.0;
-  out[PB_TRUTH_LOCKED] = quad.locked ? 1.0 : 0.0;
+  out[PB_TRUTH_CRASHED] = supervisorIsCrashed() ? 1.0 : 0.0;
+  out[PB_TRUTH_LOCKED] = supervisorIsLocked() ? 1.0 : 0.0;
   out[PB_TRUTH_PRIORITY] = priority;
 }
 
@@ -1138,6 +1386,8 @@ void pbHostExtPose(float x, float y, float z, float qx, float qy, float qz, floa
   }
   memcpy(lastPose, meas, sizeof(lastPose));
   hostPosExternalPose((double)extPosStdDev);
+  const float pose[7] = {x, y, z, qx, qy, qz, qw};
+  memcpy(locSrvLog, pose, sizeof(locSrvLog));
   poseEver = true;
   poseTick = simTick;
   tickOfLastPacket = (uint16_t)simTick;
@@ -1181,15 +1431,33 @@ int32_t pbHostHlGoTo(float x, float y, float z, float yawRad, float duration, in
 int32_t pbHostHlStop(void) { return crtpCommanderHighLevelStop(); }
 int32_t pbHostArm(int32_t arm) { return supervisorRequestArming(arm != 0) ? 0 : -1; }
 
+/* The CRTP emergency stop: the supervisor locks at its next update (<= 40 ms). */
 void pbHostEmergencyStop(void) {
-  quad.emergency = true;
-  quad.locked = true;
+  pbSupervisorEmergencyStop();
+}
+
+void pbHostEmergencyStopWatchdog(void) {
+  pbSupervisorEmergencyStopWatchdog(simTick);
+}
+
+int32_t pbHostCrashRecovery(void) {
+  return pbSupervisorRequestCrashRecovery(true) ? 0 : -1;
+}
+
+int32_t pbHostSupervisorState(void) {
+  return (int32_t)pbSupervisorState();
+}
+
+void pbHostSetUpsideDown(int32_t flipped) {
+  upsideDown = flipped != 0;
 }
 
 int32_t pbHostSizeofSetpoint(void) {
   return (int32_t)sizeof(setpoint_t);
 }
 
+/* The firmware's params and logs the host models (names and types as the firmware's;
+ * the virtual drone's TOC is the firmware's full list, see sitl/firmware_toc.py). */
 PARAM_GROUP_START(stabilizer)
 PARAM_ADD_CORE(PARAM_UINT8, estimator, &estimatorType)
 PARAM_ADD_CORE(PARAM_UINT8, controller, &controllerType)
@@ -1197,12 +1465,36 @@ PARAM_GROUP_STOP(stabilizer)
 
 PARAM_GROUP_START(kalman)
 PARAM_ADD_FULL(PARAM_UINT8 | PARAM_CORE, resetEstimation, &resetEstimation, resetEstimationCb, 0)
+PARAM_ADD_CORE(PARAM_FLOAT, initialX, &initialPos[0])
+PARAM_ADD_CORE(PARAM_FLOAT, initialY, &initialPos[1])
+PARAM_ADD_CORE(PARAM_FLOAT, initialZ, &initialPos[2])
+PARAM_ADD_CORE(PARAM_FLOAT, initialYaw, &initialPos[3])
 PARAM_GROUP_STOP(kalman)
 
 PARAM_GROUP_START(locSrv)
 PARAM_ADD_CORE(PARAM_FLOAT, extPosStdDev, &extPosStdDev)
 PARAM_ADD_CORE(PARAM_FLOAT, extQuatStdDev, &extQuatStdDev)
 PARAM_GROUP_STOP(locSrv)
+
+PARAM_GROUP_START(pm)
+PARAM_ADD_CORE(PARAM_FLOAT | PARAM_PERSISTENT, lowVoltage, &pmLowVoltage)
+PARAM_ADD_CORE(PARAM_FLOAT | PARAM_PERSISTENT, criticalLowVoltage, &pmCriticalLowVoltage)
+PARAM_GROUP_STOP(pm)
+
+PARAM_GROUP_START(posCtlPid)
+PARAM_ADD(PARAM_UINT16 | PARAM_PERSISTENT, thrustBase, &thrustBase)
+PARAM_ADD(PARAM_UINT16 | PARAM_PERSISTENT, thrustMin, &thrustMin)
+PARAM_GROUP_STOP(posCtlPid)
+
+PARAM_GROUP_START(powerDist)
+PARAM_ADD_CORE(PARAM_UINT32 | PARAM_PERSISTENT, idleThrust, &idleThrust)
+PARAM_GROUP_STOP(powerDist)
+
+PARAM_GROUP_START(hlCommander)
+PARAM_ADD_CORE(PARAM_FLOAT, vtoff, &defaultTakeoffVelocity)
+PARAM_ADD_CORE(PARAM_FLOAT, vland, &defaultLandingVelocity)
+PARAM_ADD_CORE(PARAM_UINT8, groupmask, &groupMask)
+PARAM_GROUP_STOP(hlCommander)
 
 LOG_GROUP_START(stateEstimate)
 LOG_ADD_CORE(LOG_FLOAT, x, &estLog[0])
@@ -1211,29 +1503,87 @@ LOG_ADD_CORE(LOG_FLOAT, z, &estLog[2])
 LOG_ADD_CORE(LOG_FLOAT, vx, &estLog[3])
 LOG_ADD_CORE(LOG_FLOAT, vy, &estLog[4])
 LOG_ADD_CORE(LOG_FLOAT, vz, &estLog[5])
-LOG_ADD_CORE(LOG_FLOAT, roll, &estLog[6])
-LOG_ADD_CORE(LOG_FLOAT, pitch, &estLog[7])
-LOG_ADD_CORE(LOG_FLOAT, yaw, &estLog[8])
-LOG_ADD_CORE(LOG_FLOAT, qx, &estLog[9])
-LOG_ADD_CORE(LOG_FLOAT, qy, &estLog[10])
-LOG_ADD_CORE(LOG_FLOAT, qz, &estLog[11])
-LOG_ADD_CORE(LOG_FLOAT, qw, &estLog[12])
+LOG_ADD_CORE(LOG_FLOAT, ax, &estLog[6])
+LOG_ADD_CORE(LOG_FLOAT, ay, &estLog[7])
+LOG_ADD_CORE(LOG_FLOAT, az, &estLog[8])
+LOG_ADD_CORE(LOG_FLOAT, roll, &estLog[9])
+LOG_ADD_CORE(LOG_FLOAT, pitch, &estLog[10])
+LOG_ADD_CORE(LOG_FLOAT, yaw, &estLog[11])
+LOG_ADD_CORE(LOG_FLOAT, qx, &estLog[12])
+LOG_ADD_CORE(LOG_FLOAT, qy, &estLog[13])
+LOG_ADD_CORE(LOG_FLOAT, qz, &estLog[14])
+LOG_ADD_CORE(LOG_FLOAT, qw, &estLog[15])
 LOG_GROUP_STOP(stateEstimate)
 
+LOG_GROUP_START(stabilizer)
+LOG_ADD(LOG_FLOAT, roll, &stabLog[0])
+LOG_ADD(LOG_FLOAT, pitch, &stabLog[1])
+LOG_ADD(LOG_FLOAT, yaw, &stabLog[2])
+LOG_ADD(LOG_FLOAT, thrust, &stabLog[3])
+LOG_GROUP_STOP(stabilizer)
+
+LOG_GROUP_START(motor)
+LOG_ADD_CORE(LOG_UINT16, m1, &motorLog[0])
+LOG_ADD_CORE(LOG_UINT16, m2, &motorLog[1])
+LOG_ADD_CORE(LOG_UINT16, m3, &motorLog[2])
+LOG_ADD_CORE(LOG_UINT16, m4, &motorLog[3])
+LOG_GROUP_STOP(motor)
+
+LOG_GROUP_START(acc)
+LOG_ADD_CORE(LOG_FLOAT, x, &accLog[0])
+LOG_ADD_CORE(LOG_FLOAT, y, &accLog[1])
+LOG_ADD_CORE(LOG_FLOAT, z, &accLog[2])
+LOG_GROUP_STOP(acc)
+
+LOG_GROUP_START(gyro)
+LOG_ADD_CORE(LOG_FLOAT, x, &gyroLog[0])
+LOG_ADD_CORE(LOG_FLOAT, y, &gyroLog[1])
+LOG_ADD_CORE(LOG_FLOAT, z, &gyroLog[2])
+LOG_GROUP_STOP(gyro)
+
 LOG_GROUP_START(kalman)
-LOG_ADD_CORE(LOG_FLOAT, varPX, &kalmanVarLog[0])
-LOG_ADD_CORE(LOG_FLOAT, varPY, &kalmanVarLog[1])
-LOG_ADD_CORE(LOG_FLOAT, varPZ, &kalmanVarLog[2])
+LOG_ADD(LOG_FLOAT, stateX, &kalmanStateLog[0])
+LOG_ADD(LOG_FLOAT, stateY, &kalmanStateLog[1])
+LOG_ADD(LOG_FLOAT, stateZ, &kalmanStateLog[2])
+LOG_ADD(LOG_FLOAT, statePX, &kalmanStateLog[3])
+LOG_ADD(LOG_FLOAT, statePY, &kalmanStateLog[4])
+LOG_ADD(LOG_FLOAT, statePZ, &kalmanStateLog[5])
+LOG_ADD(LOG_FLOAT, varPX, &kalmanVarLog[0])
+LOG_ADD(LOG_FLOAT, varPY, &kalmanVarLog[1])
+LOG_ADD(LOG_FLOAT, varPZ, &kalmanVarLog[2])
+LOG_ADD(LOG_FLOAT, q0, &kalmanQLog[0])
+LOG_ADD(LOG_FLOAT, q1, &kalmanQLog[1])
+LOG_ADD(LOG_FLOAT, q2, &kalmanQLog[2])
+LOG_ADD(LOG_FLOAT, q3, &kalmanQLog[3])
 LOG_GROUP_STOP(kalman)
 
 LOG_GROUP_START(pm)
 LOG_ADD_CORE(LOG_FLOAT, vbat, &vbatLog)
+LOG_ADD(LOG_UINT16, vbatMV, &vbatMvLog)
+LOG_ADD_CORE(LOG_INT8, state, &pmStateLog)
+LOG_ADD_CORE(LOG_UINT8, batteryLevel, &batteryLevelLog)
 LOG_GROUP_STOP(pm)
 
-LOG_GROUP_START(supervisor)
-LOG_ADD(LOG_UINT16, info, &supervisorInfo)
-LOG_GROUP_STOP(supervisor)
+LOG_GROUP_START(ctrltarget)
+LOG_ADD_CORE(LOG_FLOAT, x, &targetLog[0])
+LOG_ADD_CORE(LOG_FLOAT, y, &targetLog[1])
+LOG_ADD_CORE(LOG_FLOAT, z, &targetLog[2])
+LOG_ADD_CORE(LOG_FLOAT, vx, &targetLog[3])
+LOG_ADD_CORE(LOG_FLOAT, vy, &targetLog[4])
+LOG_ADD_CORE(LOG_FLOAT, vz, &targetLog[5])
+LOG_ADD_CORE(LOG_FLOAT, yaw, &targetLog[6])
+LOG_GROUP_STOP(ctrltarget)
 
 LOG_GROUP_START(locSrvZ)
 LOG_ADD_CORE(LOG_UINT16, tick, &tickOfLastPacket)
 LOG_GROUP_STOP(locSrvZ)
+
+LOG_GROUP_START(locSrv)
+LOG_ADD_CORE(LOG_FLOAT, x, &locSrvLog[0])
+LOG_ADD_CORE(LOG_FLOAT, y, &locSrvLog[1])
+LOG_ADD_CORE(LOG_FLOAT, z, &locSrvLog[2])
+LOG_ADD_CORE(LOG_FLOAT, qx, &locSrvLog[3])
+LOG_ADD_CORE(LOG_FLOAT, qy, &locSrvLog[4])
+LOG_ADD_CORE(LOG_FLOAT, qz, &locSrvLog[5])
+LOG_ADD_CORE(LOG_FLOAT, qw, &locSrvLog[6])
+LOG_GROUP_STOP(locSrv)

@@ -72,6 +72,19 @@ int32_t pbHostHlGoTo(float x, float y, float z, float yawRad, float duration, in
 int32_t pbHostHlStop(void);
 int32_t pbHostArm(int32_t arm);
 void pbHostEmergencyStop(void);
+void pbHostEmergencyStopWatchdog(void);
+int32_t pbHostCrashRecovery(void);
+int32_t pbHostSupervisorState(void);
+/** Test hook: the accelerometer reads the drone upside down (a tumble). */
+void pbHostSetUpsideDown(int32_t flipped);
+int pbHostHlSpiral(int32_t sideways, int32_t clockwise, float phi, float r0, float rF, float dz,
+                   float duration);
+int pbHostHlTakeoffWithVelocity(float height, int32_t relative, float yawRad, int32_t useCurrentYaw,
+                                float velocity);
+int pbHostHlLandWithVelocity(float height, int32_t relative, float yawRad, int32_t useCurrentYaw,
+                             float velocity);
+int32_t pbHostTrajMemWrite(uint32_t offset, const uint8_t* data, uint32_t length);
+int32_t pbHostTrajMemRead(uint32_t offset, uint8_t* out, uint32_t length);
 
 int32_t pbHostParamCount(void);
 int32_t pbHostParamInfo(int32_t index, const char** group, const char** name, int32_t* type);
