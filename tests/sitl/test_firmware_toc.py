@@ -83,11 +83,18 @@ def test_that_a_changed_table_changes_the_crc(tmp_path):
 
 def test_that_every_param_boots_at_the_firmware_default_unless_documented(app):
     toc = firmware_toc.load()
-    for index, spec in enumerate(toc.params):
+    stored = [i for i, spec in enumerate(toc.params)  # those the host platform does not model
+              if app.param_source(i) == "stored"]
+    assert len(stored) > 250
+    for index in stored:
+        spec = toc.params[index]
         full = f"{spec.group}.{spec.name}"
         if full in DOCUMENTED_PARAMS or full == "cpu.id0":
             continue
         assert app.read_param(index) == toc.param_defaults[index], full
+    for index in range(len(toc.params)):  # cflib's default request: the firmware's, always
+        assert app.param_default(index) == (toc.param_defaults[index]
+                                            or bytes(toc.params[index].type.size))
     assert app.param_value("cpu.flash") == 1024 and app.param_value("cpu.id0") == 3
     assert app.param_value("deck.bcZRanger") == 0  # decks: all absent
 

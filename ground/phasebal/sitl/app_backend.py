@@ -251,6 +251,11 @@ class AppBackend:
         except BackendError as error:
             raise BadValueError(str(error)) from None
 
+    def param_source(self, index: int) -> str:
+        """Where param ``index`` lives: "host" (modelled) or "stored"."""
+        self._param_index(index)
+        return "host" if index in self._param_host else "stored"
+
     def param_value(self, full_name: str) -> float | int:
         """Current value of ``group.name`` as a number (tests, inspection)."""
         for index, spec in enumerate(self._params):

@@ -292,6 +292,10 @@ class VirtualCrazyflie:
             return [Packet(Port.LINK, _LINK_SOURCE, _LINK_SOURCE_TEXT.ljust(MAX_PAYLOAD, b"\0"))]
         if pk.channel == _LINK_SINK:
             return []
+        if pk.data[:1] == b"\xfe":
+            # An nRF command (power switch, bootloader: cflib's PowerSwitch) that the
+            # radio chip of a real drone carries out; a virtual drone has none.
+            raise _Rejected("link: nRF power or bootloader command (no nRF on a virtual drone)")
         # Null packet (keepalive): answer with a null packet, as the radio acks.
         return [Packet(Port.LINK, _LINK_NULL, b"")]
 
