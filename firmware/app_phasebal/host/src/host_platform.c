@@ -1366,7 +1366,9 @@ void pbHostGetTruth(double* out) {
   out[PB_TRUTH_YAW_RATE] = quad.yawRate;
   out[PB_TRUTH_MOTORS_ON] = quad.motorsOn ? 1.0 : 0.0;
   out[PB_TRUTH_CRASHED] = supervisorIsCrashed() ? 1.0 : 0.0;
-  out[PB_TRUTH_LOCKED] = supervisorIsLocked() ? 1.0 : 0.0;
+  /* Locked for good: the free-fall exception always becomes Locked at the next update. */
+  out[PB_TRUTH_LOCKED] =
+      supervisorIsLocked() || pbSupervisorState() == pbSupExceptFreeFall ? 1.0 : 0.0;
   out[PB_TRUTH_PRIORITY] = priority;
 }
 
