@@ -34,6 +34,7 @@ import errno
 import logging
 import math
 import struct
+from collections.abc import Callable
 
 from ..swarm.backend import (
     MODE_ABS,
@@ -171,7 +172,7 @@ class AppBackend:
         self._log_host: dict[int, int] = {}
         self._log_const: dict[int, bytes] = {}
         #: TOC id -> function giving the value, for what the shim itself models.
-        self._log_fn: dict[int, object] = {}
+        self._log_fn: dict[int, Callable[[], bytes]] = {}
         for index, spec in enumerate(toc.logs):
             full = f"{spec.group}.{spec.name}"
             entry = host.pop(full, None)

@@ -114,24 +114,27 @@ def load(path: Path = DATA_FILE) -> FirmwareToc:
     except (OSError, ValueError) as error:
         raise FirmwareTocError(f"{path}: {error}; regenerate it with "
                                "tools/firmware_toc.py") from None
-    params, defaults = [], []
+    params: list[ParamSpec] = []
+    defaults: list[bytes | None] = []
     for group, block, (type_byte, extended, name, default) in _tables(
             data["params"], 0, 2, "param"):
-        spec = ParamSpec(group, name, _PARAM_TYPES[type_byte & 0x0F],
-                         readonly=bool(type_byte & PARAM_RONLY),
-                         persistent=bool(extended & PARAM_EXTENDED_PERSISTENT),
-                         core=bool(type_byte & PARAM_CORE), block=block)
-        if param_type_byte(spec) != type_byte:
+        pspec = ParamSpec(group, name, _PARAM_TYPES[type_byte & 0x0F],
+                          readonly=bool(type_byte & PARAM_RONLY),
+                          persistent=bool(extended & PARAM_EXTENDED_PERSISTENT),
+                          core=bool(type_byte & PARAM_CORE), block=block)
+        if param_type_byte(pspec) != type_byte:
             raise FirmwareTocError(f"param {group}.{name}: type byte {type_byte:#x} not modelled")
-        params.append(spec)
+        params.append(pspec)
         defaults.append(None if default in ("getter", "stamp") else bytes.fromhex(default))
-    logs, boot = [], []
+    logs: list[LogSpec] = []
+    boot: list[bytes | None] = []
     for group, block, (type_byte, name, value) in _tables(data["logs"], 0, 1, "log"):
-        spec = LogSpec(group, name, _LOG_TYPES[type_byte & 0x0F], core=bool(type_byte & LOG_CORE),
-                       by_function=bool(type_byte & LOG_BY_FUNCTION), block=block)
-        if log_type_byte(spec) != type_byte:
+        lspec = LogSpec(group, name, _LOG_TYPES[type_byte & 0x0F],
+                        core=bool(type_byte & LOG_CORE),
+                        by_function=bool(type_byte & LOG_BY_FUNCTION), block=block)
+        if log_type_byte(lspec) != type_byte:
             raise FirmwareTocError(f"log {group}.{name}: type byte {type_byte:#x} not modelled")
-        logs.append(spec)
+        logs.append(lspec)
         boot.append(None if value == "function" else bytes.fromhex(value))
     toc = FirmwareToc(
         firmware=data["firmware"], params=tuple(params), param_defaults=tuple(defaults),
