@@ -46,7 +46,10 @@ QEMU_ARGS = [
 
 
 BUDGET_KEY = "ellipse/N=10/M=5"
+#: Common case: |e| well inside the tube (below 0.8 delta), where the tube guard has nothing to do.
 BUDGET_INSTRUCTIONS = 1500
+#: Worst case: the tube guard refuses the law's turn rate and bisects (|e| = 0.97 delta).
+BUDGET_WORST_INSTRUCTIONS = 3000
 
 
 class BenchmarkError(RuntimeError):
@@ -68,11 +71,19 @@ class M4Result:
     raw: str = ""
 
     def steps(self) -> dict[str, int]:
-        """Worst-case instructions per control step, keyed "<curve>/N=<n>/M=<m>"."""
+        """Common-case instructions per control step (max over the poses), "<curve>/N=<n>/M=<m>"."""
         return {
             k[: -len("/step:max")]: v
             for k, v in self.counts.items()
             if k.endswith("/step:max") and k.count("/") == 3
+        }
+
+    def worst_steps(self) -> dict[str, int]:
+        """Worst-case instructions per control step (the guard bisecting), same keys."""
+        return {
+            k[: -len("/worst/step:max")]: v
+            for k, v in self.counts.items()
+            if k.endswith("/worst/step:max")
         }
 
 

@@ -69,3 +69,24 @@ def test_that_the_ellipse_step_for_ten_agents_fits_the_budget(runs):
         f"{m4bench.BUDGET_KEY}: {count} instructions per step, budget "
         f"{m4bench.BUDGET_INSTRUCTIONS}; breakdown in docs/BENCHMARKS.md"
     )
+
+
+def test_that_the_common_case_leaves_the_tube_guard_idle(runs):
+    c = runs[0].counts
+    assert c[f"{m4bench.BUDGET_KEY}/guarded"] == 0
+
+
+def test_that_the_worst_case_step_fits_its_budget(runs):
+    worst = runs[0].worst_steps()
+    count = worst[m4bench.BUDGET_KEY]
+    assert count <= m4bench.BUDGET_WORST_INSTRUCTIONS, (
+        f"{m4bench.BUDGET_KEY}: {count} instructions per step with the tube guard bisecting, "
+        f"budget {m4bench.BUDGET_WORST_INSTRUCTIONS}; breakdown in docs/BENCHMARKS.md"
+    )
+
+
+def test_that_the_worst_case_exercises_the_guard_on_every_pose(runs):
+    # The figure is only a worst case if the guard refused the law's rate and bisected.
+    c = runs[0].counts
+    assert c[f"{m4bench.BUDGET_KEY}/worst/guarded"] == 16
+    assert c[f"{m4bench.BUDGET_KEY}/worst/step:min"] > runs[0].steps()[m4bench.BUDGET_KEY]

@@ -4,7 +4,7 @@ import math
 
 import numpy as np
 import pytest
-from phasebal.core import Curve, CurveSpec, Law, LawConfig, StepError
+from phasebal.core import Curve, CurveSpec, Law, LawConfig, LawMemory, StepError
 from phasebal.sim import AgentStart, simulate
 
 CIRCLE = CurveSpec("circle", 1.0, 1.0)
@@ -110,28 +110,32 @@ def test_that_negative_coupling_synchronizes():
     assert result.e.max() < 1.0
 
 
-@pytest.mark.parametrize("curve", [CIRCLE, ELLIPSE], ids=["circle", "ellipse"])
+@pytest.mark.parametrize("curve,rate", [(CIRCLE, 10), (ELLIPSE, 20)], ids=["circle", "ellipse"])
 @pytest.mark.parametrize("correction", [True, False])
-def test_that_a_saturated_10hz_loop_started_heading_outward_stays_in_the_tube(curve, correction):
+def test_that_a_slow_loop_started_heading_outward_stays_in_the_tube(curve, rate, correction):
     geometry = Curve(curve)
     for theta in np.linspace(-math.pi, math.pi, 12, endpoint=False):
         c = geometry.at(theta).contact
         # |e| = 0.95 delta with the velocity along e: the barrier's worst case.
         agent = AgentStart("a", c[0] + 0.95 * math.cos(theta), c[1] + 0.95 * math.sin(theta), theta)
         result = simulate(
-            config(curve, 1, rate_hz=10, sampled_correction=correction), [agent], 20.0
+            config(curve, 1, rate_hz=rate, sampled_correction=correction), [agent], 20.0,
+            substeps=20,
         )
-        assert result.e.max() < 1.0
+        assert result.e.max() <= 0.95 + 1e-5
 
 
-def test_that_without_saturation_the_same_loop_leaves_the_tube():
-    # The counter-example that makes saturation necessary (docs/FORMULAS.md, sampled data).
+def test_that_the_tube_guard_holds_even_when_saturation_is_far_away():
+    # Without the guard this loop left the tube (|e| = 2.4 delta): the barrier's
+    # gain near the edge is too high for 10 Hz, whatever u_max allows.
     c = Curve(CIRCLE).at(0.0).contact
     agent = AgentStart("a", c[0] + 0.99, c[1], 0.0)
     result = simulate(
-        config(CIRCLE, 1, rate_hz=10, u_max=1e3, sampled_correction=False), [agent], 20.0
+        config(CIRCLE, 1, rate_hz=10, u_max=100.0, sampled_correction=False), [agent], 20.0,
+        substeps=20,
     )
-    assert result.e.max() > 1.0
+    assert result.e.max() <= 0.99 + 1e-5
+    assert result.e[-1, 0] < 0.01
 
 
 def test_that_a_stale_peer_is_predicted_forward_and_a_timed_out_peer_is_dropped():
@@ -157,8 +161,10 @@ def test_that_bad_step_inputs_are_refused_with_the_input_named():
         law.step((math.nan, 0.0, 0.0))
     with pytest.raises(StepError, match="pose"):
         law.step((0.0, math.inf, 0.0))
-    with pytest.raises(StepError, match="u_applied"):
+    with pytest.raises(StepError, match="memory"):
         law.step((0.0, 0.0, 0.0), u_applied=math.nan)
+    with pytest.raises(StepError, match="memory"):
+        law.step((0.0, 0.0, 0.0), memory=LawMemory([1.0, math.inf]))
     with pytest.raises(StepError, match="peers"):
         law.step((0.0, 0.0, 0.0), peers=[(0.0, 0.0)] * 65)
     # A peer with a non-finite phase is left out, not propagated.

@@ -161,7 +161,7 @@ REJECTIONS = {
     "C: far centre": (ELLIPSE, "center = [0.0, 0.0]", "center = [5000.0, 0.0]", "curve.center",
                       "1000 m"),
     "C: negative Kc": (ELLIPSE, "Kc = 1.0", "Kc = -1.0", "law.Kc", "> 0"),
-    "C: zero delta": (ELLIPSE, "delta = 1.0", "delta = 0.0", "law.delta", "> 0"),
+    "C: zero delta": (ELLIPSE, "delta = 1.0", "delta = 0.0", "law.delta", "0.001..10 m"),
     "C: zero speed": (ELLIPSE, "speed = 1.0", "speed = 0.0", "law.speed", "> 0"),
     "C: fast loop": (ELLIPSE, "rate_hz = 50", "rate_hz = 5000", "law.rate_hz", "1000 Hz"),
     "C: too many harmonics": (ELLIPSE, "harmonics = 1 ", "harmonics = 40 ", "law.harmonics",
@@ -227,7 +227,7 @@ def _schema_keys() -> set[str]:
     return {f"{s.name}.{k.name}" for s in SCHEMA for k in s.keys} | {s.name for s in SCHEMA}
 
 
-@pytest.mark.parametrize("code", range(1, 17))
+@pytest.mark.parametrize("code", range(1, 19))
 def test_that_every_c_config_field_maps_to_a_mission_key(code):
     c_field = core.status_field(code)
     for kind in ("circle", "ellipse"):

@@ -5,6 +5,11 @@ and invalid entries, circle and ellipses of several aspect ratios, both
 travel directions, with and without the sampled-data correction. The C law
 is float with a phase table; the oracle is float64 with the exact arc
 length, so agreement is to float / table accuracy (a few 1e-6 rad).
+
+The oracle twins the law, not the C core's tube guard: it is compared with
+the law's own turn rate (``u_law``), and the guarded turn rate is checked
+against it only where the guard did not act. The guard is checked by the
+property it keeps (tests/test_sampled_tube.py).
 """
 
 from __future__ import annotations
@@ -36,7 +41,7 @@ def _config(spec, direction, sampled, n_agents=7, harmonics="splay"):
         k=0.6,
         delta=0.5,
         speed=0.7,
-        rate_hz=25.0,
+        rate_hz=50.0,
         n_agents=n_agents,
         harmonics=harmonics,
         peer_timeout_s=0.5,
@@ -105,7 +110,9 @@ def test_that_the_c_law_matches_the_numpy_oracle(spec, direction, sampled):
         if c.saturated != bool(o["saturated"]):
             assert abs(abs(o["u"]) - law.u_max) < tol_u  # on the limit itself
         else:
-            assert abs(c.u - o["u"]) < tol_u
+            assert abs(c.u_law - o["u"]) < tol_u
+        if not c.guarded:
+            assert c.u == c.u_law
 
 
 @pytest.mark.parametrize("harmonics", [1, 3, 32])

@@ -31,11 +31,12 @@ static void evalLocal(const pbCurve_t* curve, float thetal, pbCurveLocal_t* out)
   out->phase = carlsonPhase(carlson, pbAtan2(-b * c, a * s));
 }
 
-int32_t baselineLawStep(const pbLaw_t* law, const carlsonCurve_t* cc, const pbPose_t* pose,
-                        float uApplied, const pbPeer_t* peers, int32_t nPeers, pbLawOutput_t* out) {
+int32_t baselineLawStep(const pbLaw_t* law, const carlsonCurve_t* cc, pbLawMemory_t* memory,
+                        const pbPose_t* pose, const pbPeer_t* peers, int32_t nPeers,
+                        pbLawOutput_t* out) {
   if (cc == 0) {
     return PB_ERR_NULL;
   }
   carlson = cc;
-  return pbLawStepWith(law, evalLocal, pose, uApplied, peers, nPeers, out);
+  return pbLawStepWith(law, evalLocal, memory, pose, peers, nPeers, out);
 }

@@ -12,7 +12,8 @@
 #include "phase_law.h"
 
 /** pbLawStep's contract, for an ellipse law, with the phase from cc. */
-int32_t baselineLawStep(const pbLaw_t* law, const carlsonCurve_t* cc, const pbPose_t* pose,
-                        float uApplied, const pbPeer_t* peers, int32_t nPeers, pbLawOutput_t* out);
+int32_t baselineLawStep(const pbLaw_t* law, const carlsonCurve_t* cc, pbLawMemory_t* memory,
+                        const pbPose_t* pose, const pbPeer_t* peers, int32_t nPeers,
+                        pbLawOutput_t* out);
 
 #endif /* BASELINE_STEP_H */

@@ -7,6 +7,10 @@
  *
  * Step counts are worst cases over POSES poses spread around the curve,
  * with every peer fresh (all enter the coupling sum): the costliest case.
+ * Two pose sets: the common case (|e| well inside the tube, below
+ * 0.8 delta, where the tube guard has nothing to do) and the worst case
+ * (|e| = 0.97 delta along the normal, turning hard: the guard refuses the
+ * law's turn rate and bisects, the longest path through the step).
  */
 #include <stdint.h>
 #include <math.h>
@@ -143,6 +147,10 @@ static carlsonCurve_t carlson;
 static pbPeer_t peers[PB_MAX_AGENTS];
 static pbPose_t poses[POSES];
 static float uApplied[POSES];
+static pbLawMemory_t memory;
+/* Hz, control rate of the cases (the guard's latency window spans
+ * PB_LATENCY_MAX_S of it: 2 held turn rates at 50 Hz, 25 at 1 kHz). */
+static float benchRateHz = 50.0f;
 static pbLawOutput_t out;
 static pbLawOutput_t outBaseline;
 
@@ -159,7 +167,7 @@ static void configure(pbLawConfig_t* cfg, int32_t kind, int32_t n, int32_t harmo
   cfg->k = 0.5f;
   cfg->delta = 0.5f;
   cfg->speed = 0.5f;
-  cfg->rateHz = 50.0f;
+  cfg->rateHz = benchRateHz;
   cfg->nAgents = n;
   cfg->harmonics = harmonics;
   cfg->peerTimeoutS = 0.5f;
@@ -167,15 +175,26 @@ static void configure(pbLawConfig_t* cfg, int32_t kind, int32_t n, int32_t harmo
   cfg->uMax = pbLawDefaultUMax(cfg);
 }
 
-/* Poses near the curve all the way round, inside and outside the tube's
- * centre line, turning at the nominal rate; N fresh peers spread round. */
-static void makeInputs(int32_t n) {
+/* Common case: poses near the curve all the way round, inside and outside
+ * the tube's centre line (|e| <= 0.28 delta), turning at the nominal rate.
+ * Worst case: |e| = 0.97 delta along the normal, turning at +-u_max.
+ * N fresh peers spread round. */
+static void makeInputs(int32_t n, int32_t worst) {
   for (int32_t j = 0; j < POSES; j++) {
     const float theta = PB_TWO_PI * ((float)j + 0.37f) / (float)POSES - PB_PI;
     pbCurvePoint_t point;
     pbCurveEval(&law.curve, theta, &point);
     float s, c;
     pbSinCos(theta, &s, &c);
+    if (worst) {
+      /* On the normal, outside or inside, turning hard one way or the other. */
+      const float r = ((j & 1) ? 0.97f : -0.97f) * law.config.delta;
+      poses[j].x = point.contactX + r * s;
+      poses[j].y = point.contactY - r * c;
+      poses[j].theta = theta;
+      uApplied[j] = (j & 2) ? law.config.uMax : -law.config.uMax;
+      continue;
+    }
     const float off = (j & 1) ? 0.12f : -0.07f;
     poses[j].x = point.contactX + off * s + 0.03f * c;
     poses[j].y = point.contactY - off * c + 0.03f * s;
@@ -228,12 +247,22 @@ static uint32_t __attribute__((noinline)) timeLawInit(pbLaw_t* l, const pbLawCon
   return t1 - t0 - readOverhead;
 }
 
+/* The memory of an agent that has flown uApplied[j] for a while (the
+ * latency window spans PB_LATENCY_MAX_S of it). */
+static void fillMemory(int32_t j) {
+  pbLawMemoryReset(&memory);
+  for (int32_t i = 0; i < PB_LAW_HISTORY; i++) {
+    memory.u[i] = uApplied[j];
+  }
+  memory.count = PB_LAW_HISTORY;
+}
+
 static uint32_t __attribute__((noinline)) timeStep(int32_t j, int32_t nPeers, int32_t* status) {
   const pbPose_t* pose = &poses[j];
-  const float u = uApplied[j];
+  fillMemory(j);
   const uint32_t t0 = TIM2_CNT;
   BARRIER();
-  *status = pbLawStep(&law, pose, u, peers, nPeers, &out);
+  *status = pbLawStep(&law, &memory, pose, peers, nPeers, &out);
   BARRIER();
   const uint32_t t1 = TIM2_CNT;
   return t1 - t0 - readOverhead;
@@ -242,10 +271,10 @@ static uint32_t __attribute__((noinline)) timeStep(int32_t j, int32_t nPeers, in
 static uint32_t __attribute__((noinline)) timeBaselineStep(int32_t j, int32_t nPeers,
                                                             int32_t* status) {
   const pbPose_t* pose = &poses[j];
-  const float u = uApplied[j];
+  fillMemory(j);
   const uint32_t t0 = TIM2_CNT;
   BARRIER();
-  *status = baselineLawStep(&law, &carlson, pose, u, peers, nPeers, &outBaseline);
+  *status = baselineLawStep(&law, &carlson, &memory, pose, peers, nPeers, &outBaseline);
   BARRIER();
   const uint32_t t1 = TIM2_CNT;
   return t1 - t0 - readOverhead;
@@ -332,7 +361,7 @@ static void caseKey(char* key, const char* curve, int32_t n, int32_t m) {
 }
 
 static int runCase(int32_t kind, int32_t n, int32_t harmonics, int32_t sampled, int32_t nPeers,
-                   const char* suffix) {
+                   int32_t worst, const char* suffix) {
   pbLawConfig_t cfg;
   configure(&cfg, kind, n, harmonics);
   cfg.sampledCorrection = sampled;
@@ -346,7 +375,7 @@ static int runCase(int32_t kind, int32_t n, int32_t harmonics, int32_t sampled, 
   char key[64];
   caseKey(key, curveName, n, law.harmonics);
   strcat(key, suffix);
-  makeInputs(n);
+  makeInputs(n, worst);
   if (kind == PB_CURVE_ELLIPSE) {
     carlsonCurveInit(&carlson, cfg.curve.a, cfg.curve.b);
   }
@@ -354,12 +383,14 @@ static int runCase(int32_t kind, int32_t n, int32_t harmonics, int32_t sampled, 
   stats_t base = {0, 0xFFFFFFFFu, 0};
   float maxDu = 0.0f;
   float maxDphase = 0.0f;
+  uint32_t guarded = 0;
   for (int32_t j = 0; j < POSES; j++) {
     statsAdd(&step, timeStep(j, nPeers, &status));
     if (status != 0 || out.peersUsed != nPeers) {
       benchWrite("ERROR pbLawStep\n");
       return 1;
     }
+    guarded += (uint32_t)out.guarded;
     if (kind == PB_CURVE_ELLIPSE) {
       statsAdd(&base, timeBaselineStep(j, nPeers, &status));
       if (status != 0) {
@@ -375,6 +406,8 @@ static int runCase(int32_t kind, int32_t n, int32_t harmonics, int32_t sampled, 
   reportStats(key, "step", &step);
   report(strcat(key, "/init"), initCount);
   key[strlen(key) - 5] = '\0';
+  report(strcat(key, "/guarded"), guarded);
+  key[strlen(key) - 8] = '\0';
   if (kind == PB_CURVE_ELLIPSE) {
     reportStats(key, "baseline_step", &base);
     strcat(key, "/baseline_max_abs_du");
@@ -396,21 +429,29 @@ int benchMain(void) {
   static const int32_t sizes[3] = {3, 10, 50};
   for (int32_t c = 0; c < 2; c++) {
     for (int32_t s = 0; s < 3; s++) {
-      if (runCase(kinds[c], sizes[s], PB_HARMONICS_SPLAY, 1, sizes[s], "") != 0 ||
-          runCase(kinds[c], sizes[s], 1, 1, sizes[s], "") != 0) {
+      if (runCase(kinds[c], sizes[s], PB_HARMONICS_SPLAY, 1, sizes[s], 0, "") != 0 ||
+          runCase(kinds[c], sizes[s], 1, 1, sizes[s], 0, "") != 0 ||
+          runCase(kinds[c], sizes[s], PB_HARMONICS_SPLAY, 1, sizes[s], 1, "/worst") != 0) {
         return 1;
       }
     }
   }
   /* Breakdown of the budget case: no peers (geometry, barrier, prediction
    * only) and no sampled correction (one curve evaluation instead of two). */
-  if (runCase(PB_CURVE_ELLIPSE, 10, PB_HARMONICS_SPLAY, 1, 0, "/no_peers") != 0 ||
-      runCase(PB_CURVE_ELLIPSE, 10, PB_HARMONICS_SPLAY, 0, 10, "/no_correction") != 0) {
+  if (runCase(PB_CURVE_ELLIPSE, 10, PB_HARMONICS_SPLAY, 1, 0, 0, "/no_peers") != 0 ||
+      runCase(PB_CURVE_ELLIPSE, 10, PB_HARMONICS_SPLAY, 0, 10, 0, "/no_correction") != 0) {
     return 1;
   }
+  /* The longest latency window: the worst case at the highest rate. */
+  benchRateHz = 1000.0f;
+  if (runCase(PB_CURVE_ELLIPSE, 10, PB_HARMONICS_SPLAY, 1, 10, 1, "/worst/1000hz") != 0 ||
+      runCase(PB_CURVE_ELLIPSE, 10, PB_HARMONICS_SPLAY, 1, 10, 0, "/1000hz") != 0) {
+    return 1;
+  }
+  benchRateHz = 50.0f;
   timeFunctions("ellipse/functions");
   /* Same case again: counts must repeat exactly within a run. */
-  if (runCase(PB_CURVE_CIRCLE, 10, PB_HARMONICS_SPLAY, 1, 10, "/repeat") != 0) {
+  if (runCase(PB_CURVE_CIRCLE, 10, PB_HARMONICS_SPLAY, 1, 10, 0, "/repeat") != 0) {
     return 1;
   }
   timeFunctions("circle/functions");

@@ -106,6 +106,7 @@ def run_sim(mission: Mission, out_dir: Path, show_progress: bool = True) -> dict
         duration_s=mission.sim.duration_s,
         pose_noise=mission.sim.pose_noise,
         seed=mission.sim.seed,
+        latency_s=mission.sim.latency_s,
     )
     if show_progress and steps * len(mission.agents) > PROGRESS_MIN_AGENT_STEPS:
         columns = (TextColumn("simulating"), BarColumn(), TextColumn("{task.percentage:>3.0f}%"),
@@ -169,6 +170,8 @@ def _run(mission_loader, out_dir: Path, stack: Stack = Stack.law, force: bool = 
             check_app_rate(mission)
     except MissionError as exc:
         fail(f"{exc}")
+    for note in mission.notes:
+        _err.print(Text(f"note: {note}"), soft_wrap=True)
     if stack is Stack.app:
         from .flight.positioning import not_flown_yet
 

@@ -22,6 +22,22 @@ HARMONICS_SPLAY = -1
 PHASE_TABLE_INTERVALS = 64
 KERNEL_INTERVALS = 256
 BARRIER_FLOOR = 1e-3
+LAW_HISTORY = 32
+
+#: Documented limits of a configuration (phase_law.h; the C core refuses values beyond them).
+KC_MAX = 10.0  # m
+K_MAX = 10.0
+SPEED_MAX = 3.0  # m/s
+DELTA_MAX = 10.0  # m
+RATE_MIN_HZ = 1.0
+RATE_MAX_HZ = 1000.0
+#: s, largest measurement latency the tube guard covers (PB_LATENCY_MAX_S).
+LATENCY_MAX_S = 0.025
+#: |e| / delta up to which the tube guard lets the law move |e| freely (PB_GUARD_LEVEL).
+GUARD_LEVEL = 0.9
+#: Statuses of the tube guard's two ellipse assumptions (pb_status.h).
+STATUS_RATE_LOW = 17
+STATUS_SPEED_LATENCY = 18
 
 _CURVE_KIND = {"circle": 0, "ellipse": 1}
 _DIRECTION = {"ccw": 1, "cw": -1}
@@ -93,6 +109,14 @@ class _Law(ctypes.Structure):
         ("harmonics", ctypes.c_int32),
         ("omegaNominal", ctypes.c_float),
         ("period", ctypes.c_float),
+        ("rhoMin", ctypes.c_float),
+        ("rhoMax", ctypes.c_float),
+        ("rhoSlopeMax", ctypes.c_float),
+        ("logRhoSlopeMax", ctypes.c_float),
+        ("samplingMargin", ctypes.c_float),
+        ("guardLevel", ctypes.c_float),
+        ("windowPeriods", ctypes.c_int32),
+        ("windowTail", ctypes.c_float),
         ("configured", ctypes.c_int32),
         ("kernel", ctypes.c_float * (KERNEL_INTERVALS + 1)),
         ("kernelSlope", ctypes.c_float * (KERNEL_INTERVALS + 1)),
@@ -119,6 +143,27 @@ class _LawOutput(ctypes.Structure):
         ("contactY", ctypes.c_float),
         ("peersUsed", ctypes.c_int32),
         ("saturated", ctypes.c_int32),
+        ("uLaw", ctypes.c_float),
+        ("guarded", ctypes.c_int32),
+    ]
+
+
+class _LawMemory(ctypes.Structure):
+    _fields_ = [
+        ("u", ctypes.c_float * LAW_HISTORY),
+        ("count", ctypes.c_int32),
+        ("newest", ctypes.c_int32),
+    ]
+
+
+class _LawLimits(ctypes.Structure):
+    _fields_ = [
+        ("rateMinHz", ctypes.c_float),
+        ("speedMax", ctypes.c_float),
+        ("margin", ctypes.c_float),
+        ("latencyDrift", ctypes.c_float),
+        ("rhoSlope", ctypes.c_float),
+        ("logRhoSlope", ctypes.c_float),
     ]
 
 
@@ -137,6 +182,7 @@ class _SimAgent(ctypes.Structure):
         ("y", ctypes.c_double),
         ("theta", ctypes.c_double),
         ("u", ctypes.c_float),
+        ("memory", _LawMemory),
     ]
 
 
@@ -150,6 +196,8 @@ _MIRRORS = [
     _LawOutput,
     _CurvePoint,
     _SimAgent,
+    _LawMemory,
+    _LawLimits,
 ]
 
 
@@ -184,12 +232,14 @@ def _load() -> ctypes.CDLL:
     lib.pbCurveEval.restype = None
     lib.pbLawInit.argtypes = [ctypes.POINTER(_Law), ctypes.POINTER(_LawConfig)]
     lib.pbLawInit.restype = ctypes.c_int32
+    lib.pbLawLimits.argtypes = [ctypes.POINTER(_LawConfig), ctypes.POINTER(_LawLimits)]
+    lib.pbLawLimits.restype = ctypes.c_int32
     lib.pbLawDefaultUMax.argtypes = [ctypes.POINTER(_LawConfig)]
     lib.pbLawDefaultUMax.restype = ctypes.c_float
     lib.pbLawStep.argtypes = [
         ctypes.POINTER(_Law),
+        ctypes.POINTER(_LawMemory),
         ctypes.POINTER(_Pose),
-        ctypes.c_float,
         ctypes.POINTER(_Peer),
         ctypes.c_int32,
         ctypes.POINTER(_LawOutput),
@@ -204,6 +254,7 @@ def _load() -> ctypes.CDLL:
         ctypes.c_int32,
         ctypes.c_int32,
         ctypes.c_void_p,
+        ctypes.c_float,
         ctypes.c_void_p,
     ]
     lib.pbSimRun.restype = ctypes.c_int32
@@ -374,6 +425,40 @@ def with_effective_u_max(config: LawConfig) -> LawConfig:
 
 
 @dataclass(frozen=True)
+class LawLimits:
+    """What the tube guard's assumptions require of a configuration (``pbLawLimits``).
+
+    ``rate_min_hz`` (Hz) and ``speed_max`` (m/s) are the limits of ``law.rate_hz``
+    and ``law.speed`` for this curve and delta (0 and 3 m/s on a circle);
+    ``margin`` (m) is the ellipse's allowance above max(|e(0)|, 0.9 delta) the
+    tube claim makes at the configured rate (0 on a circle).
+    """
+
+    rate_min_hz: float
+    speed_max: float
+    margin: float
+    latency_drift: float
+
+
+#: Fraction of delta the tube claim allows above max(|e(0)|, 0.9 delta) on an ellipse.
+ELLIPSE_ALLOWANCE = 0.002
+
+
+def law_limits(config: LawConfig) -> LawLimits:
+    """The tube guard's limits for ``config`` (its curve, delta and speed must be valid)."""
+    out = _LawLimits()
+    _raise(ConfigError, _lib.pbLawLimits(ctypes.byref(config._c()), ctypes.byref(out)))
+    return LawLimits(
+        float(out.rateMinHz), float(out.speedMax), float(out.margin), float(out.latencyDrift)
+    )
+
+
+def tube_allowance(config: LawConfig) -> float:
+    """m: how far above max(|e(0)|, 0.9 delta) the tube claim lets |e| go (0 on a circle)."""
+    return 0.0 if config.curve.kind == "circle" else ELLIPSE_ALLOWANCE * config.delta
+
+
+@dataclass(frozen=True)
 class LawOutput:
     """One control step's result (see ``pbLawOutput_t``)."""
 
@@ -386,6 +471,35 @@ class LawOutput:
     contact: tuple[float, float]
     peers_used: int
     saturated: bool
+    u_law: float = 0.0
+    guarded: bool = False
+
+
+class LawMemory:
+    """One agent's memory of the turn rates its law commanded (C ``pbLawMemory_t``).
+
+    Empty, it describes an agent at rest (hovering at its start pose); each
+    :meth:`Law.step` given it adds the turn rate it returns.
+    """
+
+    def __init__(self, history: Sequence[float] = ()):
+        """A memory holding ``history`` (rad/s, oldest first; at most the last 32 are kept)."""
+        self._c = _LawMemory()
+        kept = [float(u) for u in list(history)[-LAW_HISTORY:]]
+        for i, u in enumerate(kept):
+            self._c.u[i] = u
+        self._c.count = len(kept)
+        self._c.newest = max(len(kept) - 1, 0)
+
+    @classmethod
+    def flying(cls, u: float) -> LawMemory:
+        """The memory of an agent that has been turning at ``u`` (rad/s) for a while."""
+        return cls([u] * LAW_HISTORY)
+
+    @property
+    def newest(self) -> float:
+        """The last commanded turn rate, rad/s (0 when empty)."""
+        return float(self._c.u[self._c.newest]) if self._c.count else 0.0
 
 
 class Law:
@@ -417,14 +531,22 @@ class Law:
         pose: tuple[float, float, float],
         u_applied: float = 0.0,
         peers: Sequence[tuple[float, float]] = (),
+        memory: LawMemory | None = None,
     ) -> LawOutput:
-        """One control step from ``pose`` (m, m, rad) and peers ``(phase rad, age s)``."""
+        """One control step from ``pose`` (m, m, rad) and peers ``(phase rad, age s)``.
+
+        ``memory`` is the agent's :class:`LawMemory` (updated on success); without one,
+        the agent is taken to have been turning at ``u_applied`` (rad/s) for a while.
+        """
+        if memory is None:
+            memory = LawMemory.flying(u_applied)
         c_pose = _Pose(*pose)
         n = len(peers)
         table = (_Peer * max(n, 1))(*[_Peer(p, a) for p, a in peers])
         out = _LawOutput()
         status = _lib.pbLawStep(
-            ctypes.byref(self._c), ctypes.byref(c_pose), u_applied, table, n, ctypes.byref(out)
+            ctypes.byref(self._c), ctypes.byref(memory._c), ctypes.byref(c_pose), table, n,
+            ctypes.byref(out),
         )
         _raise(StepError, status)
         return LawOutput(
@@ -437,6 +559,8 @@ class Law:
             (float(out.contactX), float(out.contactY)),
             int(out.peersUsed),
             bool(out.saturated),
+            float(out.uLaw),
+            bool(out.guarded),
         )
 
     def tube_error(self, pose: tuple[float, float, float]) -> float:
@@ -447,6 +571,61 @@ class Law:
 SIM_FIELDS = ("x", "y", "theta", "psi", "u", "e")
 
 
+class SimSwarm:
+    """Unicycles under the C law (``pbSimRun``), with each agent's law memory kept between runs.
+
+    ``state`` is (N, 3) true x, y, theta (m, m, rad); ``u_held`` (N,) the
+    turn rates held at the start (rad/s; 0: the agents start at rest).
+    """
+
+    def __init__(self, law: Law, state: np.ndarray, u_held: np.ndarray | None = None):
+        self.law = law
+        n = state.shape[0]
+        held = np.zeros(n) if u_held is None else np.asarray(u_held, dtype=float)
+        self._agents = (_SimAgent * n)()
+        for a, s, u in zip(self._agents, state, held, strict=True):
+            a.x, a.y, a.theta, a.u = float(s[0]), float(s[1]), float(s[2]), float(u)
+            if u != 0.0:
+                a.memory = LawMemory.flying(float(u))._c
+
+    @property
+    def state(self) -> np.ndarray:
+        """(N, 3) true x, y, theta now."""
+        return np.array([[a.x, a.y, a.theta] for a in self._agents])
+
+    @property
+    def u(self) -> np.ndarray:
+        """(N,) turn rates held now, rad/s."""
+        return np.array([a.u for a in self._agents], dtype=float)
+
+    def run(
+        self,
+        n_steps: int,
+        noise: np.ndarray | None = None,
+        substeps: int = 1,
+        latency_s: float = 0.0,
+    ) -> np.ndarray:
+        """Advance ``n_steps`` control periods; returns the record (n_steps * substeps, N, fields).
+
+        ``noise`` (n_steps, N, 3) is added to the measured poses; the law is
+        given each pose ``latency_s`` (s) after it was true.
+        """
+        n = len(self._agents)
+        record = np.zeros((n_steps * substeps, n, len(SIM_FIELDS)), dtype=np.float32)
+        noise_ptr = None
+        if noise is not None:
+            noise = np.ascontiguousarray(noise, dtype=np.float32)
+            if noise.shape != (n_steps, n, 3):
+                raise ValueError(f"noise must have shape {(n_steps, n, 3)}, not {noise.shape}")
+            noise_ptr = noise.ctypes.data
+        status = _lib.pbSimRun(
+            ctypes.byref(self.law._c), self._agents, n, n_steps, substeps, noise_ptr,
+            float(latency_s), record.ctypes.data,
+        )
+        _raise(StepError, status)
+        return record
+
+
 def sim_run(
     law: Law,
     state: np.ndarray,
@@ -454,32 +633,12 @@ def sim_run(
     n_steps: int,
     noise: np.ndarray | None = None,
     substeps: int = 1,
+    latency_s: float = 0.0,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Advance unicycles under the C law (``pbSimRun``).
-
-    ``state`` is (N, 3) true x, y, theta; ``u_held`` (N,) the turn rates being
-    held; ``noise`` (n_steps, N, 3) measurement errors or None; each control
-    period is recorded ``substeps`` times. Returns the new state, the new held
-    turn rates and the record (n_steps * substeps, N, len(SIM_FIELDS)).
-    """
-    n = state.shape[0]
-    agents = (_SimAgent * n)(
-        *[_SimAgent(s[0], s[1], s[2], u) for s, u in zip(state, u_held, strict=True)]
-    )
-    record = np.zeros((n_steps * substeps, n, len(SIM_FIELDS)), dtype=np.float32)
-    noise_ptr = None
-    if noise is not None:
-        noise = np.ascontiguousarray(noise, dtype=np.float32)
-        if noise.shape != (n_steps, n, 3):
-            raise ValueError(f"noise must have shape {(n_steps, n, 3)}, not {noise.shape}")
-        noise_ptr = noise.ctypes.data
-    status = _lib.pbSimRun(
-        ctypes.byref(law._c), agents, n, n_steps, substeps, noise_ptr, record.ctypes.data
-    )
-    _raise(StepError, status)
-    new_state = np.array([[a.x, a.y, a.theta] for a in agents])
-    new_u = np.array([a.u for a in agents], dtype=float)
-    return new_state, new_u, record
+    """One :class:`SimSwarm` run from ``state`` holding ``u_held``: (new state, new u, record)."""
+    swarm = SimSwarm(law, state, u_held)
+    record = swarm.run(n_steps, noise, substeps, latency_s)
+    return swarm.state, swarm.u, record
 
 
 def wrap_pi(x: np.ndarray | float) -> np.ndarray | float:

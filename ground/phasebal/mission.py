@@ -32,7 +32,18 @@ from typing import Any
 
 import numpy as np
 
-from .core import ConfigError, Curve, CurveSpec, Law, LawConfig
+from .core import (
+    LATENCY_MAX_S,
+    STATUS_RATE_LOW,
+    STATUS_SPEED_LATENCY,
+    ConfigError,
+    Curve,
+    CurveSpec,
+    Law,
+    LawConfig,
+    law_limits,
+    tube_allowance,
+)
 from .sim import AgentStart
 
 if sys.version_info >= (3, 11):
@@ -352,6 +363,9 @@ SIM = Section(
         Key("heading_noise_deg", NON_NEGATIVE, "deg",
             "std. dev. of the heading measurement error", default=0.0),
         Key("seed", SEED, "", "random seed of the measurement noise", default=0),
+        Key("latency_s", _between(0.0, LATENCY_MAX_S), "s",
+            "age of every measured pose (MoCap plus estimator); the law's tube guard covers "
+            f"up to {LATENCY_MAX_S:g} s", default=0.0, example="0.02"),
     ),
 )
 
@@ -538,12 +552,13 @@ def reference_markdown() -> str:
 
 @dataclass(frozen=True)
 class SimSettings:
-    """Settings of a simulated run: duration (s), measurement noise (m, rad), seed."""
+    """Settings of a simulated run: duration (s), measurement noise (m, rad), seed, latency (s)."""
 
     duration_s: float
     pose_noise_m: float
     heading_noise_rad: float
     seed: int
+    latency_s: float = 0.0
 
     @property
     def pose_noise(self) -> tuple[float, float]:
@@ -561,7 +576,8 @@ class Mission:
     values as written in the file (degrees, defaults filled in), by section
     name (``values["agents"]`` is a list); ``defaults_applied`` lists the keys
     that took their default. ``text``, ``path`` and ``sha256`` are the source,
-    for provenance.
+    for provenance. ``notes`` are warnings about a mission that is accepted
+    (one line each, naming the key).
     """
 
     curve: CurveSpec
@@ -574,6 +590,7 @@ class Mission:
     text: str
     path: Path | None
     sha256: str = field(default="")
+    notes: tuple[str, ...] = ()
 
     @property
     def names(self) -> list[str]:
@@ -895,16 +912,24 @@ def _law(values: dict[str, Any], curve: tuple[CurveSpec, Curve] | None,
     try:
         return config, Law(config)
     except ConfigError as exc:
-        extra = ""
-        if exc.field == "law.u_max":
-            floor = law_values["speed"] * shape.kappa_max
-            extra = (
-                f"; here speed * kappa_max = {floor:.4g} rad/s: raise law.u_max to at least "
-                f"that (about 1.5x is recommended) or remove it to take the default"
-            )
-        error = _config_error(exc, values, extra)
+        error = _config_error(exc, values, _law_limit_text(exc, config, shape))
         problems.add(error.key, error.reason)
         return None
+
+
+def _law_limit_text(exc: ConfigError, config: LawConfig, shape: Curve) -> str:
+    """The limit a refused law key has for this mission, as a clause to append."""
+    if exc.field == "law.u_max":
+        floor = config.speed * shape.kappa_max
+        return (
+            f"; here speed * kappa_max = {floor:.4g} rad/s: raise law.u_max to at least "
+            f"that (about 1.5x is recommended) or remove it to take the default"
+        )
+    if exc.code == STATUS_RATE_LOW:
+        return f"; here law.rate_hz must be at least {law_limits(config).rate_min_hz:.3g} Hz"
+    if exc.code == STATUS_SPEED_LATENCY:
+        return f"; here law.speed must be at most {law_limits(config).speed_max:.3g} m/s"
+    return ""
 
 
 def _check_starts(values: dict[str, Any], curve: tuple[CurveSpec, Curve] | None,
@@ -913,21 +938,42 @@ def _check_starts(values: dict[str, Any], curve: tuple[CurveSpec, Curve] | None,
     if curve is None or law is None:
         return []
     delta = values["law"]["delta"]
+    # On an ellipse the tube claim allows a sliver above the start (docs/FORMULAS.md).
+    allowance = tube_allowance(law[0])
+    limit = delta - allowance
+    limit_text = (
+        f"law.delta = {delta:g} m" if allowance == 0.0
+        else f"law.delta - {allowance:.2g} m = {limit:.4g} m (on an ellipse the tube claim "
+             f"allows |e| up to {allowance:.2g} m above the start)"
+    )
     initial_e = []
     for i, row in enumerate(values["agents"]):
         if not all(k in row for k in ("name", "x", "y", "heading_deg")):
             continue
         agent = AgentStart(row["name"], row["x"], row["y"], math.radians(row["heading_deg"]))
         e = law[1].tube_error((agent.x, agent.y, agent.theta))
-        if not e < delta:
+        if not e < limit:
             problems.add(
                 f"agents[{i}]",
                 f'agent "{agent.name}" starts |e| = {e:.3f} m from the contact point of its '
-                f"heading, which is not less than law.delta = {delta:g} m, so the tube "
-                f"guarantee does not hold. {_start_fix(curve[1], agent, delta)}",
+                f"heading, which is not less than {limit_text}, so the tube "
+                f"guarantee does not hold. {_start_fix(curve[1], agent, limit)}",
             )
         initial_e.append(e)
     return initial_e
+
+
+def _tube_notes(law: LawConfig, shape: Curve) -> tuple[str, ...]:
+    """Warnings about an accepted law: a tube wider than the curve's tightest bend."""
+    rho_min = 1.0 / shape.kappa_max
+    if law.delta < rho_min:
+        return ()
+    return (
+        f"law.delta = {law.delta:g} m is not below the curve's smallest radius of curvature "
+        f"{rho_min:.3g} m: the tube's inner edge folds over itself at the tightest bend "
+        "(an agent there can be past the centre of curvature). The tube guarantee is about "
+        "|e| and still holds: each agent stays within delta of its contact point.",
+    )
 
 
 def _build(values: dict[str, Any], defaults: list[str], text: str, path: Path | None,
@@ -947,6 +993,7 @@ def _build(values: dict[str, Any], defaults: list[str], text: str, path: Path | 
         pose_noise_m=s["pose_noise_m"],
         heading_noise_rad=math.radians(s["heading_noise_deg"]),
         seed=s["seed"],
+        latency_s=s["latency_s"],
     )
     return Mission(
         curve=curve[0],
@@ -962,6 +1009,7 @@ def _build(values: dict[str, Any], defaults: list[str], text: str, path: Path | 
         text=text,
         path=path,
         sha256=hashlib.sha256(text.encode("utf-8")).hexdigest(),
+        notes=_tube_notes(law[0], curve[1]),
     )
 
 

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .core import SIM_FIELDS, Law, LawConfig, sim_run
+from .core import SIM_FIELDS, Law, LawConfig, SimSwarm
 
 #: Steps simulated per call into C between progress reports.
 _CHUNK = 500
@@ -69,11 +69,17 @@ def simulate(
     pose_noise: tuple[float, float] = (0.0, 0.0),
     seed: int = 0,
     progress: Callable[[int, int], None] | None = None,
+    latency_s: float = 0.0,
+    substeps: int | None = None,
 ) -> SimResult:
     """Fly ``agents`` under the law for ``duration_s`` at ``config.rate_hz``.
 
     ``pose_noise`` is the standard deviation of the measurement error of
     position (m, per axis) and heading (rad), white and Gaussian;
+    ``latency_s`` is the age of every measured pose (s; the agents start at
+    rest, so before the start the pose is the start pose); ``substeps``
+    records each control period that many times (default: enough for
+    :data:`MIN_RECORD_RATE_HZ`);
     ``progress(done, total)`` is called between chunks of steps.
     """
     if len(agents) != config.n_agents:
@@ -84,17 +90,18 @@ def simulate(
     n = len(agents)
     steps = int(round(duration_s * config.rate_hz)) + 1
     state = np.array([[a.x, a.y, a.theta] for a in agents], dtype=float)
-    u_held = np.zeros(n)
+    swarm = SimSwarm(law, state)
     rng = np.random.default_rng(seed)
     scale = np.array([pose_noise[0], pose_noise[0], pose_noise[1]], dtype=float)
     noisy = bool(np.any(scale > 0))
-    substeps = max(1, math.ceil(MIN_RECORD_RATE_HZ / config.rate_hz - 1e-9))
+    if substeps is None:
+        substeps = max(1, math.ceil(MIN_RECORD_RATE_HZ / config.rate_hz - 1e-9))
     records = []
     done = 0
     while done < steps:
         chunk = min(_CHUNK, steps - done)
         noise = rng.standard_normal((chunk, n, 3)) * scale if noisy else None
-        state, u_held, rec = sim_run(law, state, u_held, chunk, noise, substeps)
+        rec = swarm.run(chunk, noise, substeps, latency_s)
         records.append(rec)
         done += chunk
         if progress is not None:

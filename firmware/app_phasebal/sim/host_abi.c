@@ -20,6 +20,8 @@ int32_t pbHostSizeof(int32_t which) {
     case 6: return (int32_t)sizeof(pbLawOutput_t);
     case 7: return (int32_t)sizeof(pbCurvePoint_t);
     case 8: return (int32_t)sizeof(pbSimAgent_t);
+    case 9: return (int32_t)sizeof(pbLawMemory_t);
+    case 10: return (int32_t)sizeof(pbLawLimits_t);
     default: return -1;
   }
 }

@@ -8,6 +8,11 @@
  * Communication is ideal here: every agent sees every other agent's phase,
  * computed from that agent's measured pose at the same instant (age 0).
  * The app-in-the-loop simulation models beacons, loss and latency.
+ *
+ * Measurement latency: the pose the law is given at a sample is the true
+ * pose latencyS earlier (the true state propagated backwards along the arcs
+ * flown with the turn rates held; before the first sample the agent was at
+ * rest at its start pose, as a Crazyflie hovers there).
  */
 #ifndef UNICYCLE_SWARM_H
 #define UNICYCLE_SWARM_H
@@ -32,8 +37,9 @@ enum {
 
 /** True state of one simulated agent. */
 typedef struct {
-  double x, y, theta;  /**< m, m, rad */
-  float u;             /**< rad/s, turn rate currently held */
+  double x, y, theta;     /**< m, m, rad */
+  float u;                /**< rad/s, turn rate currently held */
+  pbLawMemory_t memory;   /**< the law's memory of this agent (zero at the start) */
 } pbSimAgent_t;
 
 /**
@@ -42,10 +48,11 @@ typedef struct {
  * a slow control loop can still be recorded densely.
  * @param substeps 1..PB_SIM_MAX_SUBSTEPS
  * @param noise    nSteps * nAgents * 3 pose-measurement errors (m, m, rad), or NULL
+ * @param latencyS s, age of the measured pose, 0..PB_LAW_HISTORY control periods
  * @param record   nSteps * substeps * nAgents * PB_SIM_FIELDS floats, or NULL
  * @return PB_OK or the first law status that was not PB_OK
  */
 int32_t pbSimRun(const pbLaw_t* law, pbSimAgent_t* agents, int32_t nAgents, int32_t nSteps,
-                 int32_t substeps, const float* noise, float* record);
+                 int32_t substeps, const float* noise, float latencyS, float* record);
 
 #endif /* UNICYCLE_SWARM_H */

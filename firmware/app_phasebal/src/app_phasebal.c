@@ -117,6 +117,7 @@ static int32_t prevState;
 static float virtualTheta;   /* rad */
 static float yawHoldDeg;     /* deg */
 static float uApplied;       /* rad/s */
+static pbLawMemory_t lawMemory; /* the law's record of the turn rates it commanded this run */
 static bool inTube;
 static bool saturated;
 static uint32_t lawTick;     /* tick of the last law step */
@@ -431,7 +432,7 @@ static void streamLaw(const pbFsmInput_t* in) {
   const int32_t nPeers = pbPeerTableFill(&peerTable, xTaskGetTickCount(), peerList);
   pbLawOutput_t out;
   const float uBefore = uApplied;
-  const int32_t status = pbLawStep(&law, &pose, uApplied, peerList, nPeers, &out);
+  const int32_t status = pbLawStep(&law, &lawMemory, &pose, peerList, nPeers, &out);
   if (status != PB_OK) {
     pbFsmFailsafe(&fsm, PB_APP_ERR_LAW_STEP, in->nowS);
     pbFsmSetError(&fsm, status);
@@ -500,6 +501,7 @@ static void controlStep(uint32_t now) {
     virtualTheta = mission.startHeading;
     yawHoldDeg = logGetFloat(idYaw);
     uApplied = 0.0f;
+    pbLawMemoryReset(&lawMemory);
     firstLawStep = 1;
   }
   switch (out.action) {

@@ -14,6 +14,10 @@
  * 1e-4 rad on 0.2..5 and stay well inside it on 0.1..10. */
 #define ASPECT_MIN 0.1f
 #define ASPECT_MAX 10.0f
+/* Semi-axes outside this range (m) are refused: below it the float geometry
+ * underflows, above it no arena holds the curve. */
+#define AXIS_MIN 0.01f
+#define AXIS_MAX 1000.0f
 #define LIMIT_CENTER 1000.0f
 #define LIMIT_ROTATION 1000.0f
 
@@ -46,10 +50,10 @@ int32_t pbCurveCheck(const pbCurveParams_t* p) {
   if (p->direction != PB_DIRECTION_CCW && p->direction != PB_DIRECTION_CW) {
     return PB_ERR_CURVE_DIRECTION;
   }
-  if (!pbIsFinite(p->a) || !(p->a > 0.0f)) {
+  if (!pbIsFinite(p->a) || !(p->a >= AXIS_MIN && p->a <= AXIS_MAX)) {
     return PB_ERR_CURVE_A;
   }
-  if (!pbIsFinite(p->b) || !(p->b > 0.0f)) {
+  if (!pbIsFinite(p->b) || !(p->b >= AXIS_MIN && p->b <= AXIS_MAX)) {
     return PB_ERR_CURVE_B;
   }
   if (p->kind == PB_CURVE_CIRCLE && p->b != p->a) {
@@ -213,6 +217,30 @@ void pbCurveEvalLocal(const pbCurve_t* curve, float thetal, pbCurveLocal_t* out)
   out->contactY = -b2 * c / h;
   out->kappa = h * h * h / (a2 * b2);
   out->phase = ellipsePhase(curve, a * s, -b * c);
+}
+
+void pbCurveShapeLocal(const pbCurve_t* curve, float thetal, pbCurveShape_t* out) {
+  float s, c;
+  pbSinCos(thetal, &s, &c);
+  pbCurveShapeAt(curve, s, c, out);
+}
+
+void pbCurveShapeAt(const pbCurve_t* curve, float s, float c, pbCurveShape_t* out) {
+  const float a = curve->params.a;
+  if (curve->params.kind == PB_CURVE_CIRCLE) {
+    out->contactX = a * s;
+    out->contactY = -a * c;
+    out->kappa = 1.0f / a;
+    return;
+  }
+  const float b = curve->params.b;
+  const float a2 = a * a;
+  const float b2 = b * b;
+  const float h = sqrtf(a2 * s * s + b2 * c * c);
+  const float inv = 1.0f / h;
+  out->contactX = a2 * s * inv;
+  out->contactY = -b2 * c * inv;
+  out->kappa = h * h * h / (a2 * b2);
 }
 
 void pbCurveEval(const pbCurve_t* curve, float theta, pbCurvePoint_t* out) {

@@ -90,6 +90,12 @@ typedef struct {
   float cosTheta, sinTheta;  /**< local heading's unit vector */
 } pbCurveLocal_t;
 
+/** Contact point and curvature only (no phase): what a hold prediction needs. */
+typedef struct {
+  float contactX, contactY;  /**< m, local frame */
+  float kappa;               /**< 1/m */
+} pbCurveShape_t;
+
 /** World pose (m, m, rad) to the local frame (m, m, rad). */
 void pbCurveToLocal(const pbCurve_t* curve, float x, float y, float theta, float* xl, float* yl,
                     float* thetal);
@@ -99,6 +105,12 @@ void pbCurveFromLocal(const pbCurve_t* curve, float xl, float yl, float* x, floa
 
 /** Contact point, curvature and phase for a local heading thetal (rad). */
 void pbCurveEvalLocal(const pbCurve_t* curve, float thetal, pbCurveLocal_t* out);
+
+/** Contact point and curvature for a local heading thetal (rad), without the phase table. */
+void pbCurveShapeLocal(const pbCurve_t* curve, float thetal, pbCurveShape_t* out);
+
+/** pbCurveShapeLocal for the local heading whose sine and cosine are s, c. */
+void pbCurveShapeAt(const pbCurve_t* curve, float s, float c, pbCurveShape_t* out);
 
 /** Contact point, curvature and curve phase for a world heading theta (rad). */
 void pbCurveEval(const pbCurve_t* curve, float theta, pbCurvePoint_t* out);

@@ -28,12 +28,15 @@ typedef enum {
   PB_ERR_HARMONICS = 14,
   PB_ERR_PEER_TIMEOUT = 15,
   PB_ERR_SAMPLED_CORRECTION = 16,
+  PB_ERR_RATE_LOW = 17,
+  PB_ERR_SPEED_LATENCY = 18,
   /* Run-time inputs of a control step. */
   PB_ERR_NULL = 32,
   PB_ERR_POSE = 33,
-  PB_ERR_U_APPLIED = 34,
+  PB_ERR_MEMORY = 34,
   PB_ERR_PEER_COUNT = 35,
   PB_ERR_NOT_CONFIGURED = 36,
+  PB_ERR_NON_FINITE = 37,
 } pbStatus_t;
 
 /** Name of the configuration field or input a status refers to ("" for PB_OK). */
