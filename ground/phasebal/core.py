@@ -25,8 +25,8 @@ BARRIER_FLOOR = 1e-3
 LAW_HISTORY = 32
 
 #: Documented limits of a configuration (phase_law.h; the C core refuses values beyond them).
-KC_MAX = 10.0  # m
-K_MAX = 10.0
+KC_MAX_PER_DELTA = 4.0  # Kc <= 4 delta
+K_MAX = 4.0
 SPEED_MAX = 3.0  # m/s
 DELTA_MAX = 10.0  # m
 RATE_MIN_HZ = 1.0

@@ -188,14 +188,14 @@ int32_t pbLawInit(pbLaw_t* law, const pbLawConfig_t* config) {
   }
   /* Upper limits too: an absurd gain overflows float (Kc = K = 3e38 once
    * gave a NaN turn rate), an absurd speed is not a Crazyflie's. */
-  if (!positiveFinite(config->kc) || config->kc > PB_KC_MAX) {
+  if (!inRange(config->delta, DELTA_MIN, PB_DELTA_MAX)) {
+    return PB_ERR_DELTA;
+  }
+  if (!positiveFinite(config->kc) || config->kc > PB_KC_MAX_PER_DELTA * config->delta) {
     return PB_ERR_KC;
   }
   if (!inRange(config->k, -PB_K_MAX, PB_K_MAX)) {
     return PB_ERR_K;
-  }
-  if (!inRange(config->delta, DELTA_MIN, PB_DELTA_MAX)) {
-    return PB_ERR_DELTA;
   }
   if (!positiveFinite(config->speed) || config->speed > PB_SPEED_MAX) {
     return PB_ERR_SPEED;

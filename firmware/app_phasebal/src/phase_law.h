@@ -62,10 +62,10 @@
 #define PB_KERNEL_INTERVALS 256
 
 /* Documented limits of a configuration (pbLawInit refuses values beyond them). */
-/** Largest barrier gain Kc, m. */
-#define PB_KC_MAX 10.0f
-/** Largest coupling gain |K|. */
-#define PB_K_MAX 10.0f
+/** Largest barrier gain Kc, as a multiple of delta (a stiffer barrier pins e and stalls balancing). */
+#define PB_KC_MAX_PER_DELTA 4.0f
+/** Largest coupling gain |K| (beyond it the coupling saturates u and three agents stop balancing). */
+#define PB_K_MAX 4.0f
 /** Largest forward speed, m/s (a Crazyflie flies a few m/s at most in a lab). */
 #define PB_SPEED_MAX 3.0f
 /** Largest tube half-width delta, m. */
