@@ -52,6 +52,7 @@ def estimate_s(n: int) -> float:
 
 
 def run(n: int, kc: float, k: float) -> dict:
+    """One run from the stated start: balanced-from time (s), final gap error, max |e| / delta."""
     config = core.LawConfig(core.CurveSpec("circle", RADIUS, RADIUS), kc=kc, k=k, delta=DELTA,
                             speed=SPEED, rate_hz=RATE_HZ, n_agents=n)
     agents = []

@@ -47,7 +47,9 @@ def test_that_huge_gains_are_refused_instead_of_giving_a_nan_turn_rate():
         ({"peer_timeout_s": 11.0}, "law.peer_timeout_s", "10 s"),
     ],
 )
-def test_that_values_beyond_the_documented_limits_are_refused_naming_the_limit(changes, field, limit):
+def test_that_values_beyond_the_documented_limits_are_refused_naming_the_limit(
+    changes, field, limit
+):
     with pytest.raises(ConfigError) as raised:
         Law(dataclasses.replace(GOOD, **changes))
     assert raised.value.field == field
@@ -230,7 +232,9 @@ def test_that_the_loader_names_the_latency_speed_of_an_ellipse():
         ("duration_s = 10", "duration_s = 10\nlatency_s = 0.03", "sim.latency_s", "0.025"),
     ],
 )
-def test_that_the_loader_refuses_absurd_values_in_one_line_naming_key_and_limit(old, new, key, limit):
+def test_that_the_loader_refuses_absurd_values_in_one_line_naming_key_and_limit(
+    old, new, key, limit
+):
     exc = _refusal(old, new)
     assert exc.key == key
     assert limit in str(exc)
@@ -245,7 +249,8 @@ def test_that_an_ellipse_start_must_leave_the_claim_its_allowance():
         parse_mission(mission)
     assert raised.value.key == "agents[0]"
     assert "0.998" in str(raised.value)
-    ok = MISSION.replace("x = 0.0\ny = 1.2\nheading_deg = 180", "x = 0.0\ny = 1.99\nheading_deg = 180")
+    ok = MISSION.replace("x = 0.0\ny = 1.2\nheading_deg = 180",
+                         "x = 0.0\ny = 1.99\nheading_deg = 180")
     assert parse_mission(ok).initial_e[0] == pytest.approx(0.99, abs=1e-5)
 
 

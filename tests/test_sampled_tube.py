@@ -218,7 +218,7 @@ def test_that_the_paper_circle_with_cf1_at_the_edge_holds_the_tube_and_balances(
 
 
 def fifty_on_r4(k: float, rate: float = 50.0) -> tuple[LawConfig, list[AgentStart]]:
-    """50 agents on a circle of radius 4 m, delta 1 m, clumped in 0.6 of the circle, on the curve."""
+    """50 agents on a circle of radius 4 m (delta 1 m), on the curve, clumped in 0.6 of it."""
     config = LawConfig(CurveSpec("circle", 4.0, 4.0), kc=1.0, k=k, delta=1.0, speed=1.0,
                        rate_hz=rate, n_agents=50)
     agents = []

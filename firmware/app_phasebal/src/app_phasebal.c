@@ -249,15 +249,16 @@ static int32_t acceptMission(const pbMissionConfig_t* cfg, float nowS) {
   if (pbFsmIsAirborne(&fsm)) {
     return -1;
   }
+  /* A rate the app cannot run is refused as such, before the law's own limits. */
+  const uint32_t period = controlPeriodMs(cfg->law.rateHz);
+  if (period == 0u) {
+    return PB_APP_ERR_RATE;
+  }
   /* Static: a law with its tables is 2.7 KB, more than the app task's stack. */
   static pbLaw_t candidate;
   int32_t status = pbLawInit(&candidate, &cfg->law);
   if (status != PB_OK) {
     return status;
-  }
-  const uint32_t period = controlPeriodMs(cfg->law.rateHz);
-  if (period == 0u) {
-    return PB_APP_ERR_RATE;
   }
   if (cfg->agentIndex < 0 || cfg->agentIndex >= cfg->law.nAgents) {
     return PB_APP_ERR_AGENT_INDEX;
