@@ -14,7 +14,8 @@
 /* The Carlson constants of the curve being stepped (benchmark code, one law at a time). */
 static const carlsonCurve_t* carlson;
 
-/* pbCurveEvalLocal for an ellipse, the phase by the elliptic integral. */
+/* pbCurveEvalLocal for an ellipse, the phase by the elliptic integral: the core's own
+ * contact point and curvature (pbCurveShapeOf), so that only the phase differs. */
 static void evalLocal(const pbCurve_t* curve, float thetal, pbCurveLocal_t* out) {
   float s, c;
   pbSinCos(thetal, &s, &c);
@@ -22,12 +23,7 @@ static void evalLocal(const pbCurve_t* curve, float thetal, pbCurveLocal_t* out)
   out->cosTheta = c;
   const float a = curve->params.a;
   const float b = curve->params.b;
-  const float a2 = a * a;
-  const float b2 = b * b;
-  const float h = sqrtf(a2 * s * s + b2 * c * c);
-  out->contactX = a2 * s / h;
-  out->contactY = -b2 * c / h;
-  out->kappa = h * h * h / (a2 * b2);
+  pbCurveShapeOf(PB_CURVE_ELLIPSE, a, b, s, c, &out->contactX, &out->contactY, &out->kappa);
   out->phase = carlsonPhase(carlson, pbAtan2(-b * c, a * s));
 }
 

@@ -202,20 +202,12 @@ void pbCurveEvalLocal(const pbCurve_t* curve, float thetal, pbCurveLocal_t* out)
   out->cosTheta = c;
   const float a = curve->params.a;
   if (curve->params.kind == PB_CURVE_CIRCLE) {
-    out->contactX = a * s;
-    out->contactY = -a * c;
-    out->kappa = 1.0f / a;
+    pbCurveShapeOf(PB_CURVE_CIRCLE, a, a, s, c, &out->contactX, &out->contactY, &out->kappa);
     out->phase = pbWrapTwoPi(thetal - PB_HALF_PI);
     return;
   }
   const float b = curve->params.b;
-  const float a2 = a * a;
-  const float b2 = b * b;
-  /* Support function h: distance from the centre to the tangent line. */
-  const float h = sqrtf(a2 * s * s + b2 * c * c);
-  out->contactX = a2 * s / h;
-  out->contactY = -b2 * c / h;
-  out->kappa = h * h * h / (a2 * b2);
+  pbCurveShapeOf(PB_CURVE_ELLIPSE, a, b, s, c, &out->contactX, &out->contactY, &out->kappa);
   out->phase = ellipsePhase(curve, a * s, -b * c);
 }
 
@@ -226,21 +218,8 @@ void pbCurveShapeLocal(const pbCurve_t* curve, float thetal, pbCurveShape_t* out
 }
 
 void pbCurveShapeAt(const pbCurve_t* curve, float s, float c, pbCurveShape_t* out) {
-  const float a = curve->params.a;
-  if (curve->params.kind == PB_CURVE_CIRCLE) {
-    out->contactX = a * s;
-    out->contactY = -a * c;
-    out->kappa = 1.0f / a;
-    return;
-  }
-  const float b = curve->params.b;
-  const float a2 = a * a;
-  const float b2 = b * b;
-  const float h = sqrtf(a2 * s * s + b2 * c * c);
-  const float inv = 1.0f / h;
-  out->contactX = a2 * s * inv;
-  out->contactY = -b2 * c * inv;
-  out->kappa = h * h * h / (a2 * b2);
+  pbCurveShapeOf(curve->params.kind, curve->params.a, curve->params.b, s, c, &out->contactX,
+                 &out->contactY, &out->kappa);
 }
 
 void pbCurveEval(const pbCurve_t* curve, float theta, pbCurvePoint_t* out) {

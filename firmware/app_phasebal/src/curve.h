@@ -20,6 +20,7 @@
 #ifndef CURVE_H
 #define CURVE_H
 
+#include <math.h>
 #include <stdint.h>
 
 /** Intervals of the quarter-turn phase table (65 nodes x 2 floats = 520 bytes). */
@@ -95,6 +96,32 @@ typedef struct {
   float contactX, contactY;  /**< m, local frame */
   float kappa;               /**< 1/m */
 } pbCurveShape_t;
+
+/**
+ * Contact point (m, local frame) and curvature (1/m) of a curve of kind `kind` with semi-axes
+ * a, b (m) at the local heading whose sine and cosine are s and c: the one statement of this
+ * geometry (docs/FORMULAS.md, ellipse geometry), inline because every curve evaluation of the
+ * control step runs it. The semi-axes come in as values so that the stores to the outputs do
+ * not make the compiler read them again.
+ */
+static inline __attribute__((always_inline)) void pbCurveShapeOf(int32_t kind, float a, float b,
+                                                                 float s, float c,
+                                                                 float* contactX,
+                                                                 float* contactY, float* kappa) {
+  if (kind == PB_CURVE_CIRCLE) {
+    *contactX = a * s;
+    *contactY = -a * c;
+    *kappa = 1.0f / a;
+    return;
+  }
+  const float a2 = a * a;
+  const float b2 = b * b;
+  /* Support function h: distance from the centre to the tangent line. */
+  const float h = sqrtf(a2 * s * s + b2 * c * c);
+  *contactX = a2 * s / h;
+  *contactY = -b2 * c / h;
+  *kappa = h * h * h / (a2 * b2);
+}
 
 /** World pose (m, m, rad) to the local frame (m, m, rad). */
 void pbCurveToLocal(const pbCurve_t* curve, float x, float y, float theta, float* xl, float* yl,
