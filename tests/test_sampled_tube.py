@@ -75,7 +75,7 @@ def laws(draw, n_agents: int, rate_max: float = core.RATE_MAX_HZ) -> LawConfig:
     probe = LawConfig(spec, kc=delta, k=0.0, delta=delta, speed=1.0, rate_hz=50.0,
                       n_agents=n_agents)
     speed_max = law_limits(probe).speed_max
-    speed = draw(st.floats(0.05, 1.0)) * speed_max
+    speed = draw(st.floats(0.05, 0.999)) * speed_max  # the limit itself may round past
     rate_min = law_limits(LawConfig(spec, kc=delta, k=0.0, delta=delta, speed=speed,
                                     rate_hz=50.0, n_agents=n_agents)).rate_min_hz
     rate_lo = max(core.RATE_MIN_HZ, 1.001 * rate_min)
