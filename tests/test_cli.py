@@ -113,31 +113,8 @@ def test_that_sim_needs_exactly_one_of_a_mission_and_paper(tmp_path):
     assert result.exit_code == 2 and "--paper" in result.output
 
 
-def test_that_demo_flies_three_virtual_crazyflies_through_cflib_and_reports(tmp_path,
-                                                                           monkeypatch):
-    import tempfile
-
-    cwd, temp = tmp_path / "cwd", tmp_path / "temp"
-    cwd.mkdir()
-    temp.mkdir()
-    monkeypatch.chdir(cwd)
-    monkeypatch.setattr(tempfile, "tempdir", str(temp))
-    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
-    # The demo's default maneuver is 35 s (wall-clock SITL); a shorter one tests the same path.
-    result = run("demo", "--maneuver-s", "15")
-    assert result.exit_code == 0, result.output
-    assert list(cwd.iterdir()) == []  # nothing left where it ran
-    (out,) = temp.iterdir()  # a fresh dated folder in the temporary directory, printed
-    assert out.name.startswith("phasebal-demo-20") and str(out) in result.output
-    summary = json.loads((out / "summary.json").read_text())
-    assert summary["parameters"]["curve"]["kind"] == "circle"
-    assert summary["stack"] == "flight" and summary["flight"]["outcome"] == "completed"
-    assert summary["max_e_over_delta"] < 1.0
-    assert summary["max_gap_error_final"] < 0.1
-    assert (out / "trajectories.png").read_bytes().startswith(PNG_MAGIC)
-    assert (out / "metadata.json").exists() and (out / "mocap.csv").exists()
-    assert json.loads((out / "run.json").read_text())["kind"] == "flight"
-    assert "virtual Crazyflies" in result.output
+# `phasebal demo` runs as the README shows it in tests/test_docs_commands.py, which checks
+# its report and that it writes into a fresh temporary folder only.
 
 
 def _bad_mission(tmp_path: Path) -> Path:
