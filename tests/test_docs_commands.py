@@ -290,6 +290,18 @@ class Session:
         self.servers.clear()
 
 
+_HELP: dict[tuple[str, ...], str | None] = {}
+
+
+def _help(sub: tuple[str, ...], env: dict[str, str]) -> str | None:
+    """``phasebal SUB --help`` (once per command: the docs mention each many times)."""
+    if sub not in _HELP:
+        proc = subprocess.run([sys.executable, "-m", "phasebal", *sub, "--help"], env=env,
+                              capture_output=True, text=True, timeout=60)
+        _HELP[sub] = proc.stdout if proc.returncode == 0 else None
+    return _HELP[sub]
+
+
 def check_help(command: Command, env: dict[str, str]) -> None:
     """Every --option the synopsis or mention names is in its command's --help."""
     words = shlex.split(command.text.replace("[", " ").replace("]", " ").replace("|", " ")
@@ -301,10 +313,8 @@ def check_help(command: Command, env: dict[str, str]) -> None:
         sub.append(word)
         if word != "sitl":
             break
-    proc = subprocess.run([sys.executable, "-m", "phasebal", *sub, "--help"], env=env,
-                          capture_output=True, text=True, timeout=60)
-    assert proc.returncode == 0, f"{command}: phasebal {' '.join(sub)} --help failed"
-    help_text = proc.stdout
+    help_text = _help(tuple(sub), env)
+    assert help_text is not None, f"{command}: phasebal {' '.join(sub)} --help failed"
     for word in words:
         for option in re.findall(r"^--[a-z][a-z-]*", word.split("=")[0]):
             for name in option.split("/"):
