@@ -6,8 +6,10 @@ import csv
 import json
 import math
 import os
+import signal
 import subprocess
 import sys
+import time
 from collections import defaultdict
 from pathlib import Path
 
@@ -341,3 +343,39 @@ def test_that_report_of_a_simulation_uses_the_mission_it_ran_even_after_an_edit(
     assert after["parameters"]["mission_sha256"] == before["parameters"]["mission_sha256"]
     # The same run re-read from telemetry.csv (written to 9 significant digits).
     assert after["max_gap_error_final"] == pytest.approx(before["max_gap_error_final"], rel=1e-6)
+
+
+@pytest.mark.parametrize("signum", [signal.SIGINT, signal.SIGTERM], ids=["SIGINT", "SIGTERM"])
+def test_that_an_interrupted_run_exits_130_in_one_line(tmp_path, signum):
+    text = (EXAMPLES / "circle_paper.toml").read_text().replace("duration_s = 60",
+                                                                "duration_s = 100000")
+    mission, out = tmp_path / "long.toml", tmp_path / "run"
+    mission.write_text(text)
+    proc = subprocess.Popen([sys.executable, "-m", "phasebal", "sim", str(mission), "--out",
+                             str(out)], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                            text=True, env=_env())
+    try:
+        deadline = time.monotonic() + 60
+        while not (out / "run.json").exists():  # the run has started: directory claimed
+            assert proc.poll() is None and time.monotonic() < deadline, proc.stderr.read()
+            time.sleep(0.05)
+        time.sleep(0.5)
+        proc.send_signal(signum)
+        stdout, stderr = proc.communicate(timeout=30)
+    finally:
+        proc.kill()
+    assert proc.returncode == 130, stderr
+    assert stderr.strip().splitlines()[-1] == "error: interrupted"
+    assert "Traceback" not in stdout + stderr and "Aborted" not in stderr
+
+
+def test_that_a_run_that_cannot_finish_exits_1(tmp_path, monkeypatch):
+    def full_disk(*args, **kwargs):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setattr("phasebal.cli.run_sim", full_disk)
+    result = run("sim", "--paper", "circle", "--out", str(tmp_path / "run"))
+    assert result.exit_code == 1
+    assert _error_lines(result.output) == [
+        f"error: cannot write the run into {tmp_path / 'run'}: [Errno 28] No space left on "
+        "device"]

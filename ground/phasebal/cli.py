@@ -27,6 +27,7 @@ import typer
 from rich.console import Console
 from rich.progress import BarColumn, Progress, TextColumn, TimeRemainingColumn
 from rich.text import Text
+from typer.core import TyperGroup
 
 from .core import CoreError
 from .mission import Mission, MissionError, load_mission
@@ -43,7 +44,7 @@ from .telemetry import (
     telemetry_from_sim,
     write_telemetry_csv,
 )
-from .user_errors import claim_run_dir, fail
+from .user_errors import EXIT_INTERRUPTED, EXIT_RUN_FAILED, claim_run_dir, fail
 
 
 class Stack(str, enum.Enum):
@@ -55,7 +56,22 @@ class Stack(str, enum.Enum):
 #: Runs of more agent-steps than this show a progress bar (smaller ones finish in well under 1 s).
 PROGRESS_MIN_AGENT_STEPS = 300_000
 
+class _Commands(TyperGroup):
+    """The command group: Ctrl-C or SIGTERM during any command is exit code 130.
+
+    Click would print "Aborted!" and exit 1; ``fly`` lands everyone before it
+    gets here, and ``sitl serve`` handles both signals itself (it exits 0).
+    """
+
+    def invoke(self, ctx):
+        try:
+            return super().invoke(ctx)
+        except KeyboardInterrupt:
+            fail("interrupted", EXIT_INTERRUPTED)
+
+
 app = typer.Typer(
+    cls=_Commands,
     add_completion=False,
     no_args_is_help=True,
     pretty_exceptions_show_locals=False,
@@ -92,6 +108,20 @@ def main(
         "it was checked against, and exit.")] = False,
 ) -> None:
     """Phase-balanced Crazyflie formations on closed curves: simulate, fly and report."""
+    _sigterm_interrupts()
+
+
+def _sigterm_interrupts() -> None:
+    """SIGTERM stops a command as Ctrl-C does (exit 130, drones landed by ``fly``)."""
+    import signal
+
+    def interrupt(signum, frame):
+        raise KeyboardInterrupt
+
+    try:
+        signal.signal(signal.SIGTERM, interrupt)
+    except ValueError:  # not the main thread (tests invoking the app in a thread)
+        pass
 
 
 def run_sim(mission: Mission, out_dir: Path, show_progress: bool = True) -> dict[str, Any]:
@@ -182,8 +212,10 @@ def _run(mission_loader, out_dir: Path, stack: Stack = Stack.law, force: bool = 
         summary = run_sim(mission, out_dir) if stack is Stack.law else run_app_sim(mission, out_dir)
     except CoreError as exc:
         fail(f"the C core refused the mission: {exc}")
-    except (OSError, TelemetryError) as exc:
-        fail(f"cannot write the run into {out_dir}: {exc}")
+    except OSError as exc:
+        fail(f"cannot write the run into {out_dir}: {exc}", EXIT_RUN_FAILED)
+    except TelemetryError as exc:
+        fail(f"the run did not complete: {exc}", EXIT_RUN_FAILED)
     print_run_summary(summary, out_dir)
 
 

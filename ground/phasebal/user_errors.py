@@ -14,8 +14,14 @@ import typer
 from rich.console import Console
 from rich.text import Text
 
-#: Exit code of a user error (bad mission, missing file, unwritable output).
+#: Exit codes of every command (README, "Exit codes").
+EXIT_DONE = 0
+#: A failure during a run (a flight aborted in the air, a simulation that could not finish).
+EXIT_RUN_FAILED = 1
+#: Refused input: a bad mission, option or file, a check before take-off.
 EXIT_USER_ERROR = 2
+#: Interrupted: Ctrl-C or SIGTERM.
+EXIT_INTERRUPTED = 130
 
 _err = Console(stderr=True, highlight=False)
 
