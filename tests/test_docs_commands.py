@@ -143,6 +143,8 @@ RULES = [
     Rule(r"^tools/dev_build\.sh$", "run"),
     Rule(r"^(PYTHONPATH=ground )?benchmarks/run( --update-doc)?$", "run",
          needs="instructions"),
+    Rule(r"^PYTHONPATH=ground python3 benchmarks/swarm_balance\.py$", "run", needs="| N |",
+         timeout_s=900.0),
     Rule(r"^phasebal ", "help"),
 ]
 
@@ -150,7 +152,7 @@ RULES = [
 RUN_INLINE = (r"^phasebal --version$", r"^phasebal sim --paper circle --out \S+$",
               r"^python3? tools/arm_check\.py$", r"^benchmarks/run$", r"^tools/dev_build\.sh$",
               r"^python3? -c ", r"^phasebal report RUN_DIR$", r"^make cload$",
-              r"^PYTHONPATH=ground python3? -m pytest")
+              r"^PYTHONPATH=ground python3? -m pytest", r"^PYTHONPATH=ground python3 benchmarks/")
 
 
 def rule_of(command: Command) -> Rule:
