@@ -121,6 +121,8 @@ class Rule:
     timeout_s: float = 300.0
     #: A set-up prefix the command carries (``pip install . && ``): CI did it, not run again.
     setup_prefix: str = ""
+    #: Every line the command prints is in its doc (a table the doc says it regenerates).
+    output_in_doc: bool = False
 
 
 RULES = [
@@ -143,8 +145,8 @@ RULES = [
     Rule(r"^tools/dev_build\.sh$", "run"),
     Rule(r"^(PYTHONPATH=ground )?benchmarks/run( --update-doc)?$", "run",
          needs="instructions"),
-    Rule(r"^PYTHONPATH=ground python3 benchmarks/swarm_balance\.py$", "run", needs="| N |",
-         timeout_s=900.0),
+    Rule(r"^PYTHONPATH=ground python3 benchmarks/swarm_balance\.py$", "run", needs="| 50 |",
+         timeout_s=900.0, output_in_doc=True),
     Rule(r"^phasebal ", "help"),
 ]
 
@@ -261,6 +263,10 @@ class Session:
         if rule.code == 2:
             errors = [line for line in output.splitlines() if line.startswith("error: ")]
             assert len(errors) == 1, f"{command}: a refusal is one error line\n{output}"
+        if rule.output_in_doc:
+            doc = (ROOT / command.doc).read_text(encoding="utf-8")
+            stale = [line for line in proc.stdout.splitlines() if line and line not in doc]
+            assert not stale, f"{command} prints lines its doc does not show: {stale}"
         out = re.search(r"--out (\S+)", text)
         if out and proc.returncode == 0:
             self.last_run_dir = out.group(1)
