@@ -82,6 +82,8 @@ DOCUMENTED_LOGS = {
 _VAR_TYPES = {t.value[0]: t for t in VarType}
 #: High-level "all groups" mask.
 _ALL_GROUPS = 0
+#: COMMANDER_PRIORITY_HIGHLEVEL (commander.h).
+_PRIORITY_HIGHLEVEL = 1
 #: RPYT thrust limits (crtp_commander_rpyt.c): below the minimum, motors off.
 _RPYT_MIN_THRUST, _RPYT_MAX_THRUST = 1000, 60000
 #: TRAJECTORY_LOCATION_MEM (crtp_commander_high_level.c).
@@ -129,6 +131,7 @@ class AppBackend:
         self._bind_params(toc)
         self._bind_logs(toc)
         self._memories = self._bare_crazyflie_21_memories(toc)
+        self._priority_before_rpyt: int | None = None
         #: External poses / positions received over CRTP.
         self.pose_count = 0
         #: Peer positions from packed localization packets: radio id -> (x, y, z) m.
@@ -344,7 +347,22 @@ class AppBackend:
         sp.mode.yaw = MODE_VELOCITY
         sp.attitudeRate.yaw = -yawrate  # RPYT carries the legacy CW-positive yaw rate
         sp.thrust = 0.0 if thrust < _RPYT_MIN_THRUST else float(min(thrust, _RPYT_MAX_THRUST))
+        self._priority_before_rpyt = int(self.drone.truth()["priority"])
         self._stream(sp)
+
+    def retract_close_setpoint(self) -> None:
+        """The zero RPYT setpoint was cflib's close_link one, which the radio never delivers.
+
+        Over the radio cflib's close_link loses it with the link's queue, so a
+        real drone keeps the commander it had (typically the high-level one
+        after a landing); a virtual drone hands back to it likewise, if nothing
+        newer took the commander since.
+        """
+        before = self._priority_before_rpyt
+        if before is not None and before <= _PRIORITY_HIGHLEVEL and int(
+                self.drone.truth()["priority"]) == PRIORITY_CRTP:
+            self.drone.relax_priority()
+        self._priority_before_rpyt = None
 
     def set_zdistance_setpoint(self, roll: float, pitch: float, yawrate: float,
                                z: float) -> None:

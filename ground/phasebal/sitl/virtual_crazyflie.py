@@ -60,6 +60,10 @@ logger = logging.getLogger(__name__)
 #: a few packets of boot text in the same way); older text is dropped.
 CONSOLE_BACKLOG = 1024
 
+#: Silence (s) after a zero RPYT setpoint that makes it cflib's close_link one (cflib
+#: pings a live link every 0.1 s).
+CLOSE_SETPOINT_SILENCE_S = 0.3
+
 #: A UDP peer, (host, port).
 Address = tuple[str, int]
 
@@ -192,6 +196,9 @@ class VirtualCrazyflie:
         self._eeprom: dict[int, bytes] = {}
         self.log_blocks = LogBlockTable(self._logs)
         self._clients: dict[Address, float] = {}
+        #: Clients whose last packet was a zero RPYT setpoint, and when (see poll).
+        self._close_setpoint: dict[Address, float] = {}
+        self._last_now = 0.0
         self._console_backlog = b""
         self._handlers: dict[int, Callable[[Packet, Address], list[Packet]]] = {
             Port.CONSOLE: self._console,
@@ -224,11 +231,16 @@ class VirtualCrazyflie:
         except MalformedDatagram as error:
             self.bad_packets[str(error)] += 1
             return []
+        self._last_now = now
         if datagram[0] == NULL_HEADER and len(datagram) == 1:
             # cflib's scan probe: answer, but a probe does not open a link.
             self.handled["scan probe"] += 1
             return [(bytes([NULL_HEADER]), source)]
         self._clients[source] = now
+        sent = self._close_setpoint.get(source)
+        if sent is not None and now - sent > CLOSE_SETPOINT_SILENCE_S / 2:
+            # Still talking after a ping period (not just a ping already in flight): no close.
+            del self._close_setpoint[source]
         handler = self._handlers.get(pk.port)
         if handler is None:
             self.bad_packets["unsupported port"] += 1
@@ -254,6 +266,12 @@ class VirtualCrazyflie:
 
         Also drops clients silent for ``client_timeout_s`` and their log blocks.
         """
+        for address, sent in list(self._close_setpoint.items()):
+            if now - sent > CLOSE_SETPOINT_SILENCE_S:
+                del self._close_setpoint[address]
+                retract = getattr(self.backend, "retract_close_setpoint", None)
+                if retract is not None:
+                    retract()
         for address, last_heard in list(self._clients.items()):
             if now - last_heard > self.client_timeout_s:
                 del self._clients[address]
@@ -564,14 +582,20 @@ class VirtualCrazyflie:
 
     # --- commanders, ports 3 and 7 -------------------------------------------
     def _commander_rpyt(self, pk: Packet, source: Address) -> list[Packet]:
+        self._close_setpoint.clear()  # any newer setpoint: the commander is someone's again
         if pk.channel != 0 or len(pk.data) != 14:
             raise _Rejected("commander: malformed RPYT setpoint")
         roll, pitch, yawrate, thrust = struct.unpack("<fffH", pk.data)
         _finite(roll, pitch, yawrate)
         self.backend.set_attitude_setpoint(roll, pitch, yawrate, thrust)
+        if (roll, pitch, yawrate, thrust) == (0.0, 0.0, 0.0, 0):
+            # Maybe cflib's close_link, which sends this and closes the link at once:
+            # its radio driver drops it unsent with its queue, its UDP driver delivers it.
+            self._close_setpoint[source] = self._last_now
         return []
 
     def _commander_generic(self, pk: Packet, source: Address) -> list[Packet]:
+        self._close_setpoint.clear()
         _need(pk, 1, "commander: empty generic packet")
         if pk.channel == _META_CH:
             if pk.data[0] != _META_NOTIFY_SETPOINT_STOP or len(pk.data) != 5:
