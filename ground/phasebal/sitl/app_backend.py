@@ -444,6 +444,8 @@ class AppBackend:
         """Take off to absolute ``height`` (m) in ``duration`` (s); yaw (rad), None = keep."""
         if not self._in_group(group_mask):
             return 0
+        if self._blocked():
+            return errno.EBUSY
         return _hl_status(self.drone.hl_takeoff(height, duration, yaw))
 
     def hl_land(self, height: float, duration: float, yaw: float | None,
@@ -451,6 +453,8 @@ class AppBackend:
         """Land to absolute ``height`` (m) in ``duration`` (s); yaw (rad), None = keep."""
         if not self._in_group(group_mask):
             return 0
+        if self._blocked():
+            return errno.EBUSY
         return _hl_status(self.drone.hl_land(height, duration, yaw))
 
     def hl_go_to(self, x: float, y: float, z: float, yaw: float, duration: float,
@@ -458,6 +462,8 @@ class AppBackend:
         """Go to (x, y, z) m, yaw (rad) in ``duration`` s (always minimum-jerk: no ``linear``)."""
         if not self._in_group(group_mask):
             return 0
+        if self._blocked():
+            return errno.EBUSY
         return _hl_status(self.drone.hl_go_to(x, y, z, yaw, duration, relative))
 
     def hl_takeoff_with_velocity(self, height: float, relative: bool, yaw: float | None,
@@ -465,6 +471,8 @@ class AppBackend:
         """Take off to ``height`` (m, absolute or relative) at ``velocity`` (m/s; 0: vtoff)."""
         if not self._in_group(group_mask):
             return 0
+        if self._blocked():
+            return errno.EBUSY
         return _hl_status(self.drone.hl_takeoff_with_velocity(height, relative, yaw, velocity))
 
     def hl_land_with_velocity(self, height: float, relative: bool, yaw: float | None,
@@ -472,6 +480,8 @@ class AppBackend:
         """Land to ``height`` (m, absolute or below now) at ``velocity`` (m/s; 0: vland)."""
         if not self._in_group(group_mask):
             return 0
+        if self._blocked():
+            return errno.EBUSY
         return _hl_status(self.drone.hl_land_with_velocity(height, relative, yaw, velocity))
 
     def hl_define_trajectory(self, trajectory_id: int, location: int, kind: int, offset: int,
@@ -487,6 +497,8 @@ class AppBackend:
         """Start a defined trajectory (errno as the firmware: ENOEXEC, EBUSY, ...)."""
         if not self._in_group(group_mask):
             return 0
+        if self._blocked():
+            return errno.EBUSY
         return self.drone.hl_start_trajectory(trajectory_id, timescale, relative, relative_yaw,
                                               reversed_)
 
@@ -495,6 +507,8 @@ class AppBackend:
         """Spiral from the current setpoint (rad, m, m, m, s)."""
         if not self._in_group(group_mask):
             return 0
+        if self._blocked():
+            return errno.EBUSY
         return self.drone.hl_spiral(sideways, clockwise, angle, r0, r_f, ascent, duration)
 
     def hl_stop(self, group_mask: int) -> int:
@@ -519,6 +533,15 @@ class AppBackend:
     def emergency_stop_watchdog(self) -> None:
         """Emergency-stop watchdog: from the first notification, one is needed every second."""
         self.drone.emergency_stop_watchdog()
+
+    def supervisor_flags(self) -> tuple[bool, bool, bool]:
+        """(armed, crashed, can fly) now: what the firmware's CRTP answers read."""
+        return self.drone.supervisor_flags()
+
+    def _blocked(self) -> bool:
+        # crtpCommanderBlock: while the supervisor does not let it fly, the high-level
+        # commander refuses with EBUSY.
+        return not self.drone.supervisor_flags()[2]
 
     def supervisor_bitfield(self) -> int:
         """``supervisor.info`` as the host platform computes it each tick."""

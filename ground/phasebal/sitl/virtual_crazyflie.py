@@ -766,15 +766,19 @@ class VirtualCrazyflie:
             return [self._supervisor_reply(command, success, self._is_armed())]
         if command == _SUP_RECOVER:
             success = self.backend.request_crash_recovery()
-            crashed = bool(self.backend.supervisor_bitfield() & (1 << 7))
-            return [self._supervisor_reply(command, success, not crashed)]
+            return [self._supervisor_reply(command, success, not self._is_crashed())]
         if command == _SUP_EMERGENCY_STOP_WATCHDOG:
             self._optional_call("emergency_stop_watchdog")
             return []
         raise _Rejected("supervisor: unsupported command")
 
     def _is_armed(self) -> bool:
-        return bool(self.backend.supervisor_bitfield() & (1 << 1))
+        flags = getattr(self.backend, "supervisor_flags", None)  # now, not at the last update
+        return flags()[0] if flags else bool(self.backend.supervisor_bitfield() & (1 << 1))
+
+    def _is_crashed(self) -> bool:
+        flags = getattr(self.backend, "supervisor_flags", None)
+        return flags()[1] if flags else bool(self.backend.supervisor_bitfield() & (1 << 7))
 
     @staticmethod
     def _supervisor_reply(command: int, success: bool, state: bool) -> Packet:
@@ -805,8 +809,8 @@ class VirtualCrazyflie:
             return [Packet(Port.PLATFORM, 0, bytes([command, int(success), int(self._is_armed())]))]
         if command == _PLAT_RECOVER:
             success = self.backend.request_crash_recovery()
-            crashed = bool(self.backend.supervisor_bitfield() & (1 << 7))
-            return [Packet(Port.PLATFORM, 0, bytes([command, int(success), int(not crashed)]))]
+            return [Packet(Port.PLATFORM, 0, bytes([command, int(success),
+                                                    int(not self._is_crashed())]))]
         if command == _PLAT_CONT_WAVE:
             return [pk]  # answered, but a virtual radio has no carrier to emit
         if command == _PLAT_USER_NOTIFICATION:

@@ -193,6 +193,9 @@ def _bind(lib: ctypes.CDLL) -> None:
         "pbHostEmergencyStopWatchdog": (None, []),
         "pbHostCrashRecovery": (c.c_int32, []),
         "pbHostSupervisorState": (c.c_int32, []),
+        "supervisorIsArmed": (c.c_bool, []),
+        "supervisorIsCrashed": (c.c_bool, []),
+        "supervisorCanFly": (c.c_bool, []),
         "pbHostSetUpsideDown": (None, [c.c_int32]),
         "pbHostHlSpiral": (c.c_int, [c.c_int32, c.c_int32] + [c.c_float] * 5),
         "pbHostHlTakeoffWithVelocity": (c.c_int, [c.c_float, c.c_int32, c.c_float, c.c_int32,
@@ -495,6 +498,12 @@ class VirtualCrazyflie:
     def crash_recovery(self) -> bool:
         """Supervisor crash recovery; True if accepted (refused while still tumbled)."""
         return self._lib.pbHostCrashRecovery() == 0
+
+    def supervisor_flags(self) -> tuple[bool, bool, bool]:
+        """(armed, crashed, can fly) as the supervisor holds them now."""
+        lib = self._lib
+        return bool(lib.supervisorIsArmed()), bool(lib.supervisorIsCrashed()), bool(
+            lib.supervisorCanFly())
 
     @property
     def supervisor_state(self) -> str:
