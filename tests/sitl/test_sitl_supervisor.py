@@ -7,6 +7,7 @@ setpoint in flight; auto-arming after a landing.
 
 from __future__ import annotations
 
+import math
 import struct
 
 import pytest
@@ -133,3 +134,42 @@ def test_that_a_disarmed_drone_rearms_itself_as_the_firmware_does(drone):
     backend.drone.advance(200)
     # Auto-arming (CONFIG_MOTORS_REQUIRE_ARMING unset on a Crazyflie 2.1): armed again.
     assert state(backend) == "Ready to fly" and backend.supervisor_bitfield() & 0x0006 == 0x0006
+
+
+def test_that_every_setpoint_cflib_sends_is_carried_out(drone):
+    """Full state, z-distance, manual and RPYT setpoints move the model as their fields say."""
+    from cflib.utils.encoding import compress_quaternion
+
+    backend, services = drone
+    d = backend.drone
+    full = struct.pack("<BhhhhhhhhhIhhh", 6, 300, -200, 800, 0, 0, 0, 0, 0, 0,
+                       compress_quaternion([0.0, 0.0, 0.3826834, 0.9238795]), 0, 0, 0)
+    for _ in range(300):  # cflib's send_full_state_setpoint, streamed at 100 Hz
+        send(services, Port.COMMANDER_GENERIC, 0, full)
+        d.advance(10)
+    t = d.truth()
+    assert (t["x"], t["y"], t["z"]) == pytest.approx((0.3, -0.2, 0.8), abs=0.03)
+    assert t["yaw"] == pytest.approx(0.785, abs=0.03)  # the quaternion's 45 deg yaw
+    for _ in range(100):  # z-distance with 5 deg of nose-down pitch (legacy sign: -5)
+        send(services, Port.COMMANDER_GENERIC, 0, struct.pack("<Bffff", 9, 0.0, -5.0, 0.0, 1.2))
+        d.advance(10)
+    t2 = d.truth()
+    assert t2["z"] == pytest.approx(1.2, abs=0.05)
+    heading = (math.cos(t["yaw"]), math.sin(t["yaw"]))
+    moved = (t2["x"] - t["x"]) * heading[0] + (t2["y"] - t["y"]) * heading[1]
+    assert moved > 0.3  # forward, along the 45 deg heading
+    for _ in range(50):  # manual control with thrust below hover: it sinks
+        send(services, Port.COMMANDER_GENERIC, 0, struct.pack("<BfffHB", 11, 0, 0, 0, 30000, 0))
+        d.advance(10)
+    assert d.truth()["vz"] < -0.1 and d.truth()["motors_on"]
+    send(services, Port.COMMANDER_GENERIC, 0, bytes([42]))  # an unknown type: null setpoint
+    d.advance(20)
+    assert not d.truth()["motors_on"]
+
+
+def test_that_localization_requests_without_a_deck_are_answered_as_the_firmware(drone):
+    _, services = drone
+    lpp = send(services, Port.LOCALIZATION, 1, bytes([2, 5, 1, 2, 3]))
+    assert lpp[0][1:] == bytes([2, 5, 0])  # no Loco deck: not sent
+    persist = send(services, Port.LOCALIZATION, 1, bytes([11]) + struct.pack("<HH", 3, 3))
+    assert persist[0][1:] == bytes([11, 1])
