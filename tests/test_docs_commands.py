@@ -129,6 +129,8 @@ RULES = [
     Rule(r"^pip install \. && phasebal demo$", "run", needs="Demo report: ",
          setup_prefix="pip install . && "),
     Rule(r"^pip install", "skip", "the set-up command: CI installs the package so"),
+    Rule(r"^pip download --no-binary :all: --no-deps cflib==0\.1\.34$", "skip",
+         "tests/sitl/test_cflib_examples.py fetches cflib's source package with this command"),
     Rule(r"^bash tests/run", "skip", "the set-up and test command: CI runs it to get here"),
     Rule(r"python3? -m pytest", "skip", "a part of the test suite, which CI runs"),
     Rule(r"^make -C firmware/app_phasebal CRAZYFLIE_BASE=", "skip",
@@ -154,7 +156,8 @@ RULES = [
 RUN_INLINE = (r"^phasebal --version$", r"^phasebal sim --paper circle --out \S+$",
               r"^python3? tools/arm_check\.py$", r"^benchmarks/run$", r"^tools/dev_build\.sh$",
               r"^python3? -c ", r"^phasebal report RUN_DIR$", r"^make cload$",
-              r"^PYTHONPATH=ground python3? -m pytest", r"^PYTHONPATH=ground python3 benchmarks/")
+              r"^PYTHONPATH=ground python3? -m pytest", r"^PYTHONPATH=ground python3 benchmarks/",
+              r"^pip download ")
 
 
 def rule_of(command: Command) -> Rule:
