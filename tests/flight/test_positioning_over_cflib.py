@@ -50,13 +50,19 @@ def test_that_the_preflight_reads_each_virtual_drone_over_cflib(system, cache_di
             else:
                 assert 450 <= values["tdoaEngine.stEst"] <= 550
                 swarm.server.call(lambda: swarm.sim.positioning_models[2].block_all())
-            assert wait_until(lambda: [p.drone for p in check_positioning(
-                mission, log.readings())] == ["cf3"])
-            (problem,) = check_positioning(mission, log.readings())
-            if system == "lighthouse":
-                assert "channel(s) 1" in problem.fix
-            else:
-                assert "TDoA measurements/s" in problem.reason
+            # Only cf3 is refused, and for the cause: the lost base station or anchors. Its
+            # estimator's growing variance may be named beside it (a true second problem,
+            # often seen first, since the measurement rate is judged over a window).
+            def names_the_cause(problems):
+                if system == "lighthouse":
+                    return any("channel(s) 1" in q.fix for q in problems)
+                return any("TDoA measurements/s" in q.reason for q in problems)
+
+            assert wait_until(lambda: names_the_cause(check_positioning(
+                mission, log.readings())))
+            problems = check_positioning(mission, log.readings())
+            assert {q.drone for q in problems} == {"cf3"}
+            assert names_the_cause(problems)
         finally:
             log.stop()
             links.close()
