@@ -155,6 +155,9 @@ static float hermite(float y0, float d0, float y1, float d1, float s) {
 /* P at the in-quadrant point (x, y), x, y >= 0 not both 0, from the table. */
 static float quarterPhase(const pbCurve_t* curve, float x0, float y0) {
   const float x = (y0 / (x0 + y0)) * (float)PB_PHASE_TABLE_INTERVALS;
+  if (!(x >= 0.0f)) {
+    return x; /* NaN in (from the angle helpers), NaN out: no float-to-int of NaN */
+  }
   int32_t i = (int32_t)x;
   if (i < 0) {
     i = 0;

@@ -25,7 +25,11 @@ bool pbIsFinite(float x) {
 
 void pbSinCos(float x, float* s, float* c) {
   if (!(fabsf(x) < PB_MATH_DOMAIN)) {
-    x = 0.0f; /* see pb_math.h: out of domain, answer for 0 rather than overflow */
+    /* NaN, infinite or out of domain: no plausible angle comes out of it
+     * (the float-to-int conversion below would be undefined, too). */
+    *s = NAN;
+    *c = NAN;
+    return;
   }
   const float kf = x * TWO_OVER_PI;
   const int32_t k = (int32_t)(kf >= 0.0f ? kf + 0.5f : kf - 0.5f);
@@ -53,6 +57,10 @@ static float atanSmall(float w) {
 }
 
 float pbAtan2(float y, float x) {
+  if (!pbIsFinite(x) || !pbIsFinite(y)) {
+    /* NaN stays NaN; an infinite side has no meaningful angle for a pose. */
+    return NAN;
+  }
   const float ax = fabsf(x);
   const float ay = fabsf(y);
   if (ax == 0.0f && ay == 0.0f) {
@@ -77,10 +85,11 @@ float pbAtan2(float y, float x) {
 }
 
 float pbWrapTwoPi(float x) {
-  /* Outside the documented domain (and for NaN) the float-to-int conversion
-   * below would be undefined: answer 0 instead. */
+  /* Outside the documented domain (and for NaN or inf) the float-to-int
+   * conversion below would be undefined, and 0 would be a plausible heading:
+   * answer NaN, which every caller treats as an error. */
   if (!(fabsf(x) < PB_MATH_DOMAIN)) {
-    return 0.0f;
+    return NAN;
   }
   /* Floor by truncation (one VCVT): newlib's floorf is a software routine. */
   const float q = x * (1.0f / PB_TWO_PI);

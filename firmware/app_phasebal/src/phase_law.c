@@ -272,6 +272,9 @@ static float kernelAt(const pbLaw_t* law, float x) {
   }
   if (!(w >= 0.0f && w < PB_TWO_PI)) {
     w = pbWrapTwoPi(w);
+    if (!(w >= 0.0f)) {
+      return w; /* NaN in, NaN out: no table index from NaN */
+    }
   }
   float sign = 1.0f;
   if (w > PB_PI) {
