@@ -14,8 +14,8 @@
   <enums>
     <enum name="PB_PROTOCOL">
       <description>Protocol version carried by PB_HELLO and PB_COMMAND.</description>
-      <entry value="2" name="PB_PROTOCOL_VERSION">
-        <description>Version of this definition; drone and ground must agree. v2 added PB_CFG_TIMING.</description>
+      <entry value="3" name="PB_PROTOCOL_VERSION">
+        <description>Version of this definition; drone and ground must agree. v2 added PB_CFG_TIMING; v3 the run limit, the beacon's sender rule, the app's error codes and the app's state names.</description>
       </entry>
     </enum>
     <enum name="PB_ROLE">
@@ -24,17 +24,16 @@
       <entry value="2" name="PB_ROLE_DRONE"><description>Crazyflie running app_phasebal.</description></entry>
     </enum>
     <enum name="PB_STATE">
-      <description>Mission state of one drone.</description>
-      <entry value="0" name="PB_STATE_IDLE"><description>On the ground, no accepted mission.</description></entry>
+      <description>Mission state of one drone (the app's state machine, mission_fsm.h; one name everywhere: wire, telemetry, docs).</description>
+      <entry value="0" name="PB_STATE_IDLE"><description>On the ground, no accepted mission (also after every landing).</description></entry>
       <entry value="1" name="PB_STATE_CONFIGURED"><description>On the ground, mission accepted.</description></entry>
-      <entry value="2" name="PB_STATE_TAKING_OFF"><description>High-level takeoff to the mission height.</description></entry>
-      <entry value="3" name="PB_STATE_HOVERING"><description>Holding position at height.</description></entry>
-      <entry value="4" name="PB_STATE_GOING_TO_START"><description>High-level go-to the start pose.</description></entry>
-      <entry value="5" name="PB_STATE_AT_START"><description>Holding the start pose, ready to start.</description></entry>
-      <entry value="6" name="PB_STATE_FLYING"><description>Phase law running.</description></entry>
+      <entry value="2" name="PB_STATE_TAKEOFF"><description>High-level take-off to the mission height.</description></entry>
+      <entry value="3" name="PB_STATE_HOVER"><description>Holding position at height after the take-off.</description></entry>
+      <entry value="4" name="PB_STATE_GOTO_START"><description>High-level go-to the start pose.</description></entry>
+      <entry value="5" name="PB_STATE_HOLD"><description>Holding the start pose, ready to start.</description></entry>
+      <entry value="6" name="PB_STATE_RUN"><description>Phase law running.</description></entry>
       <entry value="7" name="PB_STATE_LANDING"><description>High-level landing on command.</description></entry>
-      <entry value="8" name="PB_STATE_LANDED"><description>Landed after a mission.</description></entry>
-      <entry value="9" name="PB_STATE_ABORTED"><description>Failsafe landing or motors stopped; see last_error.</description></entry>
+      <entry value="9" name="PB_STATE_ABORT"><description>Failsafe landing, or motors stopped by the supervisor; see last_error.</description></entry>
     </enum>
     <enum name="PB_AGENT_FLAG" bitmask="true">
       <description>Condition bits in PB_BEACON and PB_STATUS.</description>
@@ -59,10 +58,67 @@
       <entry value="2" name="PB_RESULT_WRONG_MISSION"><description>mission_id is not the accepted mission.</description></entry>
       <entry value="3" name="PB_RESULT_CONFIG_INCOMPLETE"><description>Commit before every configuration part arrived.</description></entry>
       <entry value="4" name="PB_RESULT_CONFIG_CHECKSUM"><description>Configuration CRC-32 differs from the commit's.</description></entry>
-      <entry value="5" name="PB_RESULT_CONFIG_INVALID"><description>The law refused the configuration; detail is the pbStatus_t code.</description></entry>
+      <entry value="5" name="PB_RESULT_CONFIG_INVALID"><description>The drone refused the configuration; detail is the PB_LAW_STATUS or PB_APP_CHECK code.</description></entry>
       <entry value="6" name="PB_RESULT_NOT_CONFIGURED"><description>Command needs an accepted mission.</description></entry>
       <entry value="7" name="PB_RESULT_WRONG_STATE"><description>Command not allowed in the current state.</description></entry>
-      <entry value="8" name="PB_RESULT_UNSAFE"><description>A safety check refused it (battery, MoCap, arena); detail says which.</description></entry>
+      <entry value="8" name="PB_RESULT_UNSAFE"><description>A safety check refused it (battery, MoCap, arena, supervisor); detail is the PB_FAILSAFE code.</description></entry>
+    </enum>
+    <enum name="PB_LAW_STATUS">
+      <description>Status codes of the control core (pbStatus_t, pb_status.h): a refused configuration's detail, or the last error. Each names a mission key or a step input.</description>
+      <entry value="0" name="PB_LAW_STATUS_OK"><description>No error.</description></entry>
+      <entry value="1" name="PB_LAW_STATUS_CURVE_KIND"><description>curve.kind: unknown curve kind.</description></entry>
+      <entry value="2" name="PB_LAW_STATUS_CURVE_DIRECTION"><description>curve.direction: unknown direction.</description></entry>
+      <entry value="3" name="PB_LAW_STATUS_CURVE_A"><description>curve.a: semi-axis a not finite, not positive, or b/a outside 0.1..10.</description></entry>
+      <entry value="4" name="PB_LAW_STATUS_CURVE_B"><description>curve.b: semi-axis b not finite, not positive, b/a outside 0.1..10, or not a for a circle.</description></entry>
+      <entry value="5" name="PB_LAW_STATUS_CURVE_CENTER"><description>curve.center: not finite or more than 1000 m from the origin.</description></entry>
+      <entry value="6" name="PB_LAW_STATUS_CURVE_ROTATION"><description>curve.rotation_deg: not finite or above 1000 rad in magnitude.</description></entry>
+      <entry value="7" name="PB_LAW_STATUS_KC"><description>law.Kc: barrier gain not finite or not positive.</description></entry>
+      <entry value="8" name="PB_LAW_STATUS_K"><description>law.K: coupling gain not finite.</description></entry>
+      <entry value="9" name="PB_LAW_STATUS_DELTA"><description>law.delta: tube half-width not finite or not positive.</description></entry>
+      <entry value="10" name="PB_LAW_STATUS_SPEED"><description>law.speed: not finite or not positive.</description></entry>
+      <entry value="11" name="PB_LAW_STATUS_U_MAX"><description>law.u_max: not finite or below speed times the largest curvature.</description></entry>
+      <entry value="12" name="PB_LAW_STATUS_RATE"><description>law.rate_hz: not finite, not positive or above 1000 Hz.</description></entry>
+      <entry value="13" name="PB_LAW_STATUS_N_AGENTS"><description>agents: swarm size outside 1..64.</description></entry>
+      <entry value="14" name="PB_LAW_STATUS_HARMONICS"><description>law.harmonics: neither splay nor 0..32.</description></entry>
+      <entry value="15" name="PB_LAW_STATUS_PEER_TIMEOUT"><description>law.peer_timeout_s: not finite or not positive.</description></entry>
+      <entry value="16" name="PB_LAW_STATUS_SAMPLED_CORRECTION"><description>law.sampled_correction: neither 0 nor 1.</description></entry>
+      <entry value="32" name="PB_LAW_STATUS_NULL"><description>A required pointer argument was NULL.</description></entry>
+      <entry value="33" name="PB_LAW_STATUS_POSE"><description>Step input: pose not finite or beyond 10000.</description></entry>
+      <entry value="34" name="PB_LAW_STATUS_U_APPLIED"><description>Step input: applied turn rate not finite.</description></entry>
+      <entry value="35" name="PB_LAW_STATUS_PEER_COUNT"><description>Step input: peer count outside 0..64.</description></entry>
+      <entry value="36" name="PB_LAW_STATUS_NOT_CONFIGURED"><description>The law has no valid configuration yet.</description></entry>
+    </enum>
+    <enum name="PB_APP_CHECK">
+      <description>The app's own configuration checks (last_error, and detail of CONFIG_INVALID): the mission was refused on the ground, nothing flew.</description>
+      <entry value="64" name="PB_APP_CHECK_RATE_LOW"><description>law.rate_hz below 50 Hz: setpoints would be more than 20 ms apart.</description></entry>
+      <entry value="65" name="PB_APP_CHECK_AGENT_INDEX"><description>Agent index not below the swarm size.</description></entry>
+      <entry value="66" name="PB_APP_CHECK_HEIGHT"><description>flight.height_m outside the arena box or below 0.2 m.</description></entry>
+      <entry value="67" name="PB_APP_CHECK_HEADING_MODE"><description>law.heading_mode neither yaw nor virtual.</description></entry>
+      <entry value="68" name="PB_APP_CHECK_ARENA"><description>safety.arena_min/arena_max: box empty or not finite.</description></entry>
+      <entry value="69" name="PB_APP_CHECK_START_ARENA"><description>Start position outside the arena box.</description></entry>
+      <entry value="70" name="PB_APP_CHECK_START_TUBE"><description>Start pose not inside the tube (|e| &lt; delta).</description></entry>
+      <entry value="71" name="PB_APP_CHECK_LIMITS"><description>A timeout, margin, battery or time limit not finite or not positive.</description></entry>
+      <entry value="72" name="PB_APP_CHECK_LAG"><description>phasebal.velLag or phasebal.yawLag outside [0, 1] s (a stored value from before the check): write a valid value.</description></entry>
+    </enum>
+    <enum name="PB_FAILSAFE">
+      <description>Failsafes: the drone leaves the mission by itself and lands (state ABORT), with this code as last_error. A drone whose supervisor stopped the motors (tumbled, locked) is not asked to land.</description>
+      <entry value="80" name="PB_FAILSAFE_MOCAP"><description>MoCap pose older than safety.mocap_timeout_s (in RUN: first a hover hold) and then older than twice that: lands.</description></entry>
+      <entry value="81" name="PB_FAILSAFE_HEARTBEAT"><description>Ground heartbeat older than safety.heartbeat_timeout_s: lands.</description></entry>
+      <entry value="82" name="PB_FAILSAFE_TUBE"><description>In RUN, |e| of the current step at or beyond delta + safety.tube_margin_m: lands.</description></entry>
+      <entry value="83" name="PB_FAILSAFE_ARENA_EXIT"><description>Estimate outside the arena box: lands.</description></entry>
+      <entry value="84" name="PB_FAILSAFE_BATTERY"><description>Battery: filtered voltage below safety.battery_min_v for 2 s, or the firmware's low-battery state: lands (and refuses take-off).</description></entry>
+      <entry value="85" name="PB_FAILSAFE_ABORT"><description>Abort command (PB_CMD_ABORT or the param phasebal.abort): lands from any state.</description></entry>
+      <entry value="87" name="PB_FAILSAFE_TUMBLED"><description>The supervisor reports the drone tumbled: motors stopped by the firmware.</description></entry>
+      <entry value="89" name="PB_FAILSAFE_LAW_STEP"><description>The law refused a step input (the console names it): lands.</description></entry>
+      <entry value="90" name="PB_FAILSAFE_HL"><description>The high-level commander refused a call: a refused take-off stays on the ground, a refused go-to lands.</description></entry>
+      <entry value="91" name="PB_FAILSAFE_RUN_TIME"><description>Longer in RUN than the mission's run limit (flight.maneuver_s plus a margin), as when the ground died with heartbeats off: lands.</description></entry>
+      <entry value="92" name="PB_FAILSAFE_SETPOINT"><description>A setpoint was not finite or out of range: it is not sent; lands from the last good one.</description></entry>
+      <entry value="93" name="PB_FAILSAFE_CANNOT_FLY"><description>The supervisor does not let the drone fly (locked, crashed, not armed): motors stopped by the firmware; refuses take-off.</description></entry>
+    </enum>
+    <enum name="PB_APP_NOTE">
+      <description>Notes in last_error that do not land the drone.</description>
+      <entry value="86" name="PB_APP_NOTE_PEER_SILENT"><description>A peer fell silent: it leaves the coupling sum after law.peer_timeout_s; the drone keeps flying its curve.</description></entry>
+      <entry value="88" name="PB_APP_NOTE_VERSION"><description>A message of another protocol version was refused.</description></entry>
     </enum>
     <enum name="PB_WIRE_REASON">
       <description>Why a decoder rejected a packet (C pbWireDecode and Python decode alike).</description>
@@ -97,10 +153,10 @@
       <field type="uint8_t" name="result" enum="PB_RESULT">OK or VERSION_MISMATCH (drone's answer); OK from the ground.</field>
     </message>
     <message id="1" name="PB_BEACON">
-      <description>Phase beacon, P2P broadcast by every flying drone at 20 Hz or more in its slot. The MAVLink sequence number counts beacons (beacon loss).</description>
+      <description>Phase beacon, P2P broadcast by every flying drone at 20 Hz or more in its slot. The MAVLink sequence number counts beacons (beacon loss). Since v3 the header's system id must be sender + 1 (RANGE on sender otherwise): a beacon whose index does not match its sender is refused.</description>
       <field type="float" name="curve_phase" units="rad">Sender's curve phase at its measured pose, [0, 2 pi].</field>
       <field type="uint16_t" name="mission_id">Mission the sender flies; beacons of other missions are ignored.</field>
-      <field type="uint8_t" name="sender">Sender's agent index, 0..N-1.</field>
+      <field type="uint8_t" name="sender">Sender's agent index, 0..N-1; equals the header's system id - 1.</field>
       <field type="uint8_t" name="state" enum="PB_STATE">Sender's mission state.</field>
       <field type="uint8_t" name="flags" enum="PB_AGENT_FLAG" display="bitmask">Sender's condition bits.</field>
     </message>
@@ -115,7 +171,7 @@
       <field type="uint16_t" name="mission_id">Drone's accepted mission (0 if none).</field>
       <field type="uint8_t" name="command" enum="PB_CMD">Command being answered.</field>
       <field type="uint8_t" name="result" enum="PB_RESULT">Outcome.</field>
-      <field type="uint8_t" name="detail">Result detail (pbStatus_t for CONFIG_INVALID, app reason for UNSAFE), 0 otherwise.</field>
+      <field type="uint8_t" name="detail">Result detail (PB_LAW_STATUS or PB_APP_CHECK for CONFIG_INVALID, PB_FAILSAFE reason for UNSAFE), 0 otherwise.</field>
       <field type="uint8_t" name="state" enum="PB_STATE">Drone state after the command.</field>
       <field type="uint8_t" name="command_seq">MAVLink sequence number of the command packet answered.</field>
     </message>
@@ -129,7 +185,7 @@
       <field type="uint8_t" name="state" enum="PB_STATE">Mission state.</field>
       <field type="uint8_t" name="fresh_peers">Peers younger than the peer timeout, 0..N.</field>
       <field type="uint8_t" name="beacon_loss" units="%">Beacons lost over the last second, 0..100.</field>
-      <field type="uint8_t" name="last_error">Last error code (pbStatus_t or app failsafe reason), 0 if none.</field>
+      <field type="uint8_t" name="last_error">Last error code: PB_LAW_STATUS, PB_APP_CHECK, PB_FAILSAFE or PB_APP_NOTE; 0 if none.</field>
       <field type="uint8_t" name="flags" enum="PB_AGENT_FLAG" display="bitmask">Condition bits.</field>
     </message>
     <message id="10" name="PB_CFG_CURVE">
@@ -186,10 +242,11 @@
       <field type="uint16_t" name="mission_id">Mission this part belongs to (nonzero).</field>
     </message>
     <message id="17" name="PB_CFG_TIMING">
-      <description>Mission configuration part 6/6 (since v2): high-level commander durations and speed.</description>
+      <description>Mission configuration part 6/6 (since v2; run_limit_s since v3): high-level commander durations and speed, and the longest time in RUN.</description>
       <field type="float" name="takeoff_s" units="s">Take-off duration, 0.5..10.</field>
       <field type="float" name="land_s" units="s">Landing duration, 0.5..10.</field>
       <field type="float" name="goto_speed" units="m/s">Go-to-start speed, 0.1..2.0 (duration = distance / speed, at least 1 s).</field>
+      <field type="float" name="run_limit_s" units="s">Longest time in RUN, 1..3600: the drone lands by itself after it (failsafe RUN_TIME).</field>
       <field type="uint16_t" name="mission_id">Mission this part belongs to (nonzero).</field>
     </message>
     <message id="15" name="PB_CFG_COMMIT">
@@ -202,7 +259,7 @@
       <field type="uint32_t" name="config_crc">CRC-32 the drone computed over the parts it holds.</field>
       <field type="uint16_t" name="mission_id">Mission committed.</field>
       <field type="uint8_t" name="result" enum="PB_RESULT">OK, CONFIG_INCOMPLETE, CONFIG_CHECKSUM, WRONG_MISSION or CONFIG_INVALID.</field>
-      <field type="uint8_t" name="detail">pbStatus_t code for CONFIG_INVALID, bitmask of parts held for CONFIG_INCOMPLETE.</field>
+      <field type="uint8_t" name="detail">PB_LAW_STATUS or PB_APP_CHECK code for CONFIG_INVALID, bitmask of parts held for CONFIG_INCOMPLETE.</field>
     </message>
   </messages>
 </mavlink>

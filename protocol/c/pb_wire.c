@@ -94,12 +94,31 @@ static void checkHello(const mavlink_pb_hello_t* m, pbWireVerdict_t* verdict) {
   CHECK_RANGE(m->result < PB_RESULT_ENUM_END, result);
 }
 
-static void checkBeacon(const mavlink_pb_beacon_t* m, pbWireVerdict_t* verdict) {
+/* PB_STATE has a gap (8 is not a state): a range check would let it through. */
+static int32_t stateKnown(uint8_t state) {
+  switch (state) {
+    case PB_STATE_IDLE:
+    case PB_STATE_CONFIGURED:
+    case PB_STATE_TAKEOFF:
+    case PB_STATE_HOVER:
+    case PB_STATE_GOTO_START:
+    case PB_STATE_HOLD:
+    case PB_STATE_RUN:
+    case PB_STATE_LANDING:
+    case PB_STATE_ABORT:
+      return 1;
+    default:
+      return 0;
+  }
+}
+
+/* sysId: the header's system id; a beacon's sender index must be sysId - 1. */
+static void checkBeacon(const mavlink_pb_beacon_t* m, uint8_t sysId, pbWireVerdict_t* verdict) {
   CHECK_FINITE(m, curve_phase);
   CHECK_RANGE(m->curve_phase >= 0.0f && m->curve_phase <= PB_WIRE_TWO_PI, curve_phase);
   CHECK_RANGE(m->mission_id != 0u, mission_id);
-  CHECK_RANGE(m->sender < PB_MAX_AGENTS, sender);
-  CHECK_RANGE(m->state < PB_STATE_ENUM_END, state);
+  CHECK_RANGE(m->sender < PB_MAX_AGENTS && (uint32_t)m->sender + 1u == (uint32_t)sysId, sender);
+  CHECK_RANGE(stateKnown(m->state), state);
   CHECK_RANGE((m->flags & (uint8_t)~PB_WIRE_AGENT_FLAG_MASK) == 0u, flags);
 }
 
@@ -111,7 +130,7 @@ static void checkCommand(const mavlink_pb_command_t* m, pbWireVerdict_t* verdict
 static void checkCommandAck(const mavlink_pb_command_ack_t* m, pbWireVerdict_t* verdict) {
   CHECK_RANGE(m->command >= PB_CMD_TAKEOFF && m->command < PB_CMD_ENUM_END, command);
   CHECK_RANGE(m->result < PB_RESULT_ENUM_END, result);
-  CHECK_RANGE(m->state < PB_STATE_ENUM_END, state);
+  CHECK_RANGE(stateKnown(m->state), state);
 }
 
 static void checkStatus(const mavlink_pb_status_t* m, pbWireVerdict_t* verdict) {
@@ -120,7 +139,7 @@ static void checkStatus(const mavlink_pb_status_t* m, pbWireVerdict_t* verdict) 
   CHECK_FINITE(m, e_norm);
   CHECK_RANGE(m->curve_phase >= 0.0f && m->curve_phase <= PB_WIRE_TWO_PI, curve_phase);
   CHECK_RANGE(m->e_norm >= 0.0f, e_norm);
-  CHECK_RANGE(m->state < PB_STATE_ENUM_END, state);
+  CHECK_RANGE(stateKnown(m->state), state);
   CHECK_RANGE(m->fresh_peers <= PB_MAX_AGENTS, fresh_peers);
   CHECK_RANGE(m->beacon_loss <= 100u, beacon_loss);
   CHECK_RANGE((m->flags & (uint8_t)~PB_WIRE_AGENT_FLAG_MASK) == 0u, flags);
@@ -179,11 +198,14 @@ static void checkCfgTiming(const mavlink_pb_cfg_timing_t* m, pbWireVerdict_t* ve
   CHECK_FINITE(m, takeoff_s);
   CHECK_FINITE(m, land_s);
   CHECK_FINITE(m, goto_speed);
+  CHECK_FINITE(m, run_limit_s);
   CHECK_RANGE(m->takeoff_s >= PB_WIRE_HL_DURATION_MIN_S && m->takeoff_s <= PB_WIRE_HL_DURATION_MAX_S,
               takeoff_s);
   CHECK_RANGE(m->land_s >= PB_WIRE_HL_DURATION_MIN_S && m->land_s <= PB_WIRE_HL_DURATION_MAX_S, land_s);
   CHECK_RANGE(m->goto_speed >= PB_WIRE_GOTO_SPEED_MIN && m->goto_speed <= PB_WIRE_GOTO_SPEED_MAX,
               goto_speed);
+  CHECK_RANGE(m->run_limit_s >= PB_WIRE_RUN_LIMIT_MIN_S && m->run_limit_s <= PB_WIRE_RUN_LIMIT_MAX_S,
+              run_limit_s);
   CHECK_RANGE(m->mission_id != 0u, mission_id);
 }
 
@@ -200,7 +222,7 @@ static pbWireVerdict_t checkFields(const pbWireMessage_t* msg) {
   pbWireVerdict_t verdict = {PB_WIRE_REASON_OK, ""};
   switch (msg->msgId) {
     case MAVLINK_MSG_ID_PB_HELLO: checkHello(&msg->body.hello, &verdict); break;
-    case MAVLINK_MSG_ID_PB_BEACON: checkBeacon(&msg->body.beacon, &verdict); break;
+    case MAVLINK_MSG_ID_PB_BEACON: checkBeacon(&msg->body.beacon, msg->sysId, &verdict); break;
     case MAVLINK_MSG_ID_PB_COMMAND: checkCommand(&msg->body.command, &verdict); break;
     case MAVLINK_MSG_ID_PB_COMMAND_ACK: checkCommandAck(&msg->body.commandAck, &verdict); break;
     case MAVLINK_MSG_ID_PB_STATUS: checkStatus(&msg->body.status, &verdict); break;
@@ -508,6 +530,7 @@ int32_t pbWireConfigCommit(const pbWireConfigAssembly_t* cfg, const mavlink_pb_c
   out->takeoffDurationS = cfg->timing.takeoff_s;
   out->landDurationS = cfg->timing.land_s;
   out->gotoSpeed = cfg->timing.goto_speed;
+  out->runLimitS = cfg->timing.run_limit_s;
   return PB_RESULT_OK;
 }
 

@@ -65,6 +65,9 @@
 /** PB_CFG_TIMING range: go-to-start speed, m/s. */
 #define PB_WIRE_GOTO_SPEED_MIN 0.1f
 #define PB_WIRE_GOTO_SPEED_MAX 2.0f
+/** PB_CFG_TIMING range: longest time in RUN, s. */
+#define PB_WIRE_RUN_LIMIT_MIN_S 1.0f
+#define PB_WIRE_RUN_LIMIT_MAX_S 3600.0f
 
 /** Any one message of the protocol, decoded. */
 typedef struct {
@@ -130,6 +133,7 @@ typedef struct {
   float takeoffDurationS;      /**< s, HL take-off duration (0.5..10) */
   float landDurationS;         /**< s, HL landing duration (0.5..10) */
   float gotoSpeed;             /**< m/s, go-to-start speed (0.1..2.0) */
+  float runLimitS;             /**< s, longest time in RUN (1..3600) */
 } pbMissionConfig_t;
 
 /**

@@ -79,7 +79,7 @@ SAFETY = dict(
     battery_min_mv=3500,
 )
 START = dict(start_x=1.75, start_y=0.5, start_heading=f32(math.pi / 2), mission_id=MISSION)
-TIMING = dict(takeoff_s=3.0, land_s=2.25, goto_speed=0.75, mission_id=MISSION)
+TIMING = dict(takeoff_s=3.0, land_s=2.25, goto_speed=0.75, run_limit_s=45.5, mission_id=MISSION)
 PARTS = [
     ("PB_CFG_CURVE", CURVE),
     ("PB_CFG_LAW", LAW),
@@ -166,6 +166,7 @@ VALID = [
             takeoff_s=0.5,
             land_s=10.0,
             goto_speed=wire.GOTO_SPEED_RANGE[0],
+            run_limit_s=1.0,
             mission_id=MISSION,
         ),
         9,
@@ -174,7 +175,7 @@ VALID = [
     (
         "config_timing_fast_goto",
         "PB_CFG_TIMING",
-        dict(takeoff_s=10.0, land_s=0.5, goto_speed=2.0, mission_id=MISSION),
+        dict(takeoff_s=10.0, land_s=0.5, goto_speed=2.0, run_limit_s=3600.0, mission_id=MISSION),
         10,
         255,
     ),
@@ -255,38 +256,49 @@ def main() -> None:
         "command",
     )
     bdict = dict(VALID[2][2])
+
+    def beacon_raw(change: dict, sysid: int = bdict["sender"] + 1) -> bytes:
+        """A beacon from the system id its sender index implies, unless told otherwise."""
+        return raw("PB_BEACON", {**bdict, **change}, sysid=sysid)
+
     add(
         "beacon_nan_phase",
-        raw("PB_BEACON", {**bdict, "curve_phase": math.nan}),
+        beacon_raw({"curve_phase": math.nan}),
         "NOT_FINITE",
         "curve_phase",
     )
     add(
         "beacon_inf_phase",
-        raw("PB_BEACON", {**bdict, "curve_phase": math.inf}),
+        beacon_raw({"curve_phase": math.inf}),
         "NOT_FINITE",
         "curve_phase",
     )
     add(
         "beacon_negative_phase",
-        raw("PB_BEACON", {**bdict, "curve_phase": -0.25}),
+        beacon_raw({"curve_phase": -0.25}),
         "RANGE",
         "curve_phase",
     )
     add(
         "beacon_phase_above_two_pi",
-        raw("PB_BEACON", {**bdict, "curve_phase": 6.5}),
+        beacon_raw({"curve_phase": 6.5}),
         "RANGE",
         "curve_phase",
     )
-    add("beacon_mission_zero", raw("PB_BEACON", {**bdict, "mission_id": 0}), "RANGE", "mission_id")
-    add("beacon_sender_64", raw("PB_BEACON", {**bdict, "sender": 64}), "RANGE", "sender")
-    add("beacon_state_10", raw("PB_BEACON", {**bdict, "state": 10}), "RANGE", "state")
-    add("beacon_unknown_flag", raw("PB_BEACON", {**bdict, "flags": 16}), "RANGE", "flags")
+    add("beacon_mission_zero", beacon_raw({"mission_id": 0}), "RANGE", "mission_id")
+    add("beacon_sender_64", beacon_raw({"sender": 64}, sysid=65), "RANGE", "sender")
+    # The index in the beacon must be its sender's (system id - 1): a beacon that
+    # claims another drone's index, or comes from the ground's id, is refused.
+    add("beacon_sender_not_its_system_id", beacon_raw({}, sysid=5), "RANGE", "sender")
+    add("beacon_from_the_ground_id", beacon_raw({}, sysid=255), "RANGE", "sender")
+    add("beacon_state_10", beacon_raw({"state": 10}), "RANGE", "state")
+    add("beacon_state_8_is_no_state", beacon_raw({"state": 8}), "RANGE", "state")
+    add("beacon_unknown_flag", beacon_raw({"flags": 16}), "RANGE", "flags")
     sdict = dict(VALID[7][2])
     add("status_nan_u", raw("PB_STATUS", {**sdict, "u": math.nan}), "NOT_FINITE", "u")
     add("status_negative_e", raw("PB_STATUS", {**sdict, "e_norm": -1.0}), "RANGE", "e_norm")
     add("status_loss_101", raw("PB_STATUS", {**sdict, "beacon_loss": 101}), "RANGE", "beacon_loss")
+    add("status_state_8", raw("PB_STATUS", {**sdict, "state": 8}), "RANGE", "state")
     add("curve_inf_a", raw("PB_CFG_CURVE", {**CURVE, "a": math.inf}), "NOT_FINITE", "a")
     add("law_nan_u_max", raw("PB_CFG_LAW", {**LAW, "u_max": math.nan}), "NOT_FINITE", "u_max")
     add("flight_n_agents_0", raw("PB_CFG_FLIGHT", {**FLIGHT, "n_agents": 0}), "RANGE", "n_agents")
@@ -362,6 +374,9 @@ def main() -> None:
         ("timing_land_11", {"land_s": 11.0}, "RANGE", "land_s"),
         ("timing_goto_speed_below_0_1", {"goto_speed": below_speed}, "RANGE", "goto_speed"),
         ("timing_goto_speed_2_5", {"goto_speed": 2.5}, "RANGE", "goto_speed"),
+        ("timing_nan_run_limit", {"run_limit_s": math.nan}, "NOT_FINITE", "run_limit_s"),
+        ("timing_run_limit_0_5", {"run_limit_s": 0.5}, "RANGE", "run_limit_s"),
+        ("timing_run_limit_3601", {"run_limit_s": 3601.0}, "RANGE", "run_limit_s"),
         ("timing_mission_zero", {"mission_id": 0}, "RANGE", "mission_id"),
     ):
         add(label, raw("PB_CFG_TIMING", {**TIMING, **change}), reason, field)
@@ -412,6 +427,7 @@ def main() -> None:
         takeoffDurationS=3.0,
         landDurationS=2.25,
         gotoSpeed=0.75,
+        runLimitS=45.5,
     )
     sequences = [
         dict(

@@ -196,7 +196,7 @@ def test_that_the_codec_builds_for_the_crazyflie_without_double_math(tmp_path):
 
 
 def test_that_the_timing_part_fits_an_app_channel_frame():
-    assert protocol.frame_size("PB_CFG_TIMING") == 22
+    assert protocol.frame_size("PB_CFG_TIMING") == 26  # v3 added run_limit_s (float)
     assert protocol.CONFIG_PARTS[-1] == "PB_CFG_TIMING" and len(protocol.CONFIG_PARTS) == 6
 
 
@@ -210,10 +210,13 @@ def test_that_the_timing_part_fits_an_app_channel_frame():
         ("goto_speed", 2.01, "RANGE"),
         ("land_s", float("nan"), "NOT_FINITE"),
         ("goto_speed", float("inf"), "NOT_FINITE"),
+        ("run_limit_s", 0.99, "RANGE"),
+        ("run_limit_s", 3600.5, "RANGE"),
+        ("run_limit_s", float("nan"), "NOT_FINITE"),
     ],
 )
 def test_that_timing_outside_its_range_is_not_sent(field, value, reason):
-    fields = dict(takeoff_s=2.0, land_s=2.5, goto_speed=0.5, mission_id=1)
+    fields = dict(takeoff_s=2.0, land_s=2.5, goto_speed=0.5, run_limit_s=30.0, mission_id=1)
     fields[field] = value
     with pytest.raises(protocol.WireError) as err:
         protocol.encode("PB_CFG_TIMING", fields)

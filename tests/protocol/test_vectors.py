@@ -38,6 +38,7 @@ class MissionConfig(ctypes.Structure):
         ("takeoffDurationS", ctypes.c_float),
         ("landDurationS", ctypes.c_float),
         ("gotoSpeed", ctypes.c_float),
+        ("runLimitS", ctypes.c_float),
     ]
 
 
@@ -183,6 +184,7 @@ def test_that_the_drone_assembles_only_a_complete_unmixed_config(config_sequence
         takeoffDurationS=out.takeoffDurationS,
         landDurationS=out.landDurationS,
         gotoSpeed=out.gotoSpeed,
+        runLimitS=out.runLimitS,
     )
     assert got == want
 
@@ -200,7 +202,7 @@ def test_that_the_timing_part_has_valid_and_invalid_vectors():
     timing = [v for v in doc["valid"] if v["message"] == "PB_CFG_TIMING"]
     assert len(timing) >= 2
     refused = {(v["reason"], v["field"]) for v in doc["invalid"] if v["name"].startswith("timing_")}
-    for field in ("takeoff_s", "land_s", "goto_speed"):
+    for field in ("takeoff_s", "land_s", "goto_speed", "run_limit_s"):
         assert ("RANGE", field) in refused and ("NOT_FINITE", field) in refused
 
 

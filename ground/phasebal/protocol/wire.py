@@ -47,6 +47,8 @@ TWO_PI_F32: float = _f32(2 * math.pi)
 #: take-off and landing durations (s), go-to-start speed (m/s).
 HL_DURATION_RANGE_S: tuple[float, float] = (_f32(0.5), _f32(10.0))
 GOTO_SPEED_RANGE: tuple[float, float] = (_f32(0.1), _f32(2.0))
+#: PB_CFG_TIMING run_limit_s range as float32 (pb_wire.h PB_WIRE_RUN_LIMIT_*), s.
+RUN_LIMIT_RANGE_S: tuple[float, float] = (_f32(1.0), _f32(3600.0))
 
 
 def _entries(enum_name: str, prefix: str) -> dict[str, int]:
@@ -157,8 +159,12 @@ def _crc16(frame: bytes, crc_extra: int) -> int:
     return crc.crc
 
 
-def _check_fields(name: str, f: Mapping[str, Any]) -> tuple[int, str]:
-    """The field rules of ``protocol/c/pb_wire.c`` (first offending field wins)."""
+def _check_fields(name: str, f: Mapping[str, Any], system_id: int) -> tuple[int, str]:
+    """The field rules of ``protocol/c/pb_wire.c`` (first offending field wins).
+
+    ``system_id`` is the frame header's: a beacon's sender must be it minus 1.
+    """
+    states = State._value2member_map_  # PB_STATE has a gap (8): a range is not enough
 
     def finite(*names: str) -> str | None:
         for n in names:
@@ -187,8 +193,8 @@ def _check_fields(name: str, f: Mapping[str, Any]) -> tuple[int, str]:
         return first(
             (phase_ok(f["curve_phase"]), "curve_phase"),
             (f["mission_id"] != 0, "mission_id"),
-            (f["sender"] < MAX_AGENTS, "sender"),
-            (f["state"] < len(State), "state"),
+            (f["sender"] < MAX_AGENTS and f["sender"] + 1 == system_id, "sender"),
+            (f["state"] in states, "state"),
             (f["flags"] & ~AGENT_FLAG_MASK == 0, "flags"),
         )
     if name == "PB_COMMAND":
@@ -199,7 +205,7 @@ def _check_fields(name: str, f: Mapping[str, Any]) -> tuple[int, str]:
         return first(
             (f["command"] in Command.__members__.values(), "command"),
             (f["result"] < len(Result), "result"),
-            (f["state"] < len(State), "state"),
+            (f["state"] in states, "state"),
         )
     if name == "PB_STATUS":
         if (bad := finite("curve_phase", "u", "e_norm")) is not None:
@@ -207,7 +213,7 @@ def _check_fields(name: str, f: Mapping[str, Any]) -> tuple[int, str]:
         return first(
             (phase_ok(f["curve_phase"]), "curve_phase"),
             (f["e_norm"] >= 0.0, "e_norm"),
-            (f["state"] < len(State), "state"),
+            (f["state"] in states, "state"),
             (f["fresh_peers"] <= MAX_AGENTS, "fresh_peers"),
             (f["beacon_loss"] <= 100, "beacon_loss"),
             (f["flags"] & ~AGENT_FLAG_MASK == 0, "flags"),
@@ -217,17 +223,19 @@ def _check_fields(name: str, f: Mapping[str, Any]) -> tuple[int, str]:
         "PB_CFG_LAW": ("kc", "k", "delta", "speed", "u_max"),
         "PB_CFG_FLIGHT": ("height", "rate_hz", "peer_timeout_s"),
         "PB_CFG_START": ("start_x", "start_y", "start_heading"),
-        "PB_CFG_TIMING": ("takeoff_s", "land_s", "goto_speed"),
+        "PB_CFG_TIMING": ("takeoff_s", "land_s", "goto_speed", "run_limit_s"),
     }
     if name in floats:
         if (bad := finite(*floats[name])) is not None:
             return Reason.NOT_FINITE, bad
         if name == "PB_CFG_TIMING":
             (dlo, dhi), (vlo, vhi) = HL_DURATION_RANGE_S, GOTO_SPEED_RANGE
+            rlo, rhi = RUN_LIMIT_RANGE_S
             return first(
                 (dlo <= f["takeoff_s"] <= dhi, "takeoff_s"),
                 (dlo <= f["land_s"] <= dhi, "land_s"),
                 (vlo <= f["goto_speed"] <= vhi, "goto_speed"),
+                (rlo <= f["run_limit_s"] <= rhi, "run_limit_s"),
                 (f["mission_id"] != 0, "mission_id"),
             )
         if name != "PB_CFG_FLIGHT":
@@ -277,7 +285,7 @@ def _parse(data: bytes) -> tuple[int, str, Packet | None]:
     values = cls.unpacker.unpack(data[HEADER_LEN:-2])
     fields = dict(zip(cls.ordered_fieldnames, values, strict=True))
     packet = Packet(cls.msgname, cls.id, data[2], data[3], data[4], fields)
-    reason, bad = _check_fields(cls.msgname, fields)
+    reason, bad = _check_fields(cls.msgname, fields, data[3])
     return reason, bad, packet
 
 
@@ -322,7 +330,7 @@ def encode(
         raise WireError(Reason.RANGE, "", str(err)) from err
     # Check what will cross the air (floats rounded to float32), as the drone will.
     sent = dict(zip(cls.ordered_fieldnames, cls.unpacker.unpack(payload), strict=True))
-    reason, bad = _check_fields(name, sent)
+    reason, bad = _check_fields(name, sent, system_id)
     if reason == Reason.VERSION:
         raise VersionMismatchError(PROTOCOL_VERSION, sent[bad], bad)
     if reason != Reason.OK:
@@ -389,7 +397,9 @@ class MissionConfig:
     Arena box (m, world frame), timeouts (s), tube margin (m) and battery
     threshold (V) are rounded to mm, ms and mV on the wire. ``takeoff_s`` and
     ``land_s`` (s, 0.5..10) are the high-level take-off and landing durations,
-    ``goto_speed`` (m/s, 0.1..2.0) the go-to-start speed (PB_CFG_TIMING).
+    ``goto_speed`` (m/s, 0.1..2.0) the go-to-start speed, ``run_limit_s`` (s,
+    1..3600) the longest time in RUN, after which the drone lands by itself
+    (PB_CFG_TIMING).
     """
 
     mission_id: int
@@ -407,6 +417,7 @@ class MissionConfig:
     takeoff_s: float = 2.0
     land_s: float = 2.5
     goto_speed: float = 0.5
+    run_limit_s: float = 600.0
 
 
 def config_parts(cfg: MissionConfig) -> list[tuple[str, dict[str, Any]]]:
@@ -484,6 +495,7 @@ def config_parts(cfg: MissionConfig) -> list[tuple[str, dict[str, Any]]]:
                 takeoff_s=cfg.takeoff_s,
                 land_s=cfg.land_s,
                 goto_speed=cfg.goto_speed,
+                run_limit_s=cfg.run_limit_s,
                 mission_id=mid,
             ),
         ),

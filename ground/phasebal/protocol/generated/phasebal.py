@@ -361,10 +361,10 @@ enums: Dict[str, Enum] = {}
 # PB_PROTOCOL
 enums["PB_PROTOCOL"] = Enum()
 enums["PB_PROTOCOL"].bitmask = False
-PB_PROTOCOL_VERSION = 2
-enums["PB_PROTOCOL"][2] = EnumEntry("PB_PROTOCOL_VERSION", """Version of this definition; drone and ground must agree. v2 added PB_CFG_TIMING.""")
-PB_PROTOCOL_ENUM_END = 3
-enums["PB_PROTOCOL"][3] = EnumEntry("PB_PROTOCOL_ENUM_END", """""")
+PB_PROTOCOL_VERSION = 3
+enums["PB_PROTOCOL"][3] = EnumEntry("PB_PROTOCOL_VERSION", """Version of this definition; drone and ground must agree. v2 added PB_CFG_TIMING; v3 the run limit, the beacon's sender rule, the app's error codes and the app's state names.""")
+PB_PROTOCOL_ENUM_END = 4
+enums["PB_PROTOCOL"][4] = EnumEntry("PB_PROTOCOL_ENUM_END", """""")
 
 # PB_ROLE
 enums["PB_ROLE"] = Enum()
@@ -380,25 +380,23 @@ enums["PB_ROLE"][3] = EnumEntry("PB_ROLE_ENUM_END", """""")
 enums["PB_STATE"] = Enum()
 enums["PB_STATE"].bitmask = False
 PB_STATE_IDLE = 0
-enums["PB_STATE"][0] = EnumEntry("PB_STATE_IDLE", """On the ground, no accepted mission.""")
+enums["PB_STATE"][0] = EnumEntry("PB_STATE_IDLE", """On the ground, no accepted mission (also after every landing).""")
 PB_STATE_CONFIGURED = 1
 enums["PB_STATE"][1] = EnumEntry("PB_STATE_CONFIGURED", """On the ground, mission accepted.""")
-PB_STATE_TAKING_OFF = 2
-enums["PB_STATE"][2] = EnumEntry("PB_STATE_TAKING_OFF", """High-level takeoff to the mission height.""")
-PB_STATE_HOVERING = 3
-enums["PB_STATE"][3] = EnumEntry("PB_STATE_HOVERING", """Holding position at height.""")
-PB_STATE_GOING_TO_START = 4
-enums["PB_STATE"][4] = EnumEntry("PB_STATE_GOING_TO_START", """High-level go-to the start pose.""")
-PB_STATE_AT_START = 5
-enums["PB_STATE"][5] = EnumEntry("PB_STATE_AT_START", """Holding the start pose, ready to start.""")
-PB_STATE_FLYING = 6
-enums["PB_STATE"][6] = EnumEntry("PB_STATE_FLYING", """Phase law running.""")
+PB_STATE_TAKEOFF = 2
+enums["PB_STATE"][2] = EnumEntry("PB_STATE_TAKEOFF", """High-level take-off to the mission height.""")
+PB_STATE_HOVER = 3
+enums["PB_STATE"][3] = EnumEntry("PB_STATE_HOVER", """Holding position at height after the take-off.""")
+PB_STATE_GOTO_START = 4
+enums["PB_STATE"][4] = EnumEntry("PB_STATE_GOTO_START", """High-level go-to the start pose.""")
+PB_STATE_HOLD = 5
+enums["PB_STATE"][5] = EnumEntry("PB_STATE_HOLD", """Holding the start pose, ready to start.""")
+PB_STATE_RUN = 6
+enums["PB_STATE"][6] = EnumEntry("PB_STATE_RUN", """Phase law running.""")
 PB_STATE_LANDING = 7
 enums["PB_STATE"][7] = EnumEntry("PB_STATE_LANDING", """High-level landing on command.""")
-PB_STATE_LANDED = 8
-enums["PB_STATE"][8] = EnumEntry("PB_STATE_LANDED", """Landed after a mission.""")
-PB_STATE_ABORTED = 9
-enums["PB_STATE"][9] = EnumEntry("PB_STATE_ABORTED", """Failsafe landing or motors stopped; see last_error.""")
+PB_STATE_ABORT = 9
+enums["PB_STATE"][9] = EnumEntry("PB_STATE_ABORT", """Failsafe landing, or motors stopped by the supervisor; see last_error.""")
 PB_STATE_ENUM_END = 10
 enums["PB_STATE"][10] = EnumEntry("PB_STATE_ENUM_END", """""")
 
@@ -448,15 +446,129 @@ enums["PB_RESULT"][3] = EnumEntry("PB_RESULT_CONFIG_INCOMPLETE", """Commit befor
 PB_RESULT_CONFIG_CHECKSUM = 4
 enums["PB_RESULT"][4] = EnumEntry("PB_RESULT_CONFIG_CHECKSUM", """Configuration CRC-32 differs from the commit's.""")
 PB_RESULT_CONFIG_INVALID = 5
-enums["PB_RESULT"][5] = EnumEntry("PB_RESULT_CONFIG_INVALID", """The law refused the configuration; detail is the pbStatus_t code.""")
+enums["PB_RESULT"][5] = EnumEntry("PB_RESULT_CONFIG_INVALID", """The drone refused the configuration; detail is the PB_LAW_STATUS or PB_APP_CHECK code.""")
 PB_RESULT_NOT_CONFIGURED = 6
 enums["PB_RESULT"][6] = EnumEntry("PB_RESULT_NOT_CONFIGURED", """Command needs an accepted mission.""")
 PB_RESULT_WRONG_STATE = 7
 enums["PB_RESULT"][7] = EnumEntry("PB_RESULT_WRONG_STATE", """Command not allowed in the current state.""")
 PB_RESULT_UNSAFE = 8
-enums["PB_RESULT"][8] = EnumEntry("PB_RESULT_UNSAFE", """A safety check refused it (battery, MoCap, arena); detail says which.""")
+enums["PB_RESULT"][8] = EnumEntry("PB_RESULT_UNSAFE", """A safety check refused it (battery, MoCap, arena, supervisor); detail is the PB_FAILSAFE code.""")
 PB_RESULT_ENUM_END = 9
 enums["PB_RESULT"][9] = EnumEntry("PB_RESULT_ENUM_END", """""")
+
+# PB_LAW_STATUS
+enums["PB_LAW_STATUS"] = Enum()
+enums["PB_LAW_STATUS"].bitmask = False
+PB_LAW_STATUS_OK = 0
+enums["PB_LAW_STATUS"][0] = EnumEntry("PB_LAW_STATUS_OK", """No error.""")
+PB_LAW_STATUS_CURVE_KIND = 1
+enums["PB_LAW_STATUS"][1] = EnumEntry("PB_LAW_STATUS_CURVE_KIND", """curve.kind: unknown curve kind.""")
+PB_LAW_STATUS_CURVE_DIRECTION = 2
+enums["PB_LAW_STATUS"][2] = EnumEntry("PB_LAW_STATUS_CURVE_DIRECTION", """curve.direction: unknown direction.""")
+PB_LAW_STATUS_CURVE_A = 3
+enums["PB_LAW_STATUS"][3] = EnumEntry("PB_LAW_STATUS_CURVE_A", """curve.a: semi-axis a not finite, not positive, or b/a outside 0.1..10.""")
+PB_LAW_STATUS_CURVE_B = 4
+enums["PB_LAW_STATUS"][4] = EnumEntry("PB_LAW_STATUS_CURVE_B", """curve.b: semi-axis b not finite, not positive, b/a outside 0.1..10, or not a for a circle.""")
+PB_LAW_STATUS_CURVE_CENTER = 5
+enums["PB_LAW_STATUS"][5] = EnumEntry("PB_LAW_STATUS_CURVE_CENTER", """curve.center: not finite or more than 1000 m from the origin.""")
+PB_LAW_STATUS_CURVE_ROTATION = 6
+enums["PB_LAW_STATUS"][6] = EnumEntry("PB_LAW_STATUS_CURVE_ROTATION", """curve.rotation_deg: not finite or above 1000 rad in magnitude.""")
+PB_LAW_STATUS_KC = 7
+enums["PB_LAW_STATUS"][7] = EnumEntry("PB_LAW_STATUS_KC", """law.Kc: barrier gain not finite or not positive.""")
+PB_LAW_STATUS_K = 8
+enums["PB_LAW_STATUS"][8] = EnumEntry("PB_LAW_STATUS_K", """law.K: coupling gain not finite.""")
+PB_LAW_STATUS_DELTA = 9
+enums["PB_LAW_STATUS"][9] = EnumEntry("PB_LAW_STATUS_DELTA", """law.delta: tube half-width not finite or not positive.""")
+PB_LAW_STATUS_SPEED = 10
+enums["PB_LAW_STATUS"][10] = EnumEntry("PB_LAW_STATUS_SPEED", """law.speed: not finite or not positive.""")
+PB_LAW_STATUS_U_MAX = 11
+enums["PB_LAW_STATUS"][11] = EnumEntry("PB_LAW_STATUS_U_MAX", """law.u_max: not finite or below speed times the largest curvature.""")
+PB_LAW_STATUS_RATE = 12
+enums["PB_LAW_STATUS"][12] = EnumEntry("PB_LAW_STATUS_RATE", """law.rate_hz: not finite, not positive or above 1000 Hz.""")
+PB_LAW_STATUS_N_AGENTS = 13
+enums["PB_LAW_STATUS"][13] = EnumEntry("PB_LAW_STATUS_N_AGENTS", """agents: swarm size outside 1..64.""")
+PB_LAW_STATUS_HARMONICS = 14
+enums["PB_LAW_STATUS"][14] = EnumEntry("PB_LAW_STATUS_HARMONICS", """law.harmonics: neither splay nor 0..32.""")
+PB_LAW_STATUS_PEER_TIMEOUT = 15
+enums["PB_LAW_STATUS"][15] = EnumEntry("PB_LAW_STATUS_PEER_TIMEOUT", """law.peer_timeout_s: not finite or not positive.""")
+PB_LAW_STATUS_SAMPLED_CORRECTION = 16
+enums["PB_LAW_STATUS"][16] = EnumEntry("PB_LAW_STATUS_SAMPLED_CORRECTION", """law.sampled_correction: neither 0 nor 1.""")
+PB_LAW_STATUS_NULL = 32
+enums["PB_LAW_STATUS"][32] = EnumEntry("PB_LAW_STATUS_NULL", """A required pointer argument was NULL.""")
+PB_LAW_STATUS_POSE = 33
+enums["PB_LAW_STATUS"][33] = EnumEntry("PB_LAW_STATUS_POSE", """Step input: pose not finite or beyond 10000.""")
+PB_LAW_STATUS_U_APPLIED = 34
+enums["PB_LAW_STATUS"][34] = EnumEntry("PB_LAW_STATUS_U_APPLIED", """Step input: applied turn rate not finite.""")
+PB_LAW_STATUS_PEER_COUNT = 35
+enums["PB_LAW_STATUS"][35] = EnumEntry("PB_LAW_STATUS_PEER_COUNT", """Step input: peer count outside 0..64.""")
+PB_LAW_STATUS_NOT_CONFIGURED = 36
+enums["PB_LAW_STATUS"][36] = EnumEntry("PB_LAW_STATUS_NOT_CONFIGURED", """The law has no valid configuration yet.""")
+PB_LAW_STATUS_ENUM_END = 37
+enums["PB_LAW_STATUS"][37] = EnumEntry("PB_LAW_STATUS_ENUM_END", """""")
+
+# PB_APP_CHECK
+enums["PB_APP_CHECK"] = Enum()
+enums["PB_APP_CHECK"].bitmask = False
+PB_APP_CHECK_RATE_LOW = 64
+enums["PB_APP_CHECK"][64] = EnumEntry("PB_APP_CHECK_RATE_LOW", """law.rate_hz below 50 Hz: setpoints would be more than 20 ms apart.""")
+PB_APP_CHECK_AGENT_INDEX = 65
+enums["PB_APP_CHECK"][65] = EnumEntry("PB_APP_CHECK_AGENT_INDEX", """Agent index not below the swarm size.""")
+PB_APP_CHECK_HEIGHT = 66
+enums["PB_APP_CHECK"][66] = EnumEntry("PB_APP_CHECK_HEIGHT", """flight.height_m outside the arena box or below 0.2 m.""")
+PB_APP_CHECK_HEADING_MODE = 67
+enums["PB_APP_CHECK"][67] = EnumEntry("PB_APP_CHECK_HEADING_MODE", """law.heading_mode neither yaw nor virtual.""")
+PB_APP_CHECK_ARENA = 68
+enums["PB_APP_CHECK"][68] = EnumEntry("PB_APP_CHECK_ARENA", """safety.arena_min/arena_max: box empty or not finite.""")
+PB_APP_CHECK_START_ARENA = 69
+enums["PB_APP_CHECK"][69] = EnumEntry("PB_APP_CHECK_START_ARENA", """Start position outside the arena box.""")
+PB_APP_CHECK_START_TUBE = 70
+enums["PB_APP_CHECK"][70] = EnumEntry("PB_APP_CHECK_START_TUBE", """Start pose not inside the tube (|e| < delta).""")
+PB_APP_CHECK_LIMITS = 71
+enums["PB_APP_CHECK"][71] = EnumEntry("PB_APP_CHECK_LIMITS", """A timeout, margin, battery or time limit not finite or not positive.""")
+PB_APP_CHECK_LAG = 72
+enums["PB_APP_CHECK"][72] = EnumEntry("PB_APP_CHECK_LAG", """phasebal.velLag or phasebal.yawLag outside [0, 1] s (a stored value from before the check): write a valid value.""")
+PB_APP_CHECK_ENUM_END = 73
+enums["PB_APP_CHECK"][73] = EnumEntry("PB_APP_CHECK_ENUM_END", """""")
+
+# PB_FAILSAFE
+enums["PB_FAILSAFE"] = Enum()
+enums["PB_FAILSAFE"].bitmask = False
+PB_FAILSAFE_MOCAP = 80
+enums["PB_FAILSAFE"][80] = EnumEntry("PB_FAILSAFE_MOCAP", """MoCap pose older than safety.mocap_timeout_s (in RUN: first a hover hold) and then older than twice that: lands.""")
+PB_FAILSAFE_HEARTBEAT = 81
+enums["PB_FAILSAFE"][81] = EnumEntry("PB_FAILSAFE_HEARTBEAT", """Ground heartbeat older than safety.heartbeat_timeout_s: lands.""")
+PB_FAILSAFE_TUBE = 82
+enums["PB_FAILSAFE"][82] = EnumEntry("PB_FAILSAFE_TUBE", """In RUN, |e| of the current step at or beyond delta + safety.tube_margin_m: lands.""")
+PB_FAILSAFE_ARENA_EXIT = 83
+enums["PB_FAILSAFE"][83] = EnumEntry("PB_FAILSAFE_ARENA_EXIT", """Estimate outside the arena box: lands.""")
+PB_FAILSAFE_BATTERY = 84
+enums["PB_FAILSAFE"][84] = EnumEntry("PB_FAILSAFE_BATTERY", """Battery: filtered voltage below safety.battery_min_v for 2 s, or the firmware's low-battery state: lands (and refuses take-off).""")
+PB_FAILSAFE_ABORT = 85
+enums["PB_FAILSAFE"][85] = EnumEntry("PB_FAILSAFE_ABORT", """Abort command (PB_CMD_ABORT or the param phasebal.abort): lands from any state.""")
+PB_FAILSAFE_TUMBLED = 87
+enums["PB_FAILSAFE"][87] = EnumEntry("PB_FAILSAFE_TUMBLED", """The supervisor reports the drone tumbled: motors stopped by the firmware.""")
+PB_FAILSAFE_LAW_STEP = 89
+enums["PB_FAILSAFE"][89] = EnumEntry("PB_FAILSAFE_LAW_STEP", """The law refused a step input (the console names it): lands.""")
+PB_FAILSAFE_HL = 90
+enums["PB_FAILSAFE"][90] = EnumEntry("PB_FAILSAFE_HL", """The high-level commander refused a call: a refused take-off stays on the ground, a refused go-to lands.""")
+PB_FAILSAFE_RUN_TIME = 91
+enums["PB_FAILSAFE"][91] = EnumEntry("PB_FAILSAFE_RUN_TIME", """Longer in RUN than the mission's run limit (flight.maneuver_s plus a margin), as when the ground died with heartbeats off: lands.""")
+PB_FAILSAFE_SETPOINT = 92
+enums["PB_FAILSAFE"][92] = EnumEntry("PB_FAILSAFE_SETPOINT", """A setpoint was not finite or out of range: it is not sent; lands from the last good one.""")
+PB_FAILSAFE_CANNOT_FLY = 93
+enums["PB_FAILSAFE"][93] = EnumEntry("PB_FAILSAFE_CANNOT_FLY", """The supervisor does not let the drone fly (locked, crashed, not armed): motors stopped by the firmware; refuses take-off.""")
+PB_FAILSAFE_ENUM_END = 94
+enums["PB_FAILSAFE"][94] = EnumEntry("PB_FAILSAFE_ENUM_END", """""")
+
+# PB_APP_NOTE
+enums["PB_APP_NOTE"] = Enum()
+enums["PB_APP_NOTE"].bitmask = False
+PB_APP_NOTE_PEER_SILENT = 86
+enums["PB_APP_NOTE"][86] = EnumEntry("PB_APP_NOTE_PEER_SILENT", """A peer fell silent: it leaves the coupling sum after law.peer_timeout_s; the drone keeps flying its curve.""")
+PB_APP_NOTE_VERSION = 88
+enums["PB_APP_NOTE"][88] = EnumEntry("PB_APP_NOTE_VERSION", """A message of another protocol version was refused.""")
+PB_APP_NOTE_ENUM_END = 89
+enums["PB_APP_NOTE"][89] = EnumEntry("PB_APP_NOTE_ENUM_END", """""")
 
 # PB_WIRE_REASON
 enums["PB_WIRE_REASON"] = Enum()
@@ -569,7 +681,9 @@ class MAVLink_pb_beacon_message(MAVLink_message):
     """
     Phase beacon, P2P broadcast by every flying drone at 20 Hz or more
     in its slot. The MAVLink sequence number counts beacons (beacon
-    loss).
+    loss). Since v3 the header's system id must be sender + 1 (RANGE
+    on sender otherwise): a beacon whose index does not match its
+    sender is refused.
     """
 
     id = MAVLINK_MSG_ID_PB_BEACON
@@ -965,28 +1079,29 @@ setattr(MAVLink_pb_cfg_start_message, "name", mavlink_msg_deprecated_name_proper
 
 class MAVLink_pb_cfg_timing_message(MAVLink_message):
     """
-    Mission configuration part 6/6 (since v2): high-level commander
-    durations and speed.
+    Mission configuration part 6/6 (since v2; run_limit_s since v3):
+    high-level commander durations and speed, and the longest time in
+    RUN.
     """
 
     id = MAVLINK_MSG_ID_PB_CFG_TIMING
     msgname = "PB_CFG_TIMING"
-    fieldnames = ["takeoff_s", "land_s", "goto_speed", "mission_id"]
-    ordered_fieldnames = ["takeoff_s", "land_s", "goto_speed", "mission_id"]
-    fieldtypes = ["float", "float", "float", "uint16_t"]
+    fieldnames = ["takeoff_s", "land_s", "goto_speed", "run_limit_s", "mission_id"]
+    ordered_fieldnames = ["takeoff_s", "land_s", "goto_speed", "run_limit_s", "mission_id"]
+    fieldtypes = ["float", "float", "float", "float", "uint16_t"]
     fielddisplays_by_name: Dict[str, str] = {}
     fieldenums_by_name: Dict[str, str] = {}
-    fieldunits_by_name: Dict[str, str] = {"takeoff_s": "s", "land_s": "s", "goto_speed": "m/s"}
-    native_format = bytearray(b"<fffH")
-    orders = [0, 1, 2, 3]
-    lengths = [1, 1, 1, 1]
-    array_lengths = [0, 0, 0, 0]
-    crc_extra = 58
-    unpacker = struct.Struct("<fffH")
+    fieldunits_by_name: Dict[str, str] = {"takeoff_s": "s", "land_s": "s", "goto_speed": "m/s", "run_limit_s": "s"}
+    native_format = bytearray(b"<ffffH")
+    orders = [0, 1, 2, 3, 4]
+    lengths = [1, 1, 1, 1, 1]
+    array_lengths = [0, 0, 0, 0, 0]
+    crc_extra = 194
+    unpacker = struct.Struct("<ffffH")
     instance_field = None
     instance_offset = -1
 
-    def __init__(self, takeoff_s: float, land_s: float, goto_speed: float, mission_id: int):
+    def __init__(self, takeoff_s: float, land_s: float, goto_speed: float, run_limit_s: float, mission_id: int):
         MAVLink_message.__init__(self, MAVLink_pb_cfg_timing_message.id, MAVLink_pb_cfg_timing_message.msgname)
         self._fieldnames = MAVLink_pb_cfg_timing_message.fieldnames
         self._instance_field = MAVLink_pb_cfg_timing_message.instance_field
@@ -994,10 +1109,11 @@ class MAVLink_pb_cfg_timing_message(MAVLink_message):
         self.takeoff_s = takeoff_s
         self.land_s = land_s
         self.goto_speed = goto_speed
+        self.run_limit_s = run_limit_s
         self.mission_id = mission_id
 
     def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
-        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.takeoff_s, self.land_s, self.goto_speed, self.mission_id), force_mavlink1=force_mavlink1)
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.takeoff_s, self.land_s, self.goto_speed, self.run_limit_s, self.mission_id), force_mavlink1=force_mavlink1)
 
 
 # Define name on the class for backwards compatibility (it is now msgname).
@@ -1530,11 +1646,13 @@ class MAVLink(object):
         """
         Phase beacon, P2P broadcast by every flying drone at 20 Hz or more in
         its slot. The MAVLink sequence number counts beacons (beacon
-        loss).
+        loss). Since v3 the header's system id must be sender + 1
+        (RANGE on sender otherwise): a beacon whose index does not
+        match its sender is refused.
 
         curve_phase               : Sender's curve phase at its measured pose, [0, 2 pi]. [rad] (type:float)
         mission_id                : Mission the sender flies; beacons of other missions are ignored. (type:uint16_t)
-        sender                    : Sender's agent index, 0..N-1. (type:uint8_t)
+        sender                    : Sender's agent index, 0..N-1; equals the header's system id - 1. (type:uint8_t)
         state                     : Sender's mission state. (type:uint8_t, values:PB_STATE)
         flags                     : Sender's condition bits. (type:uint8_t, values:PB_AGENT_FLAG)
 
@@ -1545,11 +1663,13 @@ class MAVLink(object):
         """
         Phase beacon, P2P broadcast by every flying drone at 20 Hz or more in
         its slot. The MAVLink sequence number counts beacons (beacon
-        loss).
+        loss). Since v3 the header's system id must be sender + 1
+        (RANGE on sender otherwise): a beacon whose index does not
+        match its sender is refused.
 
         curve_phase               : Sender's curve phase at its measured pose, [0, 2 pi]. [rad] (type:float)
         mission_id                : Mission the sender flies; beacons of other missions are ignored. (type:uint16_t)
-        sender                    : Sender's agent index, 0..N-1. (type:uint8_t)
+        sender                    : Sender's agent index, 0..N-1; equals the header's system id - 1. (type:uint8_t)
         state                     : Sender's mission state. (type:uint8_t, values:PB_STATE)
         flags                     : Sender's condition bits. (type:uint8_t, values:PB_AGENT_FLAG)
 
@@ -1585,7 +1705,7 @@ class MAVLink(object):
         mission_id                : Drone's accepted mission (0 if none). (type:uint16_t)
         command                   : Command being answered. (type:uint8_t, values:PB_CMD)
         result                    : Outcome. (type:uint8_t, values:PB_RESULT)
-        detail                    : Result detail (pbStatus_t for CONFIG_INVALID, app reason for UNSAFE), 0 otherwise. (type:uint8_t)
+        detail                    : Result detail (PB_LAW_STATUS or PB_APP_CHECK for CONFIG_INVALID, PB_FAILSAFE reason for UNSAFE), 0 otherwise. (type:uint8_t)
         state                     : Drone state after the command. (type:uint8_t, values:PB_STATE)
         command_seq               : MAVLink sequence number of the command packet answered. (type:uint8_t)
 
@@ -1599,7 +1719,7 @@ class MAVLink(object):
         mission_id                : Drone's accepted mission (0 if none). (type:uint16_t)
         command                   : Command being answered. (type:uint8_t, values:PB_CMD)
         result                    : Outcome. (type:uint8_t, values:PB_RESULT)
-        detail                    : Result detail (pbStatus_t for CONFIG_INVALID, app reason for UNSAFE), 0 otherwise. (type:uint8_t)
+        detail                    : Result detail (PB_LAW_STATUS or PB_APP_CHECK for CONFIG_INVALID, PB_FAILSAFE reason for UNSAFE), 0 otherwise. (type:uint8_t)
         state                     : Drone state after the command. (type:uint8_t, values:PB_STATE)
         command_seq               : MAVLink sequence number of the command packet answered. (type:uint8_t)
 
@@ -1618,7 +1738,7 @@ class MAVLink(object):
         state                     : Mission state. (type:uint8_t, values:PB_STATE)
         fresh_peers               : Peers younger than the peer timeout, 0..N. (type:uint8_t)
         beacon_loss               : Beacons lost over the last second, 0..100. [%] (type:uint8_t)
-        last_error                : Last error code (pbStatus_t or app failsafe reason), 0 if none. (type:uint8_t)
+        last_error                : Last error code: PB_LAW_STATUS, PB_APP_CHECK, PB_FAILSAFE or PB_APP_NOTE; 0 if none. (type:uint8_t)
         flags                     : Condition bits. (type:uint8_t, values:PB_AGENT_FLAG)
 
         """
@@ -1636,7 +1756,7 @@ class MAVLink(object):
         state                     : Mission state. (type:uint8_t, values:PB_STATE)
         fresh_peers               : Peers younger than the peer timeout, 0..N. (type:uint8_t)
         beacon_loss               : Beacons lost over the last second, 0..100. [%] (type:uint8_t)
-        last_error                : Last error code (pbStatus_t or app failsafe reason), 0 if none. (type:uint8_t)
+        last_error                : Last error code: PB_LAW_STATUS, PB_APP_CHECK, PB_FAILSAFE or PB_APP_NOTE; 0 if none. (type:uint8_t)
         flags                     : Condition bits. (type:uint8_t, values:PB_AGENT_FLAG)
 
         """
@@ -1798,31 +1918,35 @@ class MAVLink(object):
         """
         self.send(self.pb_cfg_start_encode(start_x, start_y, start_heading, mission_id), force_mavlink1=force_mavlink1)
 
-    def pb_cfg_timing_encode(self, takeoff_s: float, land_s: float, goto_speed: float, mission_id: int) -> MAVLink_pb_cfg_timing_message:
+    def pb_cfg_timing_encode(self, takeoff_s: float, land_s: float, goto_speed: float, run_limit_s: float, mission_id: int) -> MAVLink_pb_cfg_timing_message:
         """
-        Mission configuration part 6/6 (since v2): high-level commander
-        durations and speed.
+        Mission configuration part 6/6 (since v2; run_limit_s since v3): high-
+        level commander durations and speed, and the longest time in
+        RUN.
 
         takeoff_s                 : Take-off duration, 0.5..10. [s] (type:float)
         land_s                    : Landing duration, 0.5..10. [s] (type:float)
         goto_speed                : Go-to-start speed, 0.1..2.0 (duration = distance / speed, at least 1 s). [m/s] (type:float)
+        run_limit_s               : Longest time in RUN, 1..3600: the drone lands by itself after it (failsafe RUN_TIME). [s] (type:float)
         mission_id                : Mission this part belongs to (nonzero). (type:uint16_t)
 
         """
-        return MAVLink_pb_cfg_timing_message(takeoff_s, land_s, goto_speed, mission_id)
+        return MAVLink_pb_cfg_timing_message(takeoff_s, land_s, goto_speed, run_limit_s, mission_id)
 
-    def pb_cfg_timing_send(self, takeoff_s: float, land_s: float, goto_speed: float, mission_id: int, force_mavlink1: bool = False) -> None:
+    def pb_cfg_timing_send(self, takeoff_s: float, land_s: float, goto_speed: float, run_limit_s: float, mission_id: int, force_mavlink1: bool = False) -> None:
         """
-        Mission configuration part 6/6 (since v2): high-level commander
-        durations and speed.
+        Mission configuration part 6/6 (since v2; run_limit_s since v3): high-
+        level commander durations and speed, and the longest time in
+        RUN.
 
         takeoff_s                 : Take-off duration, 0.5..10. [s] (type:float)
         land_s                    : Landing duration, 0.5..10. [s] (type:float)
         goto_speed                : Go-to-start speed, 0.1..2.0 (duration = distance / speed, at least 1 s). [m/s] (type:float)
+        run_limit_s               : Longest time in RUN, 1..3600: the drone lands by itself after it (failsafe RUN_TIME). [s] (type:float)
         mission_id                : Mission this part belongs to (nonzero). (type:uint16_t)
 
         """
-        self.send(self.pb_cfg_timing_encode(takeoff_s, land_s, goto_speed, mission_id), force_mavlink1=force_mavlink1)
+        self.send(self.pb_cfg_timing_encode(takeoff_s, land_s, goto_speed, run_limit_s, mission_id), force_mavlink1=force_mavlink1)
 
     def pb_cfg_commit_encode(self, config_crc: int, mission_id: int) -> MAVLink_pb_cfg_commit_message:
         """
@@ -1853,7 +1977,7 @@ class MAVLink(object):
         config_crc                : CRC-32 the drone computed over the parts it holds. (type:uint32_t)
         mission_id                : Mission committed. (type:uint16_t)
         result                    : OK, CONFIG_INCOMPLETE, CONFIG_CHECKSUM, WRONG_MISSION or CONFIG_INVALID. (type:uint8_t, values:PB_RESULT)
-        detail                    : pbStatus_t code for CONFIG_INVALID, bitmask of parts held for CONFIG_INCOMPLETE. (type:uint8_t)
+        detail                    : PB_LAW_STATUS or PB_APP_CHECK code for CONFIG_INVALID, bitmask of parts held for CONFIG_INCOMPLETE. (type:uint8_t)
 
         """
         return MAVLink_pb_config_ack_message(config_crc, mission_id, result, detail)
@@ -1865,7 +1989,7 @@ class MAVLink(object):
         config_crc                : CRC-32 the drone computed over the parts it holds. (type:uint32_t)
         mission_id                : Mission committed. (type:uint16_t)
         result                    : OK, CONFIG_INCOMPLETE, CONFIG_CHECKSUM, WRONG_MISSION or CONFIG_INVALID. (type:uint8_t, values:PB_RESULT)
-        detail                    : pbStatus_t code for CONFIG_INVALID, bitmask of parts held for CONFIG_INCOMPLETE. (type:uint8_t)
+        detail                    : PB_LAW_STATUS or PB_APP_CHECK code for CONFIG_INVALID, bitmask of parts held for CONFIG_INCOMPLETE. (type:uint8_t)
 
         """
         self.send(self.pb_config_ack_encode(config_crc, mission_id, result, detail), force_mavlink1=force_mavlink1)

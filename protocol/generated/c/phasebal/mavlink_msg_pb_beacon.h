@@ -9,7 +9,7 @@
 typedef struct __mavlink_pb_beacon_t {
  float curve_phase; /*< [rad] Sender's curve phase at its measured pose, [0, 2 pi].*/
  uint16_t mission_id; /*<  Mission the sender flies; beacons of other missions are ignored.*/
- uint8_t sender; /*<  Sender's agent index, 0..N-1.*/
+ uint8_t sender; /*<  Sender's agent index, 0..N-1; equals the header's system id - 1.*/
  uint8_t state; /*<  Sender's mission state.*/
  uint8_t flags; /*<  Sender's condition bits.*/
 } mavlink_pb_beacon_t;
@@ -57,7 +57,7 @@ typedef struct __mavlink_pb_beacon_t {
  *
  * @param curve_phase [rad] Sender's curve phase at its measured pose, [0, 2 pi].
  * @param mission_id  Mission the sender flies; beacons of other missions are ignored.
- * @param sender  Sender's agent index, 0..N-1.
+ * @param sender  Sender's agent index, 0..N-1; equals the header's system id - 1.
  * @param state  Sender's mission state.
  * @param flags  Sender's condition bits.
  * @return length of the message in bytes (excluding serial stream start sign)
@@ -98,7 +98,7 @@ static inline uint16_t mavlink_msg_pb_beacon_pack(uint8_t system_id, uint8_t com
  *
  * @param curve_phase [rad] Sender's curve phase at its measured pose, [0, 2 pi].
  * @param mission_id  Mission the sender flies; beacons of other missions are ignored.
- * @param sender  Sender's agent index, 0..N-1.
+ * @param sender  Sender's agent index, 0..N-1; equals the header's system id - 1.
  * @param state  Sender's mission state.
  * @param flags  Sender's condition bits.
  * @return length of the message in bytes (excluding serial stream start sign)
@@ -142,7 +142,7 @@ static inline uint16_t mavlink_msg_pb_beacon_pack_status(uint8_t system_id, uint
  * @param msg The MAVLink message to compress the data into
  * @param curve_phase [rad] Sender's curve phase at its measured pose, [0, 2 pi].
  * @param mission_id  Mission the sender flies; beacons of other missions are ignored.
- * @param sender  Sender's agent index, 0..N-1.
+ * @param sender  Sender's agent index, 0..N-1; equals the header's system id - 1.
  * @param state  Sender's mission state.
  * @param flags  Sender's condition bits.
  * @return length of the message in bytes (excluding serial stream start sign)
@@ -222,7 +222,7 @@ static inline uint16_t mavlink_msg_pb_beacon_encode_status(uint8_t system_id, ui
  *
  * @param curve_phase [rad] Sender's curve phase at its measured pose, [0, 2 pi].
  * @param mission_id  Mission the sender flies; beacons of other missions are ignored.
- * @param sender  Sender's agent index, 0..N-1.
+ * @param sender  Sender's agent index, 0..N-1; equals the header's system id - 1.
  * @param state  Sender's mission state.
  * @param flags  Sender's condition bits.
  */
@@ -325,7 +325,7 @@ static inline uint16_t mavlink_msg_pb_beacon_get_mission_id(const mavlink_messag
 /**
  * @brief Get field sender from pb_beacon message
  *
- * @return  Sender's agent index, 0..N-1.
+ * @return  Sender's agent index, 0..N-1; equals the header's system id - 1.
  */
 static inline uint8_t mavlink_msg_pb_beacon_get_sender(const mavlink_message_t* msg)
 {

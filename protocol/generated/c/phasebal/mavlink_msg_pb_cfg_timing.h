@@ -10,16 +10,17 @@ typedef struct __mavlink_pb_cfg_timing_t {
  float takeoff_s; /*< [s] Take-off duration, 0.5..10.*/
  float land_s; /*< [s] Landing duration, 0.5..10.*/
  float goto_speed; /*< [m/s] Go-to-start speed, 0.1..2.0 (duration = distance / speed, at least 1 s).*/
+ float run_limit_s; /*< [s] Longest time in RUN, 1..3600: the drone lands by itself after it (failsafe RUN_TIME).*/
  uint16_t mission_id; /*<  Mission this part belongs to (nonzero).*/
 } mavlink_pb_cfg_timing_t;
 
-#define MAVLINK_MSG_ID_PB_CFG_TIMING_LEN 14
-#define MAVLINK_MSG_ID_PB_CFG_TIMING_MIN_LEN 14
-#define MAVLINK_MSG_ID_17_LEN 14
-#define MAVLINK_MSG_ID_17_MIN_LEN 14
+#define MAVLINK_MSG_ID_PB_CFG_TIMING_LEN 18
+#define MAVLINK_MSG_ID_PB_CFG_TIMING_MIN_LEN 18
+#define MAVLINK_MSG_ID_17_LEN 18
+#define MAVLINK_MSG_ID_17_MIN_LEN 18
 
-#define MAVLINK_MSG_ID_PB_CFG_TIMING_CRC 58
-#define MAVLINK_MSG_ID_17_CRC 58
+#define MAVLINK_MSG_ID_PB_CFG_TIMING_CRC 194
+#define MAVLINK_MSG_ID_17_CRC 194
 
 
 
@@ -27,21 +28,23 @@ typedef struct __mavlink_pb_cfg_timing_t {
 #define MAVLINK_MESSAGE_INFO_PB_CFG_TIMING { \
     17, \
     "PB_CFG_TIMING", \
-    4, \
+    5, \
     {  { "takeoff_s", NULL, MAVLINK_TYPE_FLOAT, 0, 0, offsetof(mavlink_pb_cfg_timing_t, takeoff_s) }, \
          { "land_s", NULL, MAVLINK_TYPE_FLOAT, 0, 4, offsetof(mavlink_pb_cfg_timing_t, land_s) }, \
          { "goto_speed", NULL, MAVLINK_TYPE_FLOAT, 0, 8, offsetof(mavlink_pb_cfg_timing_t, goto_speed) }, \
-         { "mission_id", NULL, MAVLINK_TYPE_UINT16_T, 0, 12, offsetof(mavlink_pb_cfg_timing_t, mission_id) }, \
+         { "run_limit_s", NULL, MAVLINK_TYPE_FLOAT, 0, 12, offsetof(mavlink_pb_cfg_timing_t, run_limit_s) }, \
+         { "mission_id", NULL, MAVLINK_TYPE_UINT16_T, 0, 16, offsetof(mavlink_pb_cfg_timing_t, mission_id) }, \
          } \
 }
 #else
 #define MAVLINK_MESSAGE_INFO_PB_CFG_TIMING { \
     "PB_CFG_TIMING", \
-    4, \
+    5, \
     {  { "takeoff_s", NULL, MAVLINK_TYPE_FLOAT, 0, 0, offsetof(mavlink_pb_cfg_timing_t, takeoff_s) }, \
          { "land_s", NULL, MAVLINK_TYPE_FLOAT, 0, 4, offsetof(mavlink_pb_cfg_timing_t, land_s) }, \
          { "goto_speed", NULL, MAVLINK_TYPE_FLOAT, 0, 8, offsetof(mavlink_pb_cfg_timing_t, goto_speed) }, \
-         { "mission_id", NULL, MAVLINK_TYPE_UINT16_T, 0, 12, offsetof(mavlink_pb_cfg_timing_t, mission_id) }, \
+         { "run_limit_s", NULL, MAVLINK_TYPE_FLOAT, 0, 12, offsetof(mavlink_pb_cfg_timing_t, run_limit_s) }, \
+         { "mission_id", NULL, MAVLINK_TYPE_UINT16_T, 0, 16, offsetof(mavlink_pb_cfg_timing_t, mission_id) }, \
          } \
 }
 #endif
@@ -55,18 +58,20 @@ typedef struct __mavlink_pb_cfg_timing_t {
  * @param takeoff_s [s] Take-off duration, 0.5..10.
  * @param land_s [s] Landing duration, 0.5..10.
  * @param goto_speed [m/s] Go-to-start speed, 0.1..2.0 (duration = distance / speed, at least 1 s).
+ * @param run_limit_s [s] Longest time in RUN, 1..3600: the drone lands by itself after it (failsafe RUN_TIME).
  * @param mission_id  Mission this part belongs to (nonzero).
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_pb_cfg_timing_pack(uint8_t system_id, uint8_t component_id, mavlink_message_t* msg,
-                               float takeoff_s, float land_s, float goto_speed, uint16_t mission_id)
+                               float takeoff_s, float land_s, float goto_speed, float run_limit_s, uint16_t mission_id)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_PB_CFG_TIMING_LEN];
     _mav_put_float(buf, 0, takeoff_s);
     _mav_put_float(buf, 4, land_s);
     _mav_put_float(buf, 8, goto_speed);
-    _mav_put_uint16_t(buf, 12, mission_id);
+    _mav_put_float(buf, 12, run_limit_s);
+    _mav_put_uint16_t(buf, 16, mission_id);
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_PB_CFG_TIMING_LEN);
 #else
@@ -74,6 +79,7 @@ static inline uint16_t mavlink_msg_pb_cfg_timing_pack(uint8_t system_id, uint8_t
     packet.takeoff_s = takeoff_s;
     packet.land_s = land_s;
     packet.goto_speed = goto_speed;
+    packet.run_limit_s = run_limit_s;
     packet.mission_id = mission_id;
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), &packet, MAVLINK_MSG_ID_PB_CFG_TIMING_LEN);
@@ -93,18 +99,20 @@ static inline uint16_t mavlink_msg_pb_cfg_timing_pack(uint8_t system_id, uint8_t
  * @param takeoff_s [s] Take-off duration, 0.5..10.
  * @param land_s [s] Landing duration, 0.5..10.
  * @param goto_speed [m/s] Go-to-start speed, 0.1..2.0 (duration = distance / speed, at least 1 s).
+ * @param run_limit_s [s] Longest time in RUN, 1..3600: the drone lands by itself after it (failsafe RUN_TIME).
  * @param mission_id  Mission this part belongs to (nonzero).
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_pb_cfg_timing_pack_status(uint8_t system_id, uint8_t component_id, mavlink_status_t *_status, mavlink_message_t* msg,
-                               float takeoff_s, float land_s, float goto_speed, uint16_t mission_id)
+                               float takeoff_s, float land_s, float goto_speed, float run_limit_s, uint16_t mission_id)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_PB_CFG_TIMING_LEN];
     _mav_put_float(buf, 0, takeoff_s);
     _mav_put_float(buf, 4, land_s);
     _mav_put_float(buf, 8, goto_speed);
-    _mav_put_uint16_t(buf, 12, mission_id);
+    _mav_put_float(buf, 12, run_limit_s);
+    _mav_put_uint16_t(buf, 16, mission_id);
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_PB_CFG_TIMING_LEN);
 #else
@@ -112,6 +120,7 @@ static inline uint16_t mavlink_msg_pb_cfg_timing_pack_status(uint8_t system_id, 
     packet.takeoff_s = takeoff_s;
     packet.land_s = land_s;
     packet.goto_speed = goto_speed;
+    packet.run_limit_s = run_limit_s;
     packet.mission_id = mission_id;
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), &packet, MAVLINK_MSG_ID_PB_CFG_TIMING_LEN);
@@ -134,19 +143,21 @@ static inline uint16_t mavlink_msg_pb_cfg_timing_pack_status(uint8_t system_id, 
  * @param takeoff_s [s] Take-off duration, 0.5..10.
  * @param land_s [s] Landing duration, 0.5..10.
  * @param goto_speed [m/s] Go-to-start speed, 0.1..2.0 (duration = distance / speed, at least 1 s).
+ * @param run_limit_s [s] Longest time in RUN, 1..3600: the drone lands by itself after it (failsafe RUN_TIME).
  * @param mission_id  Mission this part belongs to (nonzero).
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_pb_cfg_timing_pack_chan(uint8_t system_id, uint8_t component_id, uint8_t chan,
                                mavlink_message_t* msg,
-                                   float takeoff_s,float land_s,float goto_speed,uint16_t mission_id)
+                                   float takeoff_s,float land_s,float goto_speed,float run_limit_s,uint16_t mission_id)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_PB_CFG_TIMING_LEN];
     _mav_put_float(buf, 0, takeoff_s);
     _mav_put_float(buf, 4, land_s);
     _mav_put_float(buf, 8, goto_speed);
-    _mav_put_uint16_t(buf, 12, mission_id);
+    _mav_put_float(buf, 12, run_limit_s);
+    _mav_put_uint16_t(buf, 16, mission_id);
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_PB_CFG_TIMING_LEN);
 #else
@@ -154,6 +165,7 @@ static inline uint16_t mavlink_msg_pb_cfg_timing_pack_chan(uint8_t system_id, ui
     packet.takeoff_s = takeoff_s;
     packet.land_s = land_s;
     packet.goto_speed = goto_speed;
+    packet.run_limit_s = run_limit_s;
     packet.mission_id = mission_id;
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), &packet, MAVLINK_MSG_ID_PB_CFG_TIMING_LEN);
@@ -173,7 +185,7 @@ static inline uint16_t mavlink_msg_pb_cfg_timing_pack_chan(uint8_t system_id, ui
  */
 static inline uint16_t mavlink_msg_pb_cfg_timing_encode(uint8_t system_id, uint8_t component_id, mavlink_message_t* msg, const mavlink_pb_cfg_timing_t* pb_cfg_timing)
 {
-    return mavlink_msg_pb_cfg_timing_pack(system_id, component_id, msg, pb_cfg_timing->takeoff_s, pb_cfg_timing->land_s, pb_cfg_timing->goto_speed, pb_cfg_timing->mission_id);
+    return mavlink_msg_pb_cfg_timing_pack(system_id, component_id, msg, pb_cfg_timing->takeoff_s, pb_cfg_timing->land_s, pb_cfg_timing->goto_speed, pb_cfg_timing->run_limit_s, pb_cfg_timing->mission_id);
 }
 
 /**
@@ -187,7 +199,7 @@ static inline uint16_t mavlink_msg_pb_cfg_timing_encode(uint8_t system_id, uint8
  */
 static inline uint16_t mavlink_msg_pb_cfg_timing_encode_chan(uint8_t system_id, uint8_t component_id, uint8_t chan, mavlink_message_t* msg, const mavlink_pb_cfg_timing_t* pb_cfg_timing)
 {
-    return mavlink_msg_pb_cfg_timing_pack_chan(system_id, component_id, chan, msg, pb_cfg_timing->takeoff_s, pb_cfg_timing->land_s, pb_cfg_timing->goto_speed, pb_cfg_timing->mission_id);
+    return mavlink_msg_pb_cfg_timing_pack_chan(system_id, component_id, chan, msg, pb_cfg_timing->takeoff_s, pb_cfg_timing->land_s, pb_cfg_timing->goto_speed, pb_cfg_timing->run_limit_s, pb_cfg_timing->mission_id);
 }
 
 /**
@@ -201,7 +213,7 @@ static inline uint16_t mavlink_msg_pb_cfg_timing_encode_chan(uint8_t system_id, 
  */
 static inline uint16_t mavlink_msg_pb_cfg_timing_encode_status(uint8_t system_id, uint8_t component_id, mavlink_status_t* _status, mavlink_message_t* msg, const mavlink_pb_cfg_timing_t* pb_cfg_timing)
 {
-    return mavlink_msg_pb_cfg_timing_pack_status(system_id, component_id, _status, msg,  pb_cfg_timing->takeoff_s, pb_cfg_timing->land_s, pb_cfg_timing->goto_speed, pb_cfg_timing->mission_id);
+    return mavlink_msg_pb_cfg_timing_pack_status(system_id, component_id, _status, msg,  pb_cfg_timing->takeoff_s, pb_cfg_timing->land_s, pb_cfg_timing->goto_speed, pb_cfg_timing->run_limit_s, pb_cfg_timing->mission_id);
 }
 
 /**
@@ -211,18 +223,20 @@ static inline uint16_t mavlink_msg_pb_cfg_timing_encode_status(uint8_t system_id
  * @param takeoff_s [s] Take-off duration, 0.5..10.
  * @param land_s [s] Landing duration, 0.5..10.
  * @param goto_speed [m/s] Go-to-start speed, 0.1..2.0 (duration = distance / speed, at least 1 s).
+ * @param run_limit_s [s] Longest time in RUN, 1..3600: the drone lands by itself after it (failsafe RUN_TIME).
  * @param mission_id  Mission this part belongs to (nonzero).
  */
 #ifdef MAVLINK_USE_CONVENIENCE_FUNCTIONS
 
-static inline void mavlink_msg_pb_cfg_timing_send(mavlink_channel_t chan, float takeoff_s, float land_s, float goto_speed, uint16_t mission_id)
+static inline void mavlink_msg_pb_cfg_timing_send(mavlink_channel_t chan, float takeoff_s, float land_s, float goto_speed, float run_limit_s, uint16_t mission_id)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_PB_CFG_TIMING_LEN];
     _mav_put_float(buf, 0, takeoff_s);
     _mav_put_float(buf, 4, land_s);
     _mav_put_float(buf, 8, goto_speed);
-    _mav_put_uint16_t(buf, 12, mission_id);
+    _mav_put_float(buf, 12, run_limit_s);
+    _mav_put_uint16_t(buf, 16, mission_id);
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_PB_CFG_TIMING, buf, MAVLINK_MSG_ID_PB_CFG_TIMING_MIN_LEN, MAVLINK_MSG_ID_PB_CFG_TIMING_LEN, MAVLINK_MSG_ID_PB_CFG_TIMING_CRC);
 #else
@@ -230,6 +244,7 @@ static inline void mavlink_msg_pb_cfg_timing_send(mavlink_channel_t chan, float 
     packet.takeoff_s = takeoff_s;
     packet.land_s = land_s;
     packet.goto_speed = goto_speed;
+    packet.run_limit_s = run_limit_s;
     packet.mission_id = mission_id;
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_PB_CFG_TIMING, (const char *)&packet, MAVLINK_MSG_ID_PB_CFG_TIMING_MIN_LEN, MAVLINK_MSG_ID_PB_CFG_TIMING_LEN, MAVLINK_MSG_ID_PB_CFG_TIMING_CRC);
@@ -244,7 +259,7 @@ static inline void mavlink_msg_pb_cfg_timing_send(mavlink_channel_t chan, float 
 static inline void mavlink_msg_pb_cfg_timing_send_struct(mavlink_channel_t chan, const mavlink_pb_cfg_timing_t* pb_cfg_timing)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
-    mavlink_msg_pb_cfg_timing_send(chan, pb_cfg_timing->takeoff_s, pb_cfg_timing->land_s, pb_cfg_timing->goto_speed, pb_cfg_timing->mission_id);
+    mavlink_msg_pb_cfg_timing_send(chan, pb_cfg_timing->takeoff_s, pb_cfg_timing->land_s, pb_cfg_timing->goto_speed, pb_cfg_timing->run_limit_s, pb_cfg_timing->mission_id);
 #else
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_PB_CFG_TIMING, (const char *)pb_cfg_timing, MAVLINK_MSG_ID_PB_CFG_TIMING_MIN_LEN, MAVLINK_MSG_ID_PB_CFG_TIMING_LEN, MAVLINK_MSG_ID_PB_CFG_TIMING_CRC);
 #endif
@@ -258,14 +273,15 @@ static inline void mavlink_msg_pb_cfg_timing_send_struct(mavlink_channel_t chan,
   is usually the receive buffer for the channel, and allows a reply to an
   incoming message with minimum stack space usage.
  */
-static inline void mavlink_msg_pb_cfg_timing_send_buf(mavlink_message_t *msgbuf, mavlink_channel_t chan,  float takeoff_s, float land_s, float goto_speed, uint16_t mission_id)
+static inline void mavlink_msg_pb_cfg_timing_send_buf(mavlink_message_t *msgbuf, mavlink_channel_t chan,  float takeoff_s, float land_s, float goto_speed, float run_limit_s, uint16_t mission_id)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char *buf = (char *)msgbuf;
     _mav_put_float(buf, 0, takeoff_s);
     _mav_put_float(buf, 4, land_s);
     _mav_put_float(buf, 8, goto_speed);
-    _mav_put_uint16_t(buf, 12, mission_id);
+    _mav_put_float(buf, 12, run_limit_s);
+    _mav_put_uint16_t(buf, 16, mission_id);
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_PB_CFG_TIMING, buf, MAVLINK_MSG_ID_PB_CFG_TIMING_MIN_LEN, MAVLINK_MSG_ID_PB_CFG_TIMING_LEN, MAVLINK_MSG_ID_PB_CFG_TIMING_CRC);
 #else
@@ -273,6 +289,7 @@ static inline void mavlink_msg_pb_cfg_timing_send_buf(mavlink_message_t *msgbuf,
     packet->takeoff_s = takeoff_s;
     packet->land_s = land_s;
     packet->goto_speed = goto_speed;
+    packet->run_limit_s = run_limit_s;
     packet->mission_id = mission_id;
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_PB_CFG_TIMING, (const char *)packet, MAVLINK_MSG_ID_PB_CFG_TIMING_MIN_LEN, MAVLINK_MSG_ID_PB_CFG_TIMING_LEN, MAVLINK_MSG_ID_PB_CFG_TIMING_CRC);
@@ -316,13 +333,23 @@ static inline float mavlink_msg_pb_cfg_timing_get_goto_speed(const mavlink_messa
 }
 
 /**
+ * @brief Get field run_limit_s from pb_cfg_timing message
+ *
+ * @return [s] Longest time in RUN, 1..3600: the drone lands by itself after it (failsafe RUN_TIME).
+ */
+static inline float mavlink_msg_pb_cfg_timing_get_run_limit_s(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_float(msg,  12);
+}
+
+/**
  * @brief Get field mission_id from pb_cfg_timing message
  *
  * @return  Mission this part belongs to (nonzero).
  */
 static inline uint16_t mavlink_msg_pb_cfg_timing_get_mission_id(const mavlink_message_t* msg)
 {
-    return _MAV_RETURN_uint16_t(msg,  12);
+    return _MAV_RETURN_uint16_t(msg,  16);
 }
 
 /**
@@ -337,6 +364,7 @@ static inline void mavlink_msg_pb_cfg_timing_decode(const mavlink_message_t* msg
     pb_cfg_timing->takeoff_s = mavlink_msg_pb_cfg_timing_get_takeoff_s(msg);
     pb_cfg_timing->land_s = mavlink_msg_pb_cfg_timing_get_land_s(msg);
     pb_cfg_timing->goto_speed = mavlink_msg_pb_cfg_timing_get_goto_speed(msg);
+    pb_cfg_timing->run_limit_s = mavlink_msg_pb_cfg_timing_get_run_limit_s(msg);
     pb_cfg_timing->mission_id = mavlink_msg_pb_cfg_timing_get_mission_id(msg);
 #else
         uint8_t len = msg->len < MAVLINK_MSG_ID_PB_CFG_TIMING_LEN? msg->len : MAVLINK_MSG_ID_PB_CFG_TIMING_LEN;

@@ -10,7 +10,7 @@ typedef struct __mavlink_pb_command_ack_t {
  uint16_t mission_id; /*<  Drone's accepted mission (0 if none).*/
  uint8_t command; /*<  Command being answered.*/
  uint8_t result; /*<  Outcome.*/
- uint8_t detail; /*<  Result detail (pbStatus_t for CONFIG_INVALID, app reason for UNSAFE), 0 otherwise.*/
+ uint8_t detail; /*<  Result detail (PB_LAW_STATUS or PB_APP_CHECK for CONFIG_INVALID, PB_FAILSAFE reason for UNSAFE), 0 otherwise.*/
  uint8_t state; /*<  Drone state after the command.*/
  uint8_t command_seq; /*<  MAVLink sequence number of the command packet answered.*/
 } mavlink_pb_command_ack_t;
@@ -61,7 +61,7 @@ typedef struct __mavlink_pb_command_ack_t {
  * @param mission_id  Drone's accepted mission (0 if none).
  * @param command  Command being answered.
  * @param result  Outcome.
- * @param detail  Result detail (pbStatus_t for CONFIG_INVALID, app reason for UNSAFE), 0 otherwise.
+ * @param detail  Result detail (PB_LAW_STATUS or PB_APP_CHECK for CONFIG_INVALID, PB_FAILSAFE reason for UNSAFE), 0 otherwise.
  * @param state  Drone state after the command.
  * @param command_seq  MAVLink sequence number of the command packet answered.
  * @return length of the message in bytes (excluding serial stream start sign)
@@ -105,7 +105,7 @@ static inline uint16_t mavlink_msg_pb_command_ack_pack(uint8_t system_id, uint8_
  * @param mission_id  Drone's accepted mission (0 if none).
  * @param command  Command being answered.
  * @param result  Outcome.
- * @param detail  Result detail (pbStatus_t for CONFIG_INVALID, app reason for UNSAFE), 0 otherwise.
+ * @param detail  Result detail (PB_LAW_STATUS or PB_APP_CHECK for CONFIG_INVALID, PB_FAILSAFE reason for UNSAFE), 0 otherwise.
  * @param state  Drone state after the command.
  * @param command_seq  MAVLink sequence number of the command packet answered.
  * @return length of the message in bytes (excluding serial stream start sign)
@@ -152,7 +152,7 @@ static inline uint16_t mavlink_msg_pb_command_ack_pack_status(uint8_t system_id,
  * @param mission_id  Drone's accepted mission (0 if none).
  * @param command  Command being answered.
  * @param result  Outcome.
- * @param detail  Result detail (pbStatus_t for CONFIG_INVALID, app reason for UNSAFE), 0 otherwise.
+ * @param detail  Result detail (PB_LAW_STATUS or PB_APP_CHECK for CONFIG_INVALID, PB_FAILSAFE reason for UNSAFE), 0 otherwise.
  * @param state  Drone state after the command.
  * @param command_seq  MAVLink sequence number of the command packet answered.
  * @return length of the message in bytes (excluding serial stream start sign)
@@ -235,7 +235,7 @@ static inline uint16_t mavlink_msg_pb_command_ack_encode_status(uint8_t system_i
  * @param mission_id  Drone's accepted mission (0 if none).
  * @param command  Command being answered.
  * @param result  Outcome.
- * @param detail  Result detail (pbStatus_t for CONFIG_INVALID, app reason for UNSAFE), 0 otherwise.
+ * @param detail  Result detail (PB_LAW_STATUS or PB_APP_CHECK for CONFIG_INVALID, PB_FAILSAFE reason for UNSAFE), 0 otherwise.
  * @param state  Drone state after the command.
  * @param command_seq  MAVLink sequence number of the command packet answered.
  */
@@ -352,7 +352,7 @@ static inline uint8_t mavlink_msg_pb_command_ack_get_result(const mavlink_messag
 /**
  * @brief Get field detail from pb_command_ack message
  *
- * @return  Result detail (pbStatus_t for CONFIG_INVALID, app reason for UNSAFE), 0 otherwise.
+ * @return  Result detail (PB_LAW_STATUS or PB_APP_CHECK for CONFIG_INVALID, PB_FAILSAFE reason for UNSAFE), 0 otherwise.
  */
 static inline uint8_t mavlink_msg_pb_command_ack_get_detail(const mavlink_message_t* msg)
 {

@@ -10,7 +10,7 @@ typedef struct __mavlink_pb_config_ack_t {
  uint32_t config_crc; /*<  CRC-32 the drone computed over the parts it holds.*/
  uint16_t mission_id; /*<  Mission committed.*/
  uint8_t result; /*<  OK, CONFIG_INCOMPLETE, CONFIG_CHECKSUM, WRONG_MISSION or CONFIG_INVALID.*/
- uint8_t detail; /*<  pbStatus_t code for CONFIG_INVALID, bitmask of parts held for CONFIG_INCOMPLETE.*/
+ uint8_t detail; /*<  PB_LAW_STATUS or PB_APP_CHECK code for CONFIG_INVALID, bitmask of parts held for CONFIG_INCOMPLETE.*/
 } mavlink_pb_config_ack_t;
 
 #define MAVLINK_MSG_ID_PB_CONFIG_ACK_LEN 8
@@ -55,7 +55,7 @@ typedef struct __mavlink_pb_config_ack_t {
  * @param config_crc  CRC-32 the drone computed over the parts it holds.
  * @param mission_id  Mission committed.
  * @param result  OK, CONFIG_INCOMPLETE, CONFIG_CHECKSUM, WRONG_MISSION or CONFIG_INVALID.
- * @param detail  pbStatus_t code for CONFIG_INVALID, bitmask of parts held for CONFIG_INCOMPLETE.
+ * @param detail  PB_LAW_STATUS or PB_APP_CHECK code for CONFIG_INVALID, bitmask of parts held for CONFIG_INCOMPLETE.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_pb_config_ack_pack(uint8_t system_id, uint8_t component_id, mavlink_message_t* msg,
@@ -93,7 +93,7 @@ static inline uint16_t mavlink_msg_pb_config_ack_pack(uint8_t system_id, uint8_t
  * @param config_crc  CRC-32 the drone computed over the parts it holds.
  * @param mission_id  Mission committed.
  * @param result  OK, CONFIG_INCOMPLETE, CONFIG_CHECKSUM, WRONG_MISSION or CONFIG_INVALID.
- * @param detail  pbStatus_t code for CONFIG_INVALID, bitmask of parts held for CONFIG_INCOMPLETE.
+ * @param detail  PB_LAW_STATUS or PB_APP_CHECK code for CONFIG_INVALID, bitmask of parts held for CONFIG_INCOMPLETE.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_pb_config_ack_pack_status(uint8_t system_id, uint8_t component_id, mavlink_status_t *_status, mavlink_message_t* msg,
@@ -134,7 +134,7 @@ static inline uint16_t mavlink_msg_pb_config_ack_pack_status(uint8_t system_id, 
  * @param config_crc  CRC-32 the drone computed over the parts it holds.
  * @param mission_id  Mission committed.
  * @param result  OK, CONFIG_INCOMPLETE, CONFIG_CHECKSUM, WRONG_MISSION or CONFIG_INVALID.
- * @param detail  pbStatus_t code for CONFIG_INVALID, bitmask of parts held for CONFIG_INCOMPLETE.
+ * @param detail  PB_LAW_STATUS or PB_APP_CHECK code for CONFIG_INVALID, bitmask of parts held for CONFIG_INCOMPLETE.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_pb_config_ack_pack_chan(uint8_t system_id, uint8_t component_id, uint8_t chan,
@@ -211,7 +211,7 @@ static inline uint16_t mavlink_msg_pb_config_ack_encode_status(uint8_t system_id
  * @param config_crc  CRC-32 the drone computed over the parts it holds.
  * @param mission_id  Mission committed.
  * @param result  OK, CONFIG_INCOMPLETE, CONFIG_CHECKSUM, WRONG_MISSION or CONFIG_INVALID.
- * @param detail  pbStatus_t code for CONFIG_INVALID, bitmask of parts held for CONFIG_INCOMPLETE.
+ * @param detail  PB_LAW_STATUS or PB_APP_CHECK code for CONFIG_INVALID, bitmask of parts held for CONFIG_INCOMPLETE.
  */
 #ifdef MAVLINK_USE_CONVENIENCE_FUNCTIONS
 
@@ -318,7 +318,7 @@ static inline uint8_t mavlink_msg_pb_config_ack_get_result(const mavlink_message
 /**
  * @brief Get field detail from pb_config_ack message
  *
- * @return  pbStatus_t code for CONFIG_INVALID, bitmask of parts held for CONFIG_INCOMPLETE.
+ * @return  PB_LAW_STATUS or PB_APP_CHECK code for CONFIG_INVALID, bitmask of parts held for CONFIG_INCOMPLETE.
  */
 static inline uint8_t mavlink_msg_pb_config_ack_get_detail(const mavlink_message_t* msg)
 {

@@ -15,7 +15,7 @@ typedef struct __mavlink_pb_status_t {
  uint8_t state; /*<  Mission state.*/
  uint8_t fresh_peers; /*<  Peers younger than the peer timeout, 0..N.*/
  uint8_t beacon_loss; /*< [%] Beacons lost over the last second, 0..100.*/
- uint8_t last_error; /*<  Last error code (pbStatus_t or app failsafe reason), 0 if none.*/
+ uint8_t last_error; /*<  Last error code: PB_LAW_STATUS, PB_APP_CHECK, PB_FAILSAFE or PB_APP_NOTE; 0 if none.*/
  uint8_t flags; /*<  Condition bits.*/
 } mavlink_pb_status_t;
 
@@ -78,7 +78,7 @@ typedef struct __mavlink_pb_status_t {
  * @param state  Mission state.
  * @param fresh_peers  Peers younger than the peer timeout, 0..N.
  * @param beacon_loss [%] Beacons lost over the last second, 0..100.
- * @param last_error  Last error code (pbStatus_t or app failsafe reason), 0 if none.
+ * @param last_error  Last error code: PB_LAW_STATUS, PB_APP_CHECK, PB_FAILSAFE or PB_APP_NOTE; 0 if none.
  * @param flags  Condition bits.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
@@ -134,7 +134,7 @@ static inline uint16_t mavlink_msg_pb_status_pack(uint8_t system_id, uint8_t com
  * @param state  Mission state.
  * @param fresh_peers  Peers younger than the peer timeout, 0..N.
  * @param beacon_loss [%] Beacons lost over the last second, 0..100.
- * @param last_error  Last error code (pbStatus_t or app failsafe reason), 0 if none.
+ * @param last_error  Last error code: PB_LAW_STATUS, PB_APP_CHECK, PB_FAILSAFE or PB_APP_NOTE; 0 if none.
  * @param flags  Condition bits.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
@@ -193,7 +193,7 @@ static inline uint16_t mavlink_msg_pb_status_pack_status(uint8_t system_id, uint
  * @param state  Mission state.
  * @param fresh_peers  Peers younger than the peer timeout, 0..N.
  * @param beacon_loss [%] Beacons lost over the last second, 0..100.
- * @param last_error  Last error code (pbStatus_t or app failsafe reason), 0 if none.
+ * @param last_error  Last error code: PB_LAW_STATUS, PB_APP_CHECK, PB_FAILSAFE or PB_APP_NOTE; 0 if none.
  * @param flags  Condition bits.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
@@ -288,7 +288,7 @@ static inline uint16_t mavlink_msg_pb_status_encode_status(uint8_t system_id, ui
  * @param state  Mission state.
  * @param fresh_peers  Peers younger than the peer timeout, 0..N.
  * @param beacon_loss [%] Beacons lost over the last second, 0..100.
- * @param last_error  Last error code (pbStatus_t or app failsafe reason), 0 if none.
+ * @param last_error  Last error code: PB_LAW_STATUS, PB_APP_CHECK, PB_FAILSAFE or PB_APP_NOTE; 0 if none.
  * @param flags  Condition bits.
  */
 #ifdef MAVLINK_USE_CONVENIENCE_FUNCTIONS
@@ -470,7 +470,7 @@ static inline uint8_t mavlink_msg_pb_status_get_beacon_loss(const mavlink_messag
 /**
  * @brief Get field last_error from pb_status message
  *
- * @return  Last error code (pbStatus_t or app failsafe reason), 0 if none.
+ * @return  Last error code: PB_LAW_STATUS, PB_APP_CHECK, PB_FAILSAFE or PB_APP_NOTE; 0 if none.
  */
 static inline uint8_t mavlink_msg_pb_status_get_last_error(const mavlink_message_t* msg)
 {

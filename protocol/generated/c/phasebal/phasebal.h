@@ -19,11 +19,11 @@ extern "C" {
 // MESSAGE LENGTHS AND CRCS
 
 #ifndef MAVLINK_MESSAGE_LENGTHS
-#define MAVLINK_MESSAGE_LENGTHS {4, 9, 4, 7, 21, 0, 0, 0, 0, 0, 22, 22, 21, 22, 14, 6, 8, 14, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}
+#define MAVLINK_MESSAGE_LENGTHS {4, 9, 4, 7, 21, 0, 0, 0, 0, 0, 22, 22, 21, 22, 14, 6, 8, 18, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}
 #endif
 
 #ifndef MAVLINK_MESSAGE_CRCS
-#define MAVLINK_MESSAGE_CRCS {14, 96, 180, 228, 219, 0, 0, 0, 0, 0, 111, 12, 249, 141, 56, 80, 200, 58, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}
+#define MAVLINK_MESSAGE_CRCS {14, 96, 180, 228, 219, 0, 0, 0, 0, 0, 111, 12, 249, 141, 56, 80, 200, 194, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}
 #endif
 
 #include "../protocol.h"
@@ -38,8 +38,8 @@ extern "C" {
 #define HAVE_ENUM_PB_PROTOCOL
 typedef enum PB_PROTOCOL
 {
-   PB_PROTOCOL_VERSION=2, /* Version of this definition; drone and ground must agree. v2 added PB_CFG_TIMING. | */
-   PB_PROTOCOL_ENUM_END=3, /*  | */
+   PB_PROTOCOL_VERSION=3, /* Version of this definition; drone and ground must agree. v2 added PB_CFG_TIMING; v3 the run limit, the beacon's sender rule, the app's error codes and the app's state names. | */
+   PB_PROTOCOL_ENUM_END=4, /*  | */
 } PB_PROTOCOL;
 #endif
 
@@ -54,21 +54,20 @@ typedef enum PB_ROLE
 } PB_ROLE;
 #endif
 
-/** @brief Mission state of one drone. */
+/** @brief Mission state of one drone (the app's state machine, mission_fsm.h; one name everywhere: wire, telemetry, docs). */
 #ifndef HAVE_ENUM_PB_STATE
 #define HAVE_ENUM_PB_STATE
 typedef enum PB_STATE
 {
-   PB_STATE_IDLE=0, /* On the ground, no accepted mission. | */
+   PB_STATE_IDLE=0, /* On the ground, no accepted mission (also after every landing). | */
    PB_STATE_CONFIGURED=1, /* On the ground, mission accepted. | */
-   PB_STATE_TAKING_OFF=2, /* High-level takeoff to the mission height. | */
-   PB_STATE_HOVERING=3, /* Holding position at height. | */
-   PB_STATE_GOING_TO_START=4, /* High-level go-to the start pose. | */
-   PB_STATE_AT_START=5, /* Holding the start pose, ready to start. | */
-   PB_STATE_FLYING=6, /* Phase law running. | */
+   PB_STATE_TAKEOFF=2, /* High-level take-off to the mission height. | */
+   PB_STATE_HOVER=3, /* Holding position at height after the take-off. | */
+   PB_STATE_GOTO_START=4, /* High-level go-to the start pose. | */
+   PB_STATE_HOLD=5, /* Holding the start pose, ready to start. | */
+   PB_STATE_RUN=6, /* Phase law running. | */
    PB_STATE_LANDING=7, /* High-level landing on command. | */
-   PB_STATE_LANDED=8, /* Landed after a mission. | */
-   PB_STATE_ABORTED=9, /* Failsafe landing or motors stopped; see last_error. | */
+   PB_STATE_ABORT=9, /* Failsafe landing, or motors stopped by the supervisor; see last_error. | */
    PB_STATE_ENUM_END=10, /*  | */
 } PB_STATE;
 #endif
@@ -111,12 +110,93 @@ typedef enum PB_RESULT
    PB_RESULT_WRONG_MISSION=2, /* mission_id is not the accepted mission. | */
    PB_RESULT_CONFIG_INCOMPLETE=3, /* Commit before every configuration part arrived. | */
    PB_RESULT_CONFIG_CHECKSUM=4, /* Configuration CRC-32 differs from the commit's. | */
-   PB_RESULT_CONFIG_INVALID=5, /* The law refused the configuration; detail is the pbStatus_t code. | */
+   PB_RESULT_CONFIG_INVALID=5, /* The drone refused the configuration; detail is the PB_LAW_STATUS or PB_APP_CHECK code. | */
    PB_RESULT_NOT_CONFIGURED=6, /* Command needs an accepted mission. | */
    PB_RESULT_WRONG_STATE=7, /* Command not allowed in the current state. | */
-   PB_RESULT_UNSAFE=8, /* A safety check refused it (battery, MoCap, arena); detail says which. | */
+   PB_RESULT_UNSAFE=8, /* A safety check refused it (battery, MoCap, arena, supervisor); detail is the PB_FAILSAFE code. | */
    PB_RESULT_ENUM_END=9, /*  | */
 } PB_RESULT;
+#endif
+
+/** @brief Status codes of the control core (pbStatus_t, pb_status.h): a refused configuration's detail, or the last error. Each names a mission key or a step input. */
+#ifndef HAVE_ENUM_PB_LAW_STATUS
+#define HAVE_ENUM_PB_LAW_STATUS
+typedef enum PB_LAW_STATUS
+{
+   PB_LAW_STATUS_OK=0, /* No error. | */
+   PB_LAW_STATUS_CURVE_KIND=1, /* curve.kind: unknown curve kind. | */
+   PB_LAW_STATUS_CURVE_DIRECTION=2, /* curve.direction: unknown direction. | */
+   PB_LAW_STATUS_CURVE_A=3, /* curve.a: semi-axis a not finite, not positive, or b/a outside 0.1..10. | */
+   PB_LAW_STATUS_CURVE_B=4, /* curve.b: semi-axis b not finite, not positive, b/a outside 0.1..10, or not a for a circle. | */
+   PB_LAW_STATUS_CURVE_CENTER=5, /* curve.center: not finite or more than 1000 m from the origin. | */
+   PB_LAW_STATUS_CURVE_ROTATION=6, /* curve.rotation_deg: not finite or above 1000 rad in magnitude. | */
+   PB_LAW_STATUS_KC=7, /* law.Kc: barrier gain not finite or not positive. | */
+   PB_LAW_STATUS_K=8, /* law.K: coupling gain not finite. | */
+   PB_LAW_STATUS_DELTA=9, /* law.delta: tube half-width not finite or not positive. | */
+   PB_LAW_STATUS_SPEED=10, /* law.speed: not finite or not positive. | */
+   PB_LAW_STATUS_U_MAX=11, /* law.u_max: not finite or below speed times the largest curvature. | */
+   PB_LAW_STATUS_RATE=12, /* law.rate_hz: not finite, not positive or above 1000 Hz. | */
+   PB_LAW_STATUS_N_AGENTS=13, /* agents: swarm size outside 1..64. | */
+   PB_LAW_STATUS_HARMONICS=14, /* law.harmonics: neither splay nor 0..32. | */
+   PB_LAW_STATUS_PEER_TIMEOUT=15, /* law.peer_timeout_s: not finite or not positive. | */
+   PB_LAW_STATUS_SAMPLED_CORRECTION=16, /* law.sampled_correction: neither 0 nor 1. | */
+   PB_LAW_STATUS_NULL=32, /* A required pointer argument was NULL. | */
+   PB_LAW_STATUS_POSE=33, /* Step input: pose not finite or beyond 10000. | */
+   PB_LAW_STATUS_U_APPLIED=34, /* Step input: applied turn rate not finite. | */
+   PB_LAW_STATUS_PEER_COUNT=35, /* Step input: peer count outside 0..64. | */
+   PB_LAW_STATUS_NOT_CONFIGURED=36, /* The law has no valid configuration yet. | */
+   PB_LAW_STATUS_ENUM_END=37, /*  | */
+} PB_LAW_STATUS;
+#endif
+
+/** @brief The app's own configuration checks (last_error, and detail of CONFIG_INVALID): the mission was refused on the ground, nothing flew. */
+#ifndef HAVE_ENUM_PB_APP_CHECK
+#define HAVE_ENUM_PB_APP_CHECK
+typedef enum PB_APP_CHECK
+{
+   PB_APP_CHECK_RATE_LOW=64, /* law.rate_hz below 50 Hz: setpoints would be more than 20 ms apart. | */
+   PB_APP_CHECK_AGENT_INDEX=65, /* Agent index not below the swarm size. | */
+   PB_APP_CHECK_HEIGHT=66, /* flight.height_m outside the arena box or below 0.2 m. | */
+   PB_APP_CHECK_HEADING_MODE=67, /* law.heading_mode neither yaw nor virtual. | */
+   PB_APP_CHECK_ARENA=68, /* safety.arena_min/arena_max: box empty or not finite. | */
+   PB_APP_CHECK_START_ARENA=69, /* Start position outside the arena box. | */
+   PB_APP_CHECK_START_TUBE=70, /* Start pose not inside the tube (|e| < delta). | */
+   PB_APP_CHECK_LIMITS=71, /* A timeout, margin, battery or time limit not finite or not positive. | */
+   PB_APP_CHECK_LAG=72, /* phasebal.velLag or phasebal.yawLag outside [0, 1] s (a stored value from before the check): write a valid value. | */
+   PB_APP_CHECK_ENUM_END=73, /*  | */
+} PB_APP_CHECK;
+#endif
+
+/** @brief Failsafes: the drone leaves the mission by itself and lands (state ABORT), with this code as last_error. A drone whose supervisor stopped the motors (tumbled, locked) is not asked to land. */
+#ifndef HAVE_ENUM_PB_FAILSAFE
+#define HAVE_ENUM_PB_FAILSAFE
+typedef enum PB_FAILSAFE
+{
+   PB_FAILSAFE_MOCAP=80, /* MoCap pose older than safety.mocap_timeout_s (in RUN: first a hover hold) and then older than twice that: lands. | */
+   PB_FAILSAFE_HEARTBEAT=81, /* Ground heartbeat older than safety.heartbeat_timeout_s: lands. | */
+   PB_FAILSAFE_TUBE=82, /* In RUN, |e| of the current step at or beyond delta + safety.tube_margin_m: lands. | */
+   PB_FAILSAFE_ARENA_EXIT=83, /* Estimate outside the arena box: lands. | */
+   PB_FAILSAFE_BATTERY=84, /* Battery: filtered voltage below safety.battery_min_v for 2 s, or the firmware's low-battery state: lands (and refuses take-off). | */
+   PB_FAILSAFE_ABORT=85, /* Abort command (PB_CMD_ABORT or the param phasebal.abort): lands from any state. | */
+   PB_FAILSAFE_TUMBLED=87, /* The supervisor reports the drone tumbled: motors stopped by the firmware. | */
+   PB_FAILSAFE_LAW_STEP=89, /* The law refused a step input (the console names it): lands. | */
+   PB_FAILSAFE_HL=90, /* The high-level commander refused a call: a refused take-off stays on the ground, a refused go-to lands. | */
+   PB_FAILSAFE_RUN_TIME=91, /* Longer in RUN than the mission's run limit (flight.maneuver_s plus a margin), as when the ground died with heartbeats off: lands. | */
+   PB_FAILSAFE_SETPOINT=92, /* A setpoint was not finite or out of range: it is not sent; lands from the last good one. | */
+   PB_FAILSAFE_CANNOT_FLY=93, /* The supervisor does not let the drone fly (locked, crashed, not armed): motors stopped by the firmware; refuses take-off. | */
+   PB_FAILSAFE_ENUM_END=94, /*  | */
+} PB_FAILSAFE;
+#endif
+
+/** @brief Notes in last_error that do not land the drone. */
+#ifndef HAVE_ENUM_PB_APP_NOTE
+#define HAVE_ENUM_PB_APP_NOTE
+typedef enum PB_APP_NOTE
+{
+   PB_APP_NOTE_PEER_SILENT=86, /* A peer fell silent: it leaves the coupling sum after law.peer_timeout_s; the drone keeps flying its curve. | */
+   PB_APP_NOTE_VERSION=88, /* A message of another protocol version was refused. | */
+   PB_APP_NOTE_ENUM_END=89, /*  | */
+} PB_APP_NOTE;
 #endif
 
 /** @brief Why a decoder rejected a packet (C pbWireDecode and Python decode alike). */

@@ -683,13 +683,14 @@ static void mavlink_test_pb_cfg_timing(uint8_t system_id, uint8_t component_id, 
         uint8_t buffer[MAVLINK_MAX_PACKET_LEN];
         uint16_t i;
     mavlink_pb_cfg_timing_t packet_in = {
-        17.0,45.0,73.0,17859
+        17.0,45.0,73.0,101.0,18067
     };
     mavlink_pb_cfg_timing_t packet1, packet2;
         memset(&packet1, 0, sizeof(packet1));
         packet1.takeoff_s = packet_in.takeoff_s;
         packet1.land_s = packet_in.land_s;
         packet1.goto_speed = packet_in.goto_speed;
+        packet1.run_limit_s = packet_in.run_limit_s;
         packet1.mission_id = packet_in.mission_id;
         
         
@@ -705,12 +706,12 @@ static void mavlink_test_pb_cfg_timing(uint8_t system_id, uint8_t component_id, 
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
 
         memset(&packet2, 0, sizeof(packet2));
-    mavlink_msg_pb_cfg_timing_pack(system_id, component_id, &msg , packet1.takeoff_s , packet1.land_s , packet1.goto_speed , packet1.mission_id );
+    mavlink_msg_pb_cfg_timing_pack(system_id, component_id, &msg , packet1.takeoff_s , packet1.land_s , packet1.goto_speed , packet1.run_limit_s , packet1.mission_id );
     mavlink_msg_pb_cfg_timing_decode(&msg, &packet2);
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
 
         memset(&packet2, 0, sizeof(packet2));
-    mavlink_msg_pb_cfg_timing_pack_chan(system_id, component_id, MAVLINK_COMM_0, &msg , packet1.takeoff_s , packet1.land_s , packet1.goto_speed , packet1.mission_id );
+    mavlink_msg_pb_cfg_timing_pack_chan(system_id, component_id, MAVLINK_COMM_0, &msg , packet1.takeoff_s , packet1.land_s , packet1.goto_speed , packet1.run_limit_s , packet1.mission_id );
     mavlink_msg_pb_cfg_timing_decode(&msg, &packet2);
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
 
@@ -723,7 +724,7 @@ static void mavlink_test_pb_cfg_timing(uint8_t system_id, uint8_t component_id, 
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
         
         memset(&packet2, 0, sizeof(packet2));
-    mavlink_msg_pb_cfg_timing_send(MAVLINK_COMM_1 , packet1.takeoff_s , packet1.land_s , packet1.goto_speed , packet1.mission_id );
+    mavlink_msg_pb_cfg_timing_send(MAVLINK_COMM_1 , packet1.takeoff_s , packet1.land_s , packet1.goto_speed , packet1.run_limit_s , packet1.mission_id );
     mavlink_msg_pb_cfg_timing_decode(last_msg, &packet2);
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
 
