@@ -90,7 +90,7 @@
     </enum>
     <enum name="PB_APP_CHECK">
       <description>The app's own configuration checks (last_error, and detail of CONFIG_INVALID): the mission was refused on the ground, nothing flew.</description>
-      <entry value="64" name="PB_APP_CHECK_RATE_LOW"><description>law.rate_hz below 50 Hz: setpoints would be more than 20 ms apart.</description></entry>
+      <entry value="64" name="PB_APP_CHECK_RATE"><description>law.rate_hz not one the app runs: 1000/k Hz for a whole k of 2..20 (the app steps on whole 1 ms ticks, at most 20 ms apart).</description></entry>
       <entry value="65" name="PB_APP_CHECK_AGENT_INDEX"><description>Agent index not below the swarm size.</description></entry>
       <entry value="66" name="PB_APP_CHECK_HEIGHT"><description>flight.height_m outside the arena box or below 0.2 m.</description></entry>
       <entry value="67" name="PB_APP_CHECK_HEADING_MODE"><description>law.heading_mode neither yaw nor virtual.</description></entry>

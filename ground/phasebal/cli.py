@@ -192,6 +192,8 @@ def run_app_sim(mission: Mission, out_dir: Path, show_progress: bool = True) -> 
 
 
 def _run(mission_loader, out_dir: Path, stack: Stack = Stack.law, force: bool = False) -> None:
+    from .flight.config import FlightConfigError
+
     try:
         mission = mission_loader()
         if stack is Stack.app:
@@ -212,6 +214,8 @@ def _run(mission_loader, out_dir: Path, stack: Stack = Stack.law, force: bool = 
         summary = run_sim(mission, out_dir) if stack is Stack.law else run_app_sim(mission, out_dir)
     except CoreError as exc:
         fail(f"the C core refused the mission: {exc}")
+    except FlightConfigError as exc:  # a key the app cannot fly, named
+        fail(f"{exc}")
     except OSError as exc:
         fail(f"cannot write the run into {out_dir}: {exc}", EXIT_RUN_FAILED)
     except TelemetryError as exc:

@@ -23,15 +23,21 @@ class Limits(ctypes.Structure):
                 "takeoffDurationS",
                 "gotoSpeed",
                 "landDurationS",
+                "runLimitS",
             )
         ]
     )
 
 
 class Input(ctypes.Structure):
-    _fields_ = [
-        (n, F) for n in ("nowS", "x", "y", "z", "mocapAgeS", "heartbeatAgeS", "eNorm", "vbat")
-    ] + [(n, ctypes.c_bool) for n in ("batteryLow", "trajectoryFinished", "flying", "tumbled")]
+    _fields_ = (
+        [("nowMs", ctypes.c_uint32)]
+        + [(n, F) for n in ("x", "y", "z", "mocapAgeS", "heartbeatAgeS", "eNorm", "vbat")]
+        + [
+            (n, ctypes.c_bool)
+            for n in ("batteryLow", "trajectoryFinished", "flying", "tumbled", "canFly")
+        ]
+    )
 
 
 class Output(ctypes.Structure):
@@ -45,9 +51,14 @@ class Fsm(ctypes.Structure):
         ("configured", ctypes.c_bool),
         ("pendingAction", ctypes.c_bool),
         ("action", ctypes.c_int),
-        ("enteredS", F),
-        ("lastNowS", F),
+        ("enteredMs", ctypes.c_uint32),
+        ("lastNowMs", ctypes.c_uint32),
         ("lastError", ctypes.c_int32),
+        ("vbatSeen", ctypes.c_bool),
+        ("vbatFiltered", F),
+        ("vbatLowTiming", ctypes.c_bool),
+        ("vbatLowSinceMs", ctypes.c_uint32),
+        ("vbatLastMs", ctypes.c_uint32),
     ]
 
 
@@ -61,7 +72,7 @@ STREAM_NONE, STREAM_LAW, STREAM_HOVER = 0, 1, 2
 def lib():
     lib = ctypes.CDLL(str(library_path()))
     lib.pbFsmCommand.restype = ctypes.c_int32
-    lib.pbFsmConfigure.argtypes = [ctypes.POINTER(Fsm), ctypes.POINTER(Limits), F]
+    lib.pbFsmConfigure.argtypes = [ctypes.POINTER(Fsm), ctypes.POINTER(Limits), ctypes.c_uint32]
     lib.pbFsmCheckLimits.restype = ctypes.c_int32
     return lib
 
@@ -82,15 +93,16 @@ def limits(**kw) -> Limits:
         takeoffDurationS=2.0,
         gotoSpeed=0.5,
         landDurationS=2.5,
+        runLimitS=60.0,
     )
     for k, v in kw.items():
         setattr(lim, k, v)
     return lim
 
 
-def inputs(t: float, **kw) -> Input:
+def inputs(t_ms: int, **kw) -> Input:
     i = Input(
-        nowS=t,
+        nowMs=t_ms % (1 << 32),
         x=1.0,
         y=0.0,
         z=0.6,
@@ -102,6 +114,7 @@ def inputs(t: float, **kw) -> Input:
         trajectoryFinished=True,
         flying=True,
         tumbled=False,
+        canFly=True,
     )
     for k, v in kw.items():
         setattr(i, k, v)
@@ -109,13 +122,15 @@ def inputs(t: float, **kw) -> Input:
 
 
 class Machine:
-    def __init__(self, lib):
-        self.lib, self.fsm, self.t = lib, Fsm(), 0.0
+    """One state machine on a millisecond tick that starts at ``t0_ms`` (any 32-bit value)."""
+
+    def __init__(self, lib, t0_ms: int = 0):
+        self.lib, self.fsm, self.t = lib, Fsm(), t0_ms
         lib.pbFsmInit(ctypes.byref(self.fsm))
 
     def configure(self, lim=None) -> int:
         return self.lib.pbFsmConfigure(
-            ctypes.byref(self.fsm), ctypes.byref(lim or limits()), F(self.t)
+            ctypes.byref(self.fsm), ctypes.byref(lim or limits()), self.t % (1 << 32)
         )
 
     def command(self, cmd: int, **kw) -> tuple[int, int]:
@@ -126,7 +141,7 @@ class Machine:
         return r, detail.value
 
     def step(self, dt: float = 0.02, **kw) -> Output:
-        self.t += dt
+        self.t += int(round(dt * 1000))
         out = Output()
         self.lib.pbFsmStep(
             ctypes.byref(self.fsm), ctypes.byref(inputs(self.t, **kw)), ctypes.byref(out)

@@ -55,11 +55,21 @@ def test_that_a_flight_needs_an_arena_but_the_simulation_derives_one():
 def test_that_the_flight_timing_reaches_the_wire_and_the_simulation():
     m = _mission(flight="takeoff_s = 3.0\nland_s = 4.5\ngoto_speed = 1.25")
     timing = dict(config_parts(mission_configs(m, 5)[2]))["PB_CFG_TIMING"]
-    assert timing == dict(takeoff_s=3.0, land_s=4.5, goto_speed=1.25, mission_id=5)
+    # The run limit: the 25 s maneuver plus the 5 s margin (a tenth of 25 s is less).
+    assert timing == dict(takeoff_s=3.0, land_s=4.5, goto_speed=1.25, run_limit_s=30.0,
+                          mission_id=5)
     s = app_settings(m)
-    assert (s.takeoff_s, s.land_s, s.goto_speed) == (3.0, 4.5, 1.25)
+    assert (s.takeoff_s, s.land_s, s.goto_speed, s.run_limit_s) == (3.0, 4.5, 1.25, 30.0)
     plan = flight_plan(m)
     assert (plan.takeoff_s, plan.land_s, plan.goto_speed) == (3.0, 4.5, 1.25)
+
+
+def test_that_the_run_limit_grows_with_long_maneuvers_and_is_bounded():
+    assert flight_plan(_mission(maneuver_s=200)).run_limit_s == pytest.approx(220.0)
+    long = _mission(maneuver_s=3400)
+    for build in (lambda: mission_configs(long, 1), lambda: app_settings(long)):
+        with pytest.raises(FlightConfigError, match="flight.maneuver_s"):
+            build()
 
 
 def test_that_the_flight_timing_defaults_to_the_documented_values():

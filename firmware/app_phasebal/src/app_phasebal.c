@@ -18,7 +18,17 @@
  *
  * Landing is always: stop streaming, crtpCommanderHighLevelLand, then
  * commanderRelaxPriority (relaxing first would let the stopped HL planner
- * output "motors off").
+ * output "motors off"). It is called once per landing: the planner refuses
+ * a second land while it lands.
+ *
+ * Every setpoint is checked just before commanderSetSetpoint (finite, inside
+ * the mission's speed, yaw-rate and height envelope); a bad one is never
+ * sent: the drone lands from the last good one (failsafe SETPOINT).
+ *
+ * Per flight: everything a flight leaves behind (|e|, the turn rate, the
+ * phase, the heading integrator) is reset when a mission is accepted and
+ * again when RUN starts, and the tube failsafe sees |e| of the very step it
+ * judges (the law is evaluated before the state machine's step).
  */
 #include <math.h>
 #include <stdbool.h>
@@ -56,6 +66,13 @@
 #define APPCHANNEL_PER_STEP 8
 /** Status frames to the ground every this many ms. */
 #define STATUS_PERIOD_MS 250u
+/** Range of phasebal.velLag and phasebal.yawLag (s): a write outside it does not stick. */
+#define LAG_MIN_S 0.0f
+#define LAG_MAX_S 1.0f
+/** Headroom of the setpoint envelope over what the law can command (rounding). */
+#define SETPOINT_HEADROOM 1.01f
+/** Largest |yaw| of an absolute yaw setpoint (deg). */
+#define SETPOINT_YAW_MAX_DEG 360.0f
 /** Control period before a mission sets one (and while idle), ms. */
 #define IDLE_PERIOD_MS 20u
 /** The control period is a whole number of 1 ms FreeRTOS ticks, from
@@ -113,11 +130,12 @@ static bool poseSeen;
 static uint16_t lastPoseTick16;
 static uint32_t lastPoseTick;
 static uint32_t lastStatusTick;
-static int32_t prevState;
+static bool runActive;       /* RUN's per-run state has been set up */
 static float virtualTheta;   /* rad */
 static float yawHoldDeg;     /* deg */
 static float uApplied;       /* rad/s */
 static pbLawMemory_t lawMemory; /* the law's record of the turn rates it commanded this run */
+static pbLawMemory_t lawTrial;  /* this step's candidate memory (static: 136 B) */
 static bool inTube;
 static bool saturated;
 static uint32_t lawTick;     /* tick of the last law step */
@@ -135,10 +153,18 @@ static uint8_t logLoss;
 static uint32_t statusRecord;
 static uint16_t logMissionId;
 static uint8_t abortRequest;
-/* s, time constant of the velocity loop the lead term compensates (PID: ~0.2 s). */
+/* s, time constant of the velocity loop the lead term compensates (PID: ~0.2 s).
+ * The param variables can briefly hold a refused write (the param task writes
+ * them before it calls the callback): the control step uses only the checked
+ * copies, which the callbacks update. */
 static float velocityLagS = 0.2f;
+static float velocityLagKept = 0.2f;
+static bool velocityLagOk = true;
 /* s, time constant of the yaw-rate response the yaw-mode lead compensates. */
 static float yawRateLagS = 0.1f;
+static float yawRateLagKept = 0.1f;
+static bool yawRateLagOk = true;
+static paramVarId_t idVelLag, idYawLag;
 /* 1 until the first law step of a RUN: no turn-rate derivative yet. */
 static uint8_t firstLawStep;
 
@@ -163,6 +189,68 @@ static void p2pReceive(P2PPacket* p) {
 /* Param callback (param task): only raise a flag for the app task. */
 static void abortRequested(void) {
   /* handled in the control step */
+}
+
+static bool lagInRange(float lag) {
+  return pbIsFinite(lag) && lag >= LAG_MIN_S && lag <= LAG_MAX_S;
+}
+
+/* In integer milliseconds: %f would need double arithmetic (and the
+ * firmware's eprintf converts floats through int). */
+static void printLagValue(const char* what, float v) {
+  if (pbIsFinite(v) && fabsf(v) < 1e6f) {
+    DEBUG_PRINT("%s %d ms", what, (int)(v * 1000.0f));
+  } else {
+    DEBUG_PRINT("%s a non-finite or huge value", what);
+  }
+}
+
+/* A lag param was written (param task, after the value was stored and the
+ * write answered): keep it if it is in range, else put the previous value
+ * back and tell the client (paramSetFloat sends the value-updated
+ * notification, so cflib's cache shows what the drone really holds). */
+static void lagChanged(float* var, float* kept, bool* ok, paramVarId_t id, const char* name) {
+  static bool restoring;
+  if (restoring) {
+    return;
+  }
+  const float v = *var;
+  if (lagInRange(v)) {
+    *kept = v;
+    *ok = true;
+    return;
+  }
+  DEBUG_PRINT("phasebal.%s: ", name);
+  printLagValue("refused", v);
+  printLagValue(", must be finite in [0, 1] s; keeping", *kept);
+  DEBUG_PRINT("\n");
+  restoring = true;
+  *var = *kept;
+  if (PARAM_VARID_IS_VALID(id)) {
+    paramSetFloat(id, *kept);
+  }
+  restoring = false;
+}
+
+static void velLagChanged(void) {
+  lagChanged(&velocityLagS, &velocityLagKept, &velocityLagOk, idVelLag, "velLag");
+}
+
+static void yawLagChanged(void) {
+  lagChanged(&yawRateLagS, &yawRateLagKept, &yawRateLagOk, idYawLag, "yawLag");
+}
+
+/* At boot a persistent value comes from storage without the callback: check
+ * it once. An invalid one stays (the drone reports what it holds) and every
+ * mission is refused (PB_APP_ERR_LAG) until a valid value is written. */
+static void checkStoredLag(const float* var, float* kept, bool* ok, const char* name) {
+  *kept = *var;
+  *ok = lagInRange(*var);
+  if (!*ok) {
+    DEBUG_PRINT("phasebal.%s: ", name);
+    printLagValue("stored", *var);
+    DEBUG_PRINT(" is outside [0, 1] s: missions are refused until a valid value is written\n");
+  }
 }
 
 static void drainBeacons(void) {
@@ -244,8 +332,26 @@ static uint32_t controlPeriodMs(float rateHz) {
   return whole;
 }
 
+/* Nothing of the last flight reaches the next: telemetry, turn rate, phase,
+ * flags, heading integrator, a pending abort. */
+static void resetFlight(uint32_t now) {
+  logPsi = 0.0f;
+  logU = 0.0f;
+  logE = 0.0f;
+  logTheta = 0.0f;
+  uApplied = 0.0f;
+  pbLawMemoryReset(&lawMemory);
+  lawZeta = 0.0f;
+  lawTick = now;
+  inTube = false;
+  saturated = false;
+  runActive = false;
+  firstLawStep = 1;
+  abortRequest = 0;
+}
+
 /* Mission configuration -> law + state machine, every field checked. */
-static int32_t acceptMission(const pbMissionConfig_t* cfg, float nowS) {
+static int32_t acceptMission(const pbMissionConfig_t* cfg, uint32_t nowMs) {
   if (pbFsmIsAirborne(&fsm)) {
     return -1;
   }
@@ -266,6 +372,9 @@ static int32_t acceptMission(const pbMissionConfig_t* cfg, float nowS) {
   if (cfg->headingMode != HEADING_MODE_YAW && cfg->headingMode != HEADING_MODE_VIRTUAL) {
     return PB_APP_ERR_HEADING_MODE;
   }
+  if (!velocityLagOk || !yawRateLagOk || !lagInRange(velocityLagKept) || !lagInRange(yawRateLagKept)) {
+    return PB_APP_ERR_LAG;
+  }
   pbFsmLimits_t limits;
   memset(&limits, 0, sizeof(limits));
   limits.height = cfg->height;
@@ -284,6 +393,7 @@ static int32_t acceptMission(const pbMissionConfig_t* cfg, float nowS) {
   limits.takeoffDurationS = cfg->takeoffDurationS;
   limits.gotoSpeed = cfg->gotoSpeed;
   limits.landDurationS = cfg->landDurationS;
+  limits.runLimitS = cfg->runLimitS;
   status = pbFsmCheckLimits(&limits);
   if (status != PB_APP_OK) {
     return status;
@@ -292,7 +402,7 @@ static int32_t acceptMission(const pbMissionConfig_t* cfg, float nowS) {
   if (!(pbLawTubeError(&candidate, &start) < cfg->law.delta)) {
     return PB_APP_ERR_START_TUBE;
   }
-  if (pbFsmConfigure(&fsm, &limits, nowS) != PB_FSM_RESULT_OK) {
+  if (pbFsmConfigure(&fsm, &limits, nowMs) != PB_FSM_RESULT_OK) {
     return -1;
   }
   law = candidate;
@@ -303,6 +413,7 @@ static int32_t acceptMission(const pbMissionConfig_t* cfg, float nowS) {
   (void)pbPeerTableInit(&peerTable, cfg->law.nAgents, cfg->agentIndex, now);
   pbLinkSetAgent(&link, cfg->agentIndex);
   heartbeatTick = now;
+  resetFlight(now);
   /* velocity_body needs the PID controller; MoCap yaw needs the Kalman estimator. */
   if (PARAM_VARID_IS_VALID(idController)) {
     paramSetInt(idController, CONTROLLER_PID);
@@ -318,7 +429,7 @@ static int32_t acceptMission(const pbMissionConfig_t* cfg, float nowS) {
 
 static void readInputs(uint32_t now, pbFsmInput_t* in) {
   memset(in, 0, sizeof(*in));
-  in->nowS = (float)now * 0.001f;
+  in->nowMs = now;
   in->x = logGetFloat(idX);
   in->y = logGetFloat(idY);
   in->z = logGetFloat(idZ);
@@ -332,12 +443,13 @@ static void readInputs(uint32_t now, pbFsmInput_t* in) {
   }
   in->mocapAgeS = poseSeen ? (float)(now - lastPoseTick) * 0.001f : -1.0f;
   in->heartbeatAgeS = (float)(now - heartbeatTick) * 0.001f;
-  in->eNorm = logE;
+  in->eNorm = NAN; /* set in RUN from this step's law evaluation */
   in->vbat = pmGetBatteryVoltage();
   in->batteryLow = pmIsBatteryLow();
   in->trajectoryFinished = crtpCommanderHighLevelIsTrajectoryFinished();
   in->flying = supervisorIsFlying();
   in->tumbled = supervisorIsTumbled();
+  in->canFly = supervisorCanFly();
 }
 
 static void handleGround(uint32_t now, const pbFsmInput_t* in) {
@@ -380,7 +492,7 @@ static void handleGround(uint32_t now, const pbFsmInput_t* in) {
         break;
       }
       case PB_LINK_EVENT_CONFIG: {
-        const int32_t status = acceptMission(&ev.config, in->nowS);
+        const int32_t status = acceptMission(&ev.config, now);
         uint8_t result = PB_RESULT_OK;
         uint8_t detail = 0;
         if (status == -1) {
@@ -404,17 +516,45 @@ static void handleGround(uint32_t now, const pbFsmInput_t* in) {
 
 /* Safe hand-over to the HL planner (docs/FIRMWARE_FACTS.md): the caller has already
  * stopped streaming; land first, relax the priority last. The duration is the
- * mission's (checked > 0 by pbFsmCheckLimits when it was accepted). */
-static void landNow(void) {
+ * mission's (checked > 0 by pbFsmCheckLimits when it was accepted). Called
+ * once per landing (the state machine asks once; the planner would refuse a
+ * second call while it lands). */
+static void landNow(const pbFsmInput_t* in) {
   const float duration = (fsm.limits.landDurationS > 0.0f) ? fsm.limits.landDurationS
                                                            : LAND_DURATION_UNCONFIGURED_S;
   if (crtpCommanderHighLevelLand(0.0f, duration) != 0) {
-    pbFsmSetError(&fsm, PB_APP_ERR_HL);
+    pbFsmActionRefused(&fsm, PB_FSM_ACT_LAND, in);
   }
   commanderRelaxPriority();
 }
 
-static void streamHover(void) {
+/* The envelope of what the law can command: speed v sqrt(1 + (u_max tau)^2)
+ * with tau at most LAG_MAX_S, yaw rate u + lead with both bounded by u_max,
+ * height inside the arena box. A setpoint outside it, or not finite, is a bug
+ * or bad data: it must not fly. */
+static bool setpointSafe(const setpoint_t* sp) {
+  const float vMax = law.config.speed * sqrtf(1.0f + (law.config.uMax * LAG_MAX_S) * (law.config.uMax * LAG_MAX_S));
+  const float v2 = sp->velocity.x * sp->velocity.x + sp->velocity.y * sp->velocity.y;
+  const float yawRateMaxDeg = 2.0f * law.config.uMax * RAD_TO_DEG;
+  return pbIsFinite(sp->position.z) && pbIsFinite(sp->velocity.x) && pbIsFinite(sp->velocity.y) &&
+         pbIsFinite(sp->attitudeRate.yaw) && pbIsFinite(sp->attitude.yaw) &&
+         sp->position.z >= fsm.limits.arenaMin[2] && sp->position.z <= fsm.limits.arenaMax[2] &&
+         v2 <= vMax * vMax * (SETPOINT_HEADROOM * SETPOINT_HEADROOM) &&
+         fabsf(sp->attitudeRate.yaw) <= yawRateMaxDeg * SETPOINT_HEADROOM &&
+         fabsf(sp->attitude.yaw) <= SETPOINT_YAW_MAX_DEG;
+}
+
+/* The one place a setpoint leaves the app. */
+static void sendSetpoint(setpoint_t* sp, const pbFsmInput_t* in) {
+  if (!setpointSafe(sp)) {
+    DEBUG_PRINT("setpoint not finite or out of range: not sent, landing\n");
+    pbFsmFailsafe(&fsm, PB_APP_ERR_SETPOINT, in);
+    return;
+  }
+  commanderSetSetpoint(sp, COMMANDER_PRIORITY_EXTRX);
+}
+
+static void streamHover(const pbFsmInput_t* in) {
   setpoint_t sp;
   memset(&sp, 0, sizeof(sp));
   sp.mode.x = modeVelocity;
@@ -423,32 +563,44 @@ static void streamHover(void) {
   sp.mode.yaw = modeVelocity;
   sp.position.z = fsm.limits.height;
   sp.velocity_body = false;
-  commanderSetSetpoint(&sp, COMMANDER_PRIORITY_EXTRX);
+  sendSetpoint(&sp, in);
 }
 
-static void streamLaw(const pbFsmInput_t* in) {
+/* RUN starts: the per-run state (heading integrator, held yaw, turn rate). */
+static void startRun(void) {
+  virtualTheta = mission.startHeading;
+  yawHoldDeg = logGetFloat(idYaw);
+  uApplied = 0.0f;
+  pbLawMemoryReset(&lawMemory);
+  firstLawStep = 1;
+  runActive = true;
+}
+
+/* This step's law evaluation (no setpoint yet); false (and the failsafe) if
+ * the law refused its input. */
+static bool evaluateLaw(const pbFsmInput_t* in, pbPose_t* pose, pbLawOutput_t* out) {
   const float yawRad = logGetFloat(idYaw) * DEG_TO_RAD;
   const float theta = (mission.headingMode == HEADING_MODE_YAW) ? yawRad : virtualTheta;
-  const pbPose_t pose = {in->x, in->y, pbWrapPi(theta)};
+  pose->x = in->x;
+  pose->y = in->y;
+  pose->theta = pbWrapPi(theta); /* NaN for a NaN heading: the law refuses it */
   const int32_t nPeers = pbPeerTableFill(&peerTable, xTaskGetTickCount(), peerList);
-  pbLawOutput_t out;
-  const float uBefore = uApplied;
-  const int32_t status = pbLawStep(&law, &lawMemory, &pose, peerList, nPeers, &out);
+  /* On a copy of the law's memory: it becomes the memory only if this step's
+   * turn rate is flown (a hover hold or a refused setpoint flies none). */
+  lawTrial = lawMemory;
+  const int32_t status = pbLawStep(&law, &lawTrial, pose, peerList, nPeers, out);
   if (status != PB_OK) {
-    pbFsmFailsafe(&fsm, PB_APP_ERR_LAW_STEP, in->nowS);
-    pbFsmSetError(&fsm, status);
-    landNow();
-    return;
+    DEBUG_PRINT("law step refused: %s (%d), landing\n", pbStatusField(status), (int)status);
+    pbFsmFailsafe(&fsm, PB_APP_ERR_LAW_STEP, in);
+    return false;
   }
-  uApplied = out.u;
-  lawTick = xTaskGetTickCount();
-  lawZeta = out.zeta;
-  logPsi = out.phase;
-  logU = out.u;
-  logE = out.eNorm;
-  logTheta = pose.theta;
-  inTube = out.eNorm < law.config.delta;
-  saturated = out.saturated != 0;
+  if (pbIsFinite(out->eNorm)) {
+    logE = out->eNorm;
+  }
+  return true;
+}
+
+static void streamLaw(const pbFsmInput_t* in, const pbPose_t* pose, const pbLawOutput_t* out) {
   const float v = law.config.speed;
   setpoint_t sp;
   memset(&sp, 0, sizeof(sp));
@@ -456,59 +608,58 @@ static void streamLaw(const pbFsmInput_t* in) {
   sp.mode.y = modeVelocity;
   sp.mode.z = modeAbs;
   sp.position.z = fsm.limits.height;
+  const float velLag = velocityLagKept;
+  float nextTheta = virtualTheta;
   if (mission.headingMode == HEADING_MODE_YAW) {
     /* The heading is the estimated yaw, which follows the commanded yaw rate
      * through a first-order lag: commanding u + tau du/dt makes the yaw rate
      * itself follow u (on an ellipse u varies, and the lag would otherwise
      * leave a phase residual). The lead is bounded by u_max, and absent on
      * the first step of a run, where u jumps from the hover's 0. */
-    float lead = firstLawStep ? 0.0f : yawRateLagS * (out.u - uBefore) / law.period;
+    float lead = firstLawStep ? 0.0f : yawRateLagKept * (out->u - uApplied) / law.period;
     const float leadMax = law.config.uMax;
     lead = (lead > leadMax) ? leadMax : ((lead < -leadMax) ? -leadMax : lead);
     sp.mode.yaw = modeVelocity;
-    sp.attitudeRate.yaw = (out.u + lead) * RAD_TO_DEG; /* + = CCW */
+    sp.attitudeRate.yaw = (out->u + lead) * RAD_TO_DEG; /* + = CCW */
     /* A first-order velocity loop turns v e^{i theta} into v e^{i theta} / (1 + i u tau):
      * commanding v e^{i theta} (1 + i u tau) makes the velocity follow the heading. */
     sp.velocity.x = v;
-    sp.velocity.y = v * out.u * velocityLagS;
+    sp.velocity.y = v * out->u * velLag;
     sp.velocity_body = true;
   } else {
-    float s, c;
-    pbSinCos(pose.theta, &s, &c);
+    float sn, cs;
+    pbSinCos(pose->theta, &sn, &cs);
     sp.mode.yaw = modeAbs;
     sp.attitude.yaw = yawHoldDeg;
-    const float lead = out.u * velocityLagS;
-    sp.velocity.x = v * (c - lead * s);
-    sp.velocity.y = v * (s + lead * c);
+    const float lead = out->u * velLag;
+    sp.velocity.x = v * (cs - lead * sn);
+    sp.velocity.y = v * (sn + lead * cs);
     sp.velocity_body = false;
-    virtualTheta = pbWrapPi(virtualTheta + out.u * law.period);
+    nextTheta = pbWrapPi(virtualTheta + out->u * law.period);
   }
+  sendSetpoint(&sp, in);
+  if (fsm.state != PB_FSM_RUN) {
+    return; /* refused: nothing of this step is applied */
+  }
+  uApplied = out->u;
+  lawMemory = lawTrial; /* the turn rate is flown: the law remembers it */
+  lawTick = xTaskGetTickCount();
+  lawZeta = out->zeta;
+  logPsi = out->phase;
+  logU = out->u;
+  logTheta = pose->theta;
+  inTube = out->eNorm < law.config.delta;
+  saturated = out->saturated != 0;
+  virtualTheta = nextTheta;
   firstLawStep = 0;
-  commanderSetSetpoint(&sp, COMMANDER_PRIORITY_EXTRX);
 }
 
-static void controlStep(uint32_t now) {
-  pbFsmInput_t in;
-  readInputs(now, &in);
-  handleGround(now, &in);
-  if (abortRequest) {
-    abortRequest = 0;
-    pbFsmFailsafe(&fsm, PB_APP_ERR_ABORT, in.nowS);
-  }
-  pbFsmOutput_t out;
-  pbFsmStep(&fsm, &in, &out);
-
-  if (fsm.state == PB_FSM_RUN && prevState != PB_FSM_RUN) {
-    virtualTheta = mission.startHeading;
-    yawHoldDeg = logGetFloat(idYaw);
-    uApplied = 0.0f;
-    pbLawMemoryReset(&lawMemory);
-    firstLawStep = 1;
-  }
-  switch (out.action) {
+static void runAction(pbFsmAction_t action, const pbFsmInput_t* in, const pbFsmOutput_t* out) {
+  switch (action) {
     case PB_FSM_ACT_TAKEOFF:
       if (crtpCommanderHighLevelTakeoff(fsm.limits.height, fsm.limits.takeoffDurationS) != 0) {
-        pbFsmFailsafe(&fsm, PB_APP_ERR_HL, in.nowS);
+        DEBUG_PRINT("take-off refused by the high-level commander\n");
+        pbFsmActionRefused(&fsm, PB_FSM_ACT_TAKEOFF, in);
       }
       break;
     case PB_FSM_ACT_GOTO_START: {
@@ -517,24 +668,60 @@ static void controlStep(uint32_t now) {
                                                                    : logGetFloat(idYaw) * DEG_TO_RAD;
       /* GoTo2 (smooth, not linear): 2026.08 marks crtpCommanderHighLevelGoTo for deprecation. */
       if (crtpCommanderHighLevelGoTo2(fsm.limits.startX, fsm.limits.startY, fsm.limits.height, yaw,
-                                      out.gotoDurationS, false, false) != 0) {
-        pbFsmFailsafe(&fsm, PB_APP_ERR_HL, in.nowS);
+                                      out->gotoDurationS, false, false) != 0) {
+        DEBUG_PRINT("go-to refused by the high-level commander, landing\n");
+        pbFsmActionRefused(&fsm, PB_FSM_ACT_GOTO_START, in);
       }
       break;
     }
     case PB_FSM_ACT_LAND:
       /* Streaming stops here: nothing below streams outside RUN. */
-      landNow();
+      landNow(in);
       break;
     default:
       break;
   }
-  if (out.action != PB_FSM_ACT_LAND) {
-    if (out.stream == PB_FSM_STREAM_LAW) {
-      streamLaw(&in);
-    } else if (out.stream == PB_FSM_STREAM_HOVER) {
-      streamHover();
+}
+
+static void controlStep(uint32_t now) {
+  pbFsmInput_t in;
+  readInputs(now, &in);
+  handleGround(now, &in);
+  if (abortRequest) {
+    abortRequest = 0;
+    pbFsmFailsafe(&fsm, PB_APP_ERR_ABORT, &in);
+  }
+  if (fsm.state == PB_FSM_RUN && !runActive) {
+    startRun();
+  }
+  pbPose_t pose;
+  pbLawOutput_t lawOut;
+  memset(&lawOut, 0, sizeof(lawOut));
+  bool haveLaw = false;
+  if (fsm.state == PB_FSM_RUN) {
+    haveLaw = evaluateLaw(&in, &pose, &lawOut);
+    if (haveLaw) {
+      in.eNorm = lawOut.eNorm;
     }
+  }
+  pbFsmOutput_t out;
+  pbFsmStep(&fsm, &in, &out);
+  runAction(out.action, &in, &out);
+  if (out.action != PB_FSM_ACT_LAND && fsm.state == PB_FSM_RUN) {
+    if (out.stream == PB_FSM_STREAM_LAW && haveLaw) {
+      streamLaw(&in, &pose, &lawOut);
+    } else if (out.stream == PB_FSM_STREAM_HOVER) {
+      streamHover(&in);
+    }
+  }
+  /* A failsafe found while streaming (a setpoint that must not fly): land now,
+   * from the last good setpoint the commander still holds. */
+  const pbFsmAction_t late = pbFsmTakeAction(&fsm);
+  if (late != PB_FSM_ACT_NONE) {
+    runAction(late, &in, &out);
+  }
+  if (fsm.state != PB_FSM_RUN) {
+    runActive = false;
   }
 
   pbPeerTableTick(&peerTable, now);
@@ -542,7 +729,7 @@ static void controlStep(uint32_t now) {
                                                        (uint32_t)(law.config.peerTimeoutS * 1000.0f))
                                     : 0;
   if (fsm.state == PB_FSM_RUN && fresh < law.config.nAgents - 1 && fsm.lastError == PB_APP_OK &&
-      (in.nowS - fsm.enteredS) > 2.0f * law.config.peerTimeoutS) {
+      (float)(now - fsm.enteredMs) * 0.001f > 2.0f * law.config.peerTimeoutS) {
     /* Degradation, not a failsafe: the silent peer leaves the coupling sum. */
     pbFsmSetError(&fsm, PB_APP_ERR_PEER_SILENT);
   }
@@ -553,7 +740,6 @@ static void controlStep(uint32_t now) {
   logMissionId = haveMission ? mission.missionId : 0u;
   statusRecord = (uint32_t)logState | ((uint32_t)logLastErr << 8) | ((uint32_t)logPeers << 16) |
                  ((uint32_t)logLoss << 24);
-  prevState = fsm.state;
 
   if (fsm.state != PB_FSM_IDLE || fsm.lastError != PB_APP_OK) {
     if ((now - lastStatusTick) >= STATUS_PERIOD_MS) {
@@ -591,6 +777,11 @@ void appMain(void) {
   idPoseTick = logGetVarId("locSrvZ", "tick");
   idController = paramGetVarId("stabilizer", "controller");
   idEstimator = paramGetVarId("stabilizer", "estimator");
+  idVelLag = paramGetVarId("phasebal", "velLag");
+  idYawLag = paramGetVarId("phasebal", "yawLag");
+  checkStoredLag(&velocityLagS, &velocityLagKept, &velocityLagOk, "velLag");
+  checkStoredLag(&yawRateLagS, &yawRateLagKept, &yawRateLagOk, "yawLag");
+  resetFlight(xTaskGetTickCount());
   p2pRegisterCB(p2pReceive);
   DEBUG_PRINT("ready, waiting for a mission\n");
 
@@ -660,8 +851,8 @@ PARAM_ADD(PARAM_UINT32 | PARAM_RONLY, status, &statusRecord)
 PARAM_ADD(PARAM_UINT16 | PARAM_RONLY, missionId, &logMissionId)
 /** @brief Write 1 to abort: land from any state (the ground's fallback to PB_CMD_ABORT) */
 PARAM_ADD_WITH_CALLBACK(PARAM_UINT8, abort, &abortRequest, abortRequested)
-/** @brief Velocity-loop lag the lead term compensates (s); 0 streams the plain v e^{i theta} */
-PARAM_ADD(PARAM_FLOAT | PARAM_PERSISTENT, velLag, &velocityLagS)
-/** @brief Yaw-rate lag the yaw-mode lead compensates (s); 0 commands the plain u */
-PARAM_ADD(PARAM_FLOAT | PARAM_PERSISTENT, yawLag, &yawRateLagS)
+/** @brief Velocity-loop lag the lead term compensates (s, [0, 1]; a write outside it is refused and the value kept); 0 streams the plain v e^{i theta} */
+PARAM_ADD_WITH_CALLBACK(PARAM_FLOAT | PARAM_PERSISTENT, velLag, &velocityLagS, velLagChanged)
+/** @brief Yaw-rate lag the yaw-mode lead compensates (s, [0, 1]; a write outside it is refused and the value kept); 0 commands the plain u */
+PARAM_ADD_WITH_CALLBACK(PARAM_FLOAT | PARAM_PERSISTENT, yawLag, &yawRateLagS, yawLagChanged)
 PARAM_GROUP_STOP(phasebal)

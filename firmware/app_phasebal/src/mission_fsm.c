@@ -18,15 +18,27 @@
  * stale "finished" from the previous trajectory is not taken for the new one. */
 #define HL_SETTLE_S 0.1f
 #define GOTO_MIN_DURATION_S 1.0f
+/* Lowest flight height the machine accepts (m). */
+#define HEIGHT_MIN_M 0.2f
 
-static void enter(pbFsm_t* fsm, pbFsmState_t state, float nowS) {
+/* Seconds between two ticks; right across the 32-bit wrap (unsigned difference). */
+static float secondsSince(uint32_t nowMs, uint32_t thenMs) {
+  return (float)(nowMs - thenMs) * 0.001f;
+}
+
+static void enter(pbFsm_t* fsm, pbFsmState_t state, uint32_t nowMs) {
   fsm->state = state;
-  fsm->enteredS = nowS;
+  fsm->enteredMs = nowMs;
 }
 
 static void requestAction(pbFsm_t* fsm, pbFsmAction_t action) {
   fsm->pendingAction = true;
   fsm->action = action;
+}
+
+static void clearAction(pbFsm_t* fsm) {
+  fsm->pendingAction = false;
+  fsm->action = PB_FSM_ACT_NONE;
 }
 
 static bool finitePositive(float x) {
@@ -50,7 +62,8 @@ int32_t pbFsmCheckLimits(const pbFsmLimits_t* l) {
       return PB_APP_ERR_ARENA;
     }
   }
-  if (!pbIsFinite(l->height) || l->height < 0.2f || l->height > l->arenaMax[2] || l->height < l->arenaMin[2]) {
+  if (!pbIsFinite(l->height) || l->height < HEIGHT_MIN_M || l->height > l->arenaMax[2] ||
+      l->height < l->arenaMin[2]) {
     return PB_APP_ERR_HEIGHT;
   }
   if (!pbIsFinite(l->startX) || !pbIsFinite(l->startY) || !pbIsFinite(l->startHeading) ||
@@ -61,13 +74,14 @@ int32_t pbFsmCheckLimits(const pbFsmLimits_t* l) {
   if (!finitePositive(l->delta) || !pbIsFinite(l->tubeMargin) || l->tubeMargin < 0.0f ||
       !finitePositive(l->mocapTimeoutS) || !finitePositive(l->heartbeatTimeoutS) ||
       !pbIsFinite(l->batteryMinV) || l->batteryMinV < 0.0f || !finitePositive(l->takeoffDurationS) ||
-      !finitePositive(l->gotoSpeed) || !finitePositive(l->landDurationS)) {
+      !finitePositive(l->gotoSpeed) || !finitePositive(l->landDurationS) ||
+      !finitePositive(l->runLimitS)) {
     return PB_APP_ERR_LIMITS;
   }
   return PB_APP_OK;
 }
 
-int32_t pbFsmConfigure(pbFsm_t* fsm, const pbFsmLimits_t* limits, float nowS) {
+int32_t pbFsmConfigure(pbFsm_t* fsm, const pbFsmLimits_t* limits, uint32_t nowMs) {
   if (fsm == 0 || limits == 0) {
     return PB_FSM_RESULT_WRONG_STATE;
   }
@@ -77,7 +91,8 @@ int32_t pbFsmConfigure(pbFsm_t* fsm, const pbFsmLimits_t* limits, float nowS) {
   fsm->limits = *limits;
   fsm->configured = true;
   fsm->lastError = PB_APP_OK;
-  enter(fsm, PB_FSM_CONFIGURED, nowS);
+  clearAction(fsm);
+  enter(fsm, PB_FSM_CONFIGURED, nowMs);
   return PB_FSM_RESULT_OK;
 }
 
@@ -88,6 +103,9 @@ void pbFsmSetError(pbFsm_t* fsm, int32_t error) {
 }
 
 bool pbFsmIsAirborne(const pbFsm_t* fsm) {
+  if (fsm == 0) {
+    return false;
+  }
   switch (fsm->state) {
     case PB_FSM_TAKEOFF:
     case PB_FSM_HOVER:
@@ -102,35 +120,129 @@ bool pbFsmIsAirborne(const pbFsm_t* fsm) {
   }
 }
 
+bool pbFsmIsFailsafe(int32_t error) {
+  switch (error) {
+    case PB_APP_ERR_MOCAP:
+    case PB_APP_ERR_HEARTBEAT:
+    case PB_APP_ERR_TUBE:
+    case PB_APP_ERR_ARENA_EXIT:
+    case PB_APP_ERR_BATTERY:
+    case PB_APP_ERR_ABORT:
+    case PB_APP_ERR_TUMBLED:
+    case PB_APP_ERR_LAW_STEP:
+    case PB_APP_ERR_HL:
+    case PB_APP_ERR_RUN_TIME:
+    case PB_APP_ERR_SETPOINT:
+    case PB_APP_ERR_CANNOT_FLY:
+      return true;
+    default:
+      return false;
+  }
+}
+
 static bool flyingUnderMission(const pbFsm_t* fsm) {
   return pbFsmIsAirborne(fsm) && fsm->state != PB_FSM_LANDING && fsm->state != PB_FSM_ABORT;
 }
 
-void pbFsmFailsafe(pbFsm_t* fsm, int32_t reason, float nowS) {
-  if (fsm == 0) {
+void pbFsmFailsafe(pbFsm_t* fsm, int32_t reason, const pbFsmInput_t* in) {
+  if (fsm == 0 || in == 0) {
     return;
   }
-  fsm->lastError = reason;
   if (flyingUnderMission(fsm)) {
-    enter(fsm, PB_FSM_ABORT, nowS);
-    requestAction(fsm, PB_FSM_ACT_LAND);
-  } else if (!pbFsmIsAirborne(fsm)) {
-    /* On the ground an abort just drops the mission. */
+    fsm->lastError = reason;
+    enter(fsm, PB_FSM_ABORT, in->nowMs);
+    if (in->canFly) {
+      requestAction(fsm, PB_FSM_ACT_LAND);
+    } else {
+      clearAction(fsm); /* the supervisor stopped the motors; a land call would be refused */
+    }
+  } else if (fsm->state == PB_FSM_LANDING) {
+    /* The planner is landing already: record why, no second land call. */
+    fsm->lastError = reason;
+    enter(fsm, PB_FSM_ABORT, in->nowMs);
+  } else if (fsm->state == PB_FSM_ABORT) {
+    /* Keep the first reason: it is why the drone is coming down. */
+  } else {
+    /* On the ground a failsafe (an abort) just drops the mission. */
+    fsm->lastError = reason;
     fsm->configured = false;
-    enter(fsm, PB_FSM_IDLE, nowS);
+    clearAction(fsm);
+    enter(fsm, PB_FSM_IDLE, in->nowMs);
   }
+}
+
+void pbFsmActionRefused(pbFsm_t* fsm, pbFsmAction_t action, const pbFsmInput_t* in) {
+  if (fsm == 0 || in == 0) {
+    return;
+  }
+  const bool haveReason = pbFsmIsFailsafe(fsm->lastError);
+  switch (action) {
+    case PB_FSM_ACT_TAKEOFF:
+      /* Still on the ground: nothing to land. */
+      fsm->lastError = PB_APP_ERR_HL;
+      fsm->configured = false;
+      clearAction(fsm);
+      enter(fsm, PB_FSM_IDLE, in->nowMs);
+      break;
+    case PB_FSM_ACT_GOTO_START:
+      pbFsmFailsafe(fsm, PB_APP_ERR_HL, in);
+      break;
+    case PB_FSM_ACT_LAND:
+      if (!haveReason) {
+        fsm->lastError = PB_APP_ERR_HL;
+      }
+      break;
+    default:
+      break;
+  }
+}
+
+/* Battery filter and hold (mission_fsm.h): true once the filtered voltage has
+ * been below the limit for PB_FSM_BATTERY_HOLD_S. Non-finite samples are not
+ * filtered in (they would poison the filter); they do not reset the hold. */
+static bool batteryExhausted(pbFsm_t* fsm, const pbFsmInput_t* in) {
+  if (pbIsFinite(in->vbat)) {
+    if (!fsm->vbatSeen) {
+      fsm->vbatSeen = true;
+      fsm->vbatFiltered = in->vbat;
+    } else {
+      const float dt = secondsSince(in->nowMs, fsm->vbatLastMs);
+      if (dt > 0.0f) {
+        const float k = dt / (PB_FSM_BATTERY_TAU_S + dt);
+        fsm->vbatFiltered += k * (in->vbat - fsm->vbatFiltered);
+      }
+    }
+    fsm->vbatLastMs = in->nowMs;
+  }
+  const bool low = !fsm->vbatSeen || !(fsm->vbatFiltered >= fsm->limits.batteryMinV);
+  if (!low) {
+    fsm->vbatLowTiming = false;
+    return false;
+  }
+  if (!fsm->vbatLowTiming) {
+    fsm->vbatLowTiming = true;
+    fsm->vbatLowSinceMs = in->nowMs;
+  }
+  return secondsSince(in->nowMs, fsm->vbatLowSinceMs) >= PB_FSM_BATTERY_HOLD_S;
 }
 
 /* Safety conditions that keep a drone on the ground (checked before takeoff). */
 static int32_t groundSafety(const pbFsm_t* fsm, const pbFsmInput_t* in) {
   const pbFsmLimits_t* l = &fsm->limits;
-  if (in->batteryLow || in->vbat < l->batteryMinV) {
+  if (!in->canFly) {
+    return PB_APP_ERR_CANNOT_FLY;
+  }
+  /* On the ground there is no thrust to sag under: the sample and the
+   * filtered value must both be above the limit. */
+  const float filtered = fsm->vbatSeen ? fsm->vbatFiltered : in->vbat;
+  if (in->batteryLow || !(filtered >= l->batteryMinV) || !(in->vbat >= l->batteryMinV)) {
     return PB_APP_ERR_BATTERY;
   }
-  if (in->mocapAgeS < 0.0f || in->mocapAgeS > l->mocapTimeoutS) {
+  if (in->mocapAgeS < 0.0f || !(in->mocapAgeS <= l->mocapTimeoutS)) {
     return PB_APP_ERR_MOCAP;
   }
-  if (in->x < l->arenaMin[0] || in->x > l->arenaMax[0] || in->y < l->arenaMin[1] || in->y > l->arenaMax[1]) {
+  if (!(in->x >= l->arenaMin[0] && in->x <= l->arenaMax[0] && in->y >= l->arenaMin[1] &&
+        in->y <= l->arenaMax[1])) {
     return PB_APP_ERR_ARENA_EXIT;
   }
   return PB_APP_OK;
@@ -149,7 +261,7 @@ int32_t pbFsmCommand(pbFsm_t* fsm, int32_t command, const pbFsmInput_t* in, int3
     case PB_FSM_CMD_HEARTBEAT:
       return PB_FSM_RESULT_OK;
     case PB_FSM_CMD_ABORT:
-      pbFsmFailsafe(fsm, PB_APP_ERR_ABORT, in->nowS);
+      pbFsmFailsafe(fsm, PB_APP_ERR_ABORT, in);
       return PB_FSM_RESULT_OK;
     case PB_FSM_CMD_TAKEOFF: {
       if (!fsm->configured) {
@@ -164,7 +276,8 @@ int32_t pbFsmCommand(pbFsm_t* fsm, int32_t command, const pbFsmInput_t* in, int3
         fsm->lastError = unsafe;
         return PB_FSM_RESULT_UNSAFE;
       }
-      enter(fsm, PB_FSM_TAKEOFF, in->nowS);
+      fsm->lastError = PB_APP_OK;
+      enter(fsm, PB_FSM_TAKEOFF, in->nowMs);
       requestAction(fsm, PB_FSM_ACT_TAKEOFF);
       return PB_FSM_RESULT_OK;
     }
@@ -175,7 +288,7 @@ int32_t pbFsmCommand(pbFsm_t* fsm, int32_t command, const pbFsmInput_t* in, int3
       if (fsm->state != PB_FSM_HOVER && fsm->state != PB_FSM_HOLD) {
         return PB_FSM_RESULT_WRONG_STATE;
       }
-      enter(fsm, PB_FSM_GOTO_START, in->nowS);
+      enter(fsm, PB_FSM_GOTO_START, in->nowMs);
       requestAction(fsm, PB_FSM_ACT_GOTO_START);
       return PB_FSM_RESULT_OK;
     case PB_FSM_CMD_START:
@@ -185,27 +298,32 @@ int32_t pbFsmCommand(pbFsm_t* fsm, int32_t command, const pbFsmInput_t* in, int3
       if (fsm->state != PB_FSM_HOLD) {
         return PB_FSM_RESULT_WRONG_STATE;
       }
-      enter(fsm, PB_FSM_RUN, in->nowS);
+      enter(fsm, PB_FSM_RUN, in->nowMs);
       return PB_FSM_RESULT_OK;
     case PB_FSM_CMD_LAND:
       if (!flyingUnderMission(fsm)) {
         return PB_FSM_RESULT_WRONG_STATE;
       }
-      enter(fsm, PB_FSM_LANDING, in->nowS);
-      requestAction(fsm, PB_FSM_ACT_LAND);
+      enter(fsm, PB_FSM_LANDING, in->nowMs);
+      requestAction(fsm, in->canFly ? PB_FSM_ACT_LAND : PB_FSM_ACT_NONE);
       return PB_FSM_RESULT_OK;
     default:
       return PB_FSM_RESULT_WRONG_STATE;
   }
 }
 
-/* First failsafe that applies in the air, or PB_APP_OK. */
-static int32_t airborneFailsafe(const pbFsm_t* fsm, const pbFsmInput_t* in) {
+/* First failsafe that applies in the air, or PB_APP_OK. Comparisons are
+ * written so that NaN fails them (a NaN input is a failsafe, never a pass). */
+static int32_t airborneFailsafe(pbFsm_t* fsm, const pbFsmInput_t* in) {
   const pbFsmLimits_t* l = &fsm->limits;
+  const bool exhausted = batteryExhausted(fsm, in);
   if (in->tumbled) {
     return PB_APP_ERR_TUMBLED;
   }
-  if (in->batteryLow || in->vbat < l->batteryMinV) {
+  if (!in->canFly) {
+    return PB_APP_ERR_CANNOT_FLY;
+  }
+  if (in->batteryLow || exhausted) {
     return PB_APP_ERR_BATTERY;
   }
   if (!(in->heartbeatAgeS <= l->heartbeatTimeoutS)) {
@@ -218,8 +336,13 @@ static int32_t airborneFailsafe(const pbFsm_t* fsm, const pbFsmInput_t* in) {
   if (in->mocapAgeS < 0.0f || !(in->mocapAgeS <= 2.0f * l->mocapTimeoutS)) {
     return PB_APP_ERR_MOCAP;
   }
-  if (fsm->state == PB_FSM_RUN && !(in->eNorm < l->delta * (1.0f + l->tubeMargin))) {
-    return PB_APP_ERR_TUBE;
+  if (fsm->state == PB_FSM_RUN) {
+    if (!(in->eNorm < l->delta * (1.0f + l->tubeMargin))) {
+      return PB_APP_ERR_TUBE;
+    }
+    if (!(secondsSince(in->nowMs, fsm->enteredMs) <= l->runLimitS)) {
+      return PB_APP_ERR_RUN_TIME;
+    }
   }
   return PB_APP_OK;
 }
@@ -232,25 +355,27 @@ void pbFsmStep(pbFsm_t* fsm, const pbFsmInput_t* in, pbFsmOutput_t* out) {
   if (fsm == 0 || in == 0) {
     return;
   }
-  fsm->lastNowS = in->nowS;
-  const float inState = in->nowS - fsm->enteredS;
+  fsm->lastNowMs = in->nowMs;
 
-  if (flyingUnderMission(fsm)) {
+  if (pbFsmIsAirborne(fsm)) {
     const int32_t reason = airborneFailsafe(fsm, in);
     if (reason != PB_APP_OK) {
-      pbFsmFailsafe(fsm, reason, in->nowS);
+      pbFsmFailsafe(fsm, reason, in);
     }
+  } else {
+    (void)batteryExhausted(fsm, in); /* keep the filter running on the ground */
   }
+  const float inState = secondsSince(in->nowMs, fsm->enteredMs);
 
   switch (fsm->state) {
     case PB_FSM_TAKEOFF:
       if (!fsm->pendingAction && inState > HL_SETTLE_S && in->trajectoryFinished) {
-        enter(fsm, PB_FSM_HOVER, in->nowS);
+        enter(fsm, PB_FSM_HOVER, in->nowMs);
       }
       break;
     case PB_FSM_GOTO_START:
       if (!fsm->pendingAction && inState > HL_SETTLE_S && in->trajectoryFinished) {
-        enter(fsm, PB_FSM_HOLD, in->nowS);
+        enter(fsm, PB_FSM_HOLD, in->nowMs);
       }
       break;
     case PB_FSM_RUN:
@@ -259,10 +384,11 @@ void pbFsmStep(pbFsm_t* fsm, const pbFsmInput_t* in, pbFsmOutput_t* out) {
     case PB_FSM_LANDING:
     case PB_FSM_ABORT: {
       const bool down = in->trajectoryFinished && (!in->flying || in->z < LANDED_HEIGHT_M);
+      const bool motorsStopped = !in->canFly && !in->flying;
       if (!fsm->pendingAction && inState > HL_SETTLE_S &&
-          (down || inState > fsm->limits.landDurationS + LANDING_GRACE_S)) {
+          (down || motorsStopped || inState > fsm->limits.landDurationS + LANDING_GRACE_S)) {
         fsm->configured = false;
-        enter(fsm, PB_FSM_IDLE, in->nowS);
+        enter(fsm, PB_FSM_IDLE, in->nowMs);
       }
       break;
     }
@@ -272,16 +398,26 @@ void pbFsmStep(pbFsm_t* fsm, const pbFsmInput_t* in, pbFsmOutput_t* out) {
 
   if (fsm->pendingAction) {
     out->action = fsm->action;
-    fsm->pendingAction = false;
+    clearAction(fsm);
     if (out->action == PB_FSM_ACT_GOTO_START) {
       const float dx = fsm->limits.startX - in->x;
       const float dy = fsm->limits.startY - in->y;
       const float dz = fsm->limits.height - in->z;
       const float d = sqrtf(dx * dx + dy * dy + dz * dz);
-      float duration = d / fsm->limits.gotoSpeed;
-      out->gotoDurationS = duration < GOTO_MIN_DURATION_S ? GOTO_MIN_DURATION_S : duration;
+      const float duration = d / fsm->limits.gotoSpeed;
+      /* Written so that NaN takes the minimum: a go-to duration is never NaN. */
+      out->gotoDurationS = (duration >= GOTO_MIN_DURATION_S) ? duration : GOTO_MIN_DURATION_S;
     }
   }
+}
+
+pbFsmAction_t pbFsmTakeAction(pbFsm_t* fsm) {
+  if (fsm == 0 || !fsm->pendingAction) {
+    return PB_FSM_ACT_NONE;
+  }
+  const pbFsmAction_t action = fsm->action;
+  clearAction(fsm);
+  return action;
 }
 
 const char* pbFsmStateName(int32_t state) {
@@ -296,5 +432,15 @@ const char* pbFsmStateName(int32_t state) {
     case PB_FSM_LANDING: return "LANDING";
     case PB_FSM_ABORT: return "ABORT";
     default: return "UNKNOWN";
+  }
+}
+
+int32_t pbFsmSizeof(int32_t which) {
+  switch (which) {
+    case 0: return (int32_t)sizeof(pbFsm_t);
+    case 1: return (int32_t)sizeof(pbFsmLimits_t);
+    case 2: return (int32_t)sizeof(pbFsmInput_t);
+    case 3: return (int32_t)sizeof(pbFsmOutput_t);
+    default: return -1;
   }
 }

@@ -16,6 +16,13 @@ from typing import TYPE_CHECKING, Any
 from ..core import with_effective_u_max
 from ..mission import MissionError
 from ..protocol import MissionConfig
+from ..protocol.wire import RUN_LIMIT_RANGE_S
+
+#: The drone's own limit on the time in RUN is the maneuver plus this margin
+#: (s), or plus a tenth of the maneuver if that is longer: the ground ends the
+#: maneuver and lands well before it, so only a ground that stopped commanding
+#: (heartbeats off, or the process dead) reaches it.
+RUN_LIMIT_MARGIN_S = 5.0
 
 if TYPE_CHECKING:
     from ..mission import Mission
@@ -47,6 +54,11 @@ class FlightPlan:
     heartbeat_timeout_s: float
     tube_margin: float
     battery_min_v: float
+
+    @property
+    def run_limit_s(self) -> float:
+        """The drone's onboard limit on the time in RUN (s): maneuver plus a margin."""
+        return self.maneuver_s + max(RUN_LIMIT_MARGIN_S, 0.1 * self.maneuver_s)
 
     @property
     def heartbeat_period_s(self) -> float:
@@ -137,6 +149,7 @@ def mission_configs(mission: Mission, mission_id: int) -> list[MissionConfig]:
     Raises :class:`FlightConfigError` when the mission has no arena box.
     """
     plan = flight_plan(mission)
+    check_run_limit(plan)
     if plan.arena_min is None or plan.arena_max is None:
         raise FlightConfigError(
             "safety.arena_min / safety.arena_max: a flight needs the arena box the drones must "
@@ -161,9 +174,20 @@ def mission_configs(mission: Mission, mission_id: int) -> list[MissionConfig]:
             takeoff_s=plan.takeoff_s,
             land_s=plan.land_s,
             goto_speed=plan.goto_speed,
+            run_limit_s=plan.run_limit_s,
         )
         for k, agent in enumerate(mission.agents)
     ]
+
+
+def check_run_limit(plan: FlightPlan) -> None:
+    """Refuse a maneuver longer than the drone's largest run limit (FlightConfigError)."""
+    longest = RUN_LIMIT_RANGE_S[1]
+    if not plan.run_limit_s <= longest:
+        most = longest / 1.1
+        raise FlightConfigError(
+            f"flight.maneuver_s = {plan.maneuver_s:g} s: the drone's run limit (maneuver plus "
+            f"10 %) would exceed {longest:g} s; fly at most {most:.0f} s per mission")
 
 
 def app_settings(mission: Mission, mission_id: int = 1, **overrides: Any) -> AppSettings:
@@ -174,6 +198,7 @@ def app_settings(mission: Mission, mission_id: int = 1, **overrides: Any) -> App
     from ..swarm import AppSettings
 
     plan = flight_plan(mission)
+    check_run_limit(plan)
     values: dict[str, Any] = dict(
         height=plan.height,
         heading_mode=plan.heading_mode,
@@ -186,6 +211,7 @@ def app_settings(mission: Mission, mission_id: int = 1, **overrides: Any) -> App
         takeoff_s=plan.takeoff_s,
         land_s=plan.land_s,
         goto_speed=plan.goto_speed,
+        run_limit_s=plan.run_limit_s,
         mission_id=mission_id,
     )
     values.update(overrides)

@@ -39,43 +39,15 @@ from ..protocol import (
     config_parts,
     decode,
 )
+from ..protocol.codes import FAILSAFE_CODES, error_text
 from ..protocol.wire import Packet
 
 #: stabilizer.estimator value of the Kalman filter, stabilizer.controller value of PID.
 ESTIMATOR_KALMAN = 2
 CONTROLLER_PID = 1
-#: App failsafe / configuration codes (app_phasebal README) and what they mean.
-APP_ERRORS = {
-    64: "control rate not one the app runs (1000/k Hz, whole k from 2 to 20)",
-    65: "agent index out of range",
-    66: "height outside the arena or below 0.2 m",
-    67: "heading mode unknown",
-    68: "arena box empty",
-    69: "start outside the arena",
-    70: "start outside the tube",
-    71: "safety limits invalid",
-    80: "MoCap timeout",
-    81: "heartbeat timeout (ground link lost)",
-    82: "left the tube (|e| >= delta + tube margin)",
-    83: "left the arena box",
-    84: "battery low",
-    85: "abort command",
-    86: "a peer fell silent",
-    87: "tumbled",
-    88: "another protocol version",
-    89: "the law refused a step input",
-}
-#: Errors that are failsafes (the drone landed by itself), as opposed to notes.
-FAILSAFE_ERRORS = frozenset({80, 81, 82, 83, 84, 87, 89})
-
-
-def error_text(code: int) -> str:
-    """Human name of an app error code (``lastErr``), e.g. 81 -> heartbeat timeout."""
-    if code == 0:
-        return "none"
-    if code < 64:
-        return f"configuration status {code} (pbStatus_t)"
-    return APP_ERRORS.get(code, f"error {code}")
+#: The app's error codes come from protocol/phasebal.xml (phasebal.protocol.codes):
+#: FAILSAFE_ERRORS are the failsafes (the drone landed by itself).
+FAILSAFE_ERRORS = FAILSAFE_CODES
 
 
 class LinkError(RuntimeError):

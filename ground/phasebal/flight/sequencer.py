@@ -63,10 +63,10 @@ from .preflight import (
 from .streams import Heartbeat, PoseStream
 from .telemetry_log import TelemetryLog, start_logging
 
-AIRBORNE = {State.TAKING_OFF, State.HOVERING, State.GOING_TO_START, State.AT_START, State.FLYING,
-            State.LANDING, State.ABORTED}
+AIRBORNE = {State.TAKEOFF, State.HOVER, State.GOTO_START, State.HOLD, State.RUN,
+            State.LANDING, State.ABORT}
 #: States in which a LAND command is accepted.
-LANDABLE = {State.TAKING_OFF, State.HOVERING, State.GOING_TO_START, State.AT_START, State.FLYING}
+LANDABLE = {State.TAKEOFF, State.HOVER, State.GOTO_START, State.HOLD, State.RUN}
 #: A link with nothing received for this long (s) counts as lost.
 LINK_TIMEOUT_S = 1.0
 #: Estimate within this distance (m) of the MoCap pose counts as converged.
@@ -202,7 +202,7 @@ class Flight:
         out = {}
         for link in self.link_list:
             law, _ = self.telemetry.snapshot(link.name)
-            if law is None or int(law[1]["phasebal.state"]) != State.FLYING:
+            if law is None or int(law[1]["phasebal.state"]) != State.RUN:
                 continue
             t, values = law
             out[link.name] = (values["phasebal.psi"] + omega * (now - t)) % (2 * math.pi)
@@ -233,7 +233,7 @@ class Flight:
         for link in self.link_list:
             law, pose = self.telemetry.snapshot(link.name)
             state = self.drone_state(link)
-            in_run = law is not None and state == State.FLYING
+            in_run = law is not None and state == State.RUN
             e = law[1]["phasebal.e"] / self.mission.law.delta if in_run and law else math.nan
             seen = self.poses.last_seen.get(link.name) if self.poses else None
             rows.append(DroneRow(
@@ -502,10 +502,10 @@ class Flight:
         """TAKEOFF .. LAND; returns (outcome, reason). Failures raise FlightInterrupted."""
         plan = self.plan
         self._phase("takeoff")
-        self.command_all(Command.TAKEOFF, {State.TAKING_OFF, State.HOVERING})
-        self.wait_states({State.HOVERING}, plan.takeoff_s + 6.0, "take-off")
+        self.command_all(Command.TAKEOFF, {State.TAKEOFF, State.HOVER})
+        self.wait_states({State.HOVER}, plan.takeoff_s + 6.0, "take-off")
         self._phase("goto_start")
-        self.command_all(Command.GO_TO_START, {State.GOING_TO_START, State.AT_START})
+        self.command_all(Command.GO_TO_START, {State.GOTO_START, State.HOLD})
         farthest = 0.0
         for link, agent in zip(self.link_list, self.mission.agents, strict=True):
             _, pose = self.telemetry.snapshot(link.name)
@@ -513,9 +513,9 @@ class Flight:
                 farthest = max(farthest, math.dist((pose["stateEstimate.x"],
                                                      pose["stateEstimate.y"]),
                                                     (agent.x, agent.y)))
-        self.wait_states({State.AT_START}, farthest / plan.goto_speed + 8.0, "go-to-start")
+        self.wait_states({State.HOLD}, farthest / plan.goto_speed + 8.0, "go-to-start")
         self._phase("run")
-        self.command_all(Command.START, {State.FLYING})
+        self.command_all(Command.START, {State.RUN})
         start = time.monotonic()
         balanced_since: float | None = None
         ended = f"maneuver of {plan.maneuver_s:g} s done"
@@ -524,7 +524,7 @@ class Flight:
             if reason:
                 raise FlightInterrupted(reason)
             states = [self.drone_state(link) for link in self.link_list]
-            if any(s != State.FLYING for s in states) and time.monotonic() - start > 1.0:
+            if any(s != State.RUN for s in states) and time.monotonic() - start > 1.0:
                 raise FlightInterrupted("a drone left RUN: " + ", ".join(
                     f"{link.name} {s.name if s else '?'}"
                     for link, s in zip(self.link_list, states, strict=True)))
@@ -567,7 +567,7 @@ class Flight:
             try:
                 ack = link.command(self.mission_id, Command.LAND, timeout=0.5, tries=2)
                 if ack["result"] == Result.OK or State(ack["state"]) in (State.LANDING,
-                                                                          State.ABORTED,
+                                                                          State.ABORT,
                                                                           State.IDLE):
                     continue
                 link.command(self.mission_id, Command.ABORT, timeout=0.5, tries=2)
@@ -617,9 +617,9 @@ class Flight:
                         and link.status_time > self.t0 + self.lost[name]:
                     code = int(link.status["last_error"])
                     state = State(link.status["state"])
-                    if state in AIRBORNE - {State.LANDING, State.ABORTED}:
+                    if state in AIRBORNE - {State.LANDING, State.ABORT}:
                         continue
-                    if state in (State.LANDING, State.ABORTED):
+                    if state in (State.LANDING, State.ABORT):
                         continue  # still coming down
                     self._note_failsafe(link, code, True, "read back when the link returned")
                     waiting.pop(name)

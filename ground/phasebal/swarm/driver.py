@@ -51,22 +51,16 @@ MOCAP_INTERNAL, MOCAP_EXTERNAL = "internal", "external"
 MocapPose = tuple[float, float, float, float, float, float, float] | None
 #: Telemetry columns of :class:`AppResult`.
 COLUMNS = ("t", "agent", "x", "y", "z", "theta", "psi", "u", "e", "state")
-_STATE_NAMES = {
-    0: "IDLE",
-    1: "CONFIGURED",
-    2: "TAKEOFF",
-    3: "HOVER",
-    4: "GOTO_START",
-    5: "HOLD",
-    6: "RUN",
-    7: "LANDING",
-    9: "ABORT",
-}
+#: The drone's 32-bit millisecond tick wraps here.
+TICK_WRAP = 1 << 32
 
 
 def state_name(code: int) -> str:
-    """Onboard state name of a PB_STATE value."""
-    return _STATE_NAMES.get(int(code), f"UNKNOWN({code})")
+    """Onboard state name of a PB_STATE value (the protocol's names: RUN, HOLD, ...)."""
+    try:
+        return State(int(code)).name
+    except ValueError:
+        return f"UNKNOWN({code})"
 
 
 @dataclass(frozen=True)
@@ -79,7 +73,8 @@ class AppSettings:
     ``pads``: takeoff positions (m); ``None`` puts them on a row 1 m below
     the arena's curve box. Timeouts in s, ``tube_margin`` in m beyond delta,
     battery in V. ``takeoff_s``, ``land_s`` (s) and ``goto_speed`` (m/s) are the
-    high-level commander timing the app flies (PB_CFG_TIMING).
+    high-level commander timing the app flies, ``run_limit_s`` (s) the longest
+    time in RUN before the drone lands by itself (PB_CFG_TIMING).
     """
 
     height: float = 0.6
@@ -94,6 +89,7 @@ class AppSettings:
     takeoff_s: float = 2.0
     land_s: float = 2.5
     goto_speed: float = 0.5
+    run_limit_s: float = 600.0
     mission_id: int = 1
 
 
@@ -190,7 +186,9 @@ class SwarmSim:
     ``ground_station=False`` switches the ground side off (no heartbeat, no
     reading of the drones' app-channel replies; :meth:`fly` refuses), for a
     real ground station on the app channel. ``record=False`` keeps no
-    telemetry rows (a server running for hours).
+    telemetry rows (a server running for hours). ``boot_ticks`` sets each
+    drone's tick at the start (ms, any 32-bit value: a test of the tick's wrap);
+    by default they are random, 1 to 60 s after boot.
 
     ``positioning`` (:class:`~phasebal.swarm.positioning.PositioningSettings`)
     gives every drone a Lighthouse or Loco deck in that room (none given: the
@@ -213,6 +211,7 @@ class SwarmSim:
         ground_station: bool = True,
         record: bool = True,
         positioning: PositioningSettings | None = None,
+        boot_ticks: Sequence[int] | None = None,
     ):
         if mocap_mode not in (MOCAP_INTERNAL, MOCAP_EXTERNAL):
             raise ValueError(
@@ -242,8 +241,12 @@ class SwarmSim:
         self.arena_max = s.arena_max or amax
         self.t_ms = 0
         self.drones: list[VirtualCrazyflie] = []
+        if boot_ticks is not None and len(boot_ticks) != self.n:
+            raise ValueError(f"{len(boot_ticks)} boot ticks given for {self.n} drones")
         for k in range(self.n):
             boot = int(self.rng.integers(1000, 60000))
+            if boot_ticks is not None:
+                boot = int(boot_ticks[k]) % TICK_WRAP
             d = VirtualCrazyflie(radio_id=k + 1, boot_tick=boot, model=self.model)
             px, py = self.pads[k]
             d.place(px, py, 0.0, float(self.rng.uniform(-math.pi, math.pi)))
@@ -302,6 +305,7 @@ class SwarmSim:
             takeoff_s=s.takeoff_s,
             land_s=s.land_s,
             goto_speed=s.goto_speed,
+            run_limit_s=s.run_limit_s,
         )
 
     def send(self, k: int, frame: bytes) -> None:
@@ -381,13 +385,13 @@ class SwarmSim:
                 if due:
                     self._p2p_queue = [q for q in self._p2p_queue if q[0] > now + 1]
                     for at, k, port, data in due:
-                        self.drones[k].p2p_deliver(port, data, self.boot[k] + at)
+                        self.drones[k].p2p_deliver(port, data, (self.boot[k] + at) % TICK_WRAP)
             sent = []
             for k, d in enumerate(self.drones):
                 self._mocap(k, now)
                 if d.advance(1):
                     for tick, port, data in d.p2p_pop():
-                        sent.append((tick - self.boot[k], k, port, data))
+                        sent.append(((tick - self.boot[k]) % TICK_WRAP, k, port, data))
             if sent:
                 self._medium(sent)
             if self._released_at is not None:

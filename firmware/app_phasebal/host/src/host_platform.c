@@ -17,6 +17,12 @@
  *    2 s locks it; a landing with the motors cut is not a crash.
  *  - HL commander: smooth (minimum-jerk) takeoff / go-to / land segments
  *    planned from the current state; a finished landing stops the motors.
+ *    It refuses what crazyflie-firmware's crtp_commander_high_level.c and
+ *    planner.c refuse: every call while the supervisor does not let the drone
+ *    fly (EBUSY, the stabilizer blocks the commander), a take-off unless the
+ *    planner is idle (1: plan_takeoff), a land while it lands (1: plan_land);
+ *    go-to and stop are never refused. Durations are not checked (the
+ *    firmware does not either); the model clamps them to 50 ms.
  *  - response model: velocity and yaw-rate tracking with first-order lags,
  *    acceleration / velocity / yaw-rate limits of a Crazyflie 2.x with the
  *    PID controller (pbHostSetModel); body-frame velocity is rotated by the
@@ -25,6 +31,7 @@
  *    towards each external pose; locSrvZ.tick records the pose's tick.
  */
 #define _GNU_SOURCE
+#include <errno.h>
 #include <math.h>
 #include <pthread.h>
 #include <semaphore.h>
@@ -682,7 +689,7 @@ static void hlPlanFrom(const double from[3], double fromYaw, const double to[3],
   plan.yaw0 = fromYaw;
   plan.yaw1 = fromYaw + wrapPi(toYaw - fromYaw);
   plan.t0 = simTick;
-  plan.duration = duration > 0.05 ? duration : 0.05;
+  plan.duration = duration > 0.05 ? duration : 0.05; /* NaN and <= 0 too */
   plan.landing = landing;
   plan.active = true;
   plan.trajectory = false;
@@ -770,9 +777,17 @@ bool crtpCommanderHighLevelIsStopped() {
   return !plan.active;
 }
 
+/* The planner's states (planner.h): IDLE is !plan.active. */
+static bool plannerLanding(void) {
+  return plan.active && plan.landing;
+}
+
 int crtpCommanderHighLevelTakeoffYaw(const float height, const float duration, const float yaw) {
-  if (!supervisorCanFly() || !(duration > 0.0f)) {
-    return -1;
+  if (!supervisorCanFly()) {
+    return EBUSY; /* crtpCommanderBlock(!canFly) */
+  }
+  if (plan.active) {
+    return 1; /* plan_takeoff: only from TRAJECTORY_STATE_IDLE */
   }
   double from[3], fromYaw;
   memcpy(from, est, sizeof(from));
@@ -790,8 +805,11 @@ int crtpCommanderHighLevelTakeoff(const float height, const float duration) {
 }
 
 int crtpCommanderHighLevelLandYaw(const float height, const float duration, const float yaw) {
-  if (!(duration > 0.0f)) {
-    return -1;
+  if (!supervisorCanFly()) {
+    return EBUSY;
+  }
+  if (plannerLanding()) {
+    return 1; /* plan_land: refused while TRAJECTORY_STATE_LANDING */
   }
   double from[3], fromYaw;
   hlCurrent(from, &fromYaw);
@@ -813,8 +831,8 @@ int crtpCommanderHighLevelStop() {
 
 int crtpCommanderHighLevelGoTo(const float x, const float y, const float z, const float yaw,
                                const float duration, const bool relative) {
-  if (!supervisorCanFly() || !(duration > 0.0f)) {
-    return -1;
+  if (!supervisorCanFly()) {
+    return EBUSY; /* go_to: refused only while blocked */
   }
   double from[3], fromYaw;
   hlCurrent(from, &fromYaw);

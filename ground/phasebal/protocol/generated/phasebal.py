@@ -509,8 +509,8 @@ enums["PB_LAW_STATUS"][37] = EnumEntry("PB_LAW_STATUS_ENUM_END", """""")
 # PB_APP_CHECK
 enums["PB_APP_CHECK"] = Enum()
 enums["PB_APP_CHECK"].bitmask = False
-PB_APP_CHECK_RATE_LOW = 64
-enums["PB_APP_CHECK"][64] = EnumEntry("PB_APP_CHECK_RATE_LOW", """law.rate_hz below 50 Hz: setpoints would be more than 20 ms apart.""")
+PB_APP_CHECK_RATE = 64
+enums["PB_APP_CHECK"][64] = EnumEntry("PB_APP_CHECK_RATE", """law.rate_hz not one the app runs: 1000/k Hz for a whole k of 2..20 (the app steps on whole 1 ms ticks, at most 20 ms apart).""")
 PB_APP_CHECK_AGENT_INDEX = 65
 enums["PB_APP_CHECK"][65] = EnumEntry("PB_APP_CHECK_AGENT_INDEX", """Agent index not below the swarm size.""")
 PB_APP_CHECK_HEIGHT = 66

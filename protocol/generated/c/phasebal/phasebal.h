@@ -154,7 +154,7 @@ typedef enum PB_LAW_STATUS
 #define HAVE_ENUM_PB_APP_CHECK
 typedef enum PB_APP_CHECK
 {
-   PB_APP_CHECK_RATE_LOW=64, /* law.rate_hz below 50 Hz: setpoints would be more than 20 ms apart. | */
+   PB_APP_CHECK_RATE=64, /* law.rate_hz not one the app runs: 1000/k Hz for a whole k of 2..20 (the app steps on whole 1 ms ticks, at most 20 ms apart). | */
    PB_APP_CHECK_AGENT_INDEX=65, /* Agent index not below the swarm size. | */
    PB_APP_CHECK_HEIGHT=66, /* flight.height_m outside the arena box or below 0.2 m. | */
    PB_APP_CHECK_HEADING_MODE=67, /* law.heading_mode neither yaw nor virtual. | */
