@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import pytest
 from app_flights import fly_to_run, make_sim
 from phasebal.protocol import Command
@@ -128,3 +130,117 @@ def test_that_the_commander_watchdog_never_fires_while_streaming():
         assert not any(d.truth()["locked"] or d.truth()["crashed"] for d in sim.drones)
     finally:
         sim.close()
+
+
+# ---- every failsafe right: battery, run limit, the law's refusal, landing -----------------
+ERR_LAW_STEP, ERR_HL, ERR_RUN_TIME, ERR_SETPOINT = 89, 90, 91, 92
+
+
+def no_refusals(sim) -> None:
+    """The app never made a call the firmware refuses, nor streamed a non-finite setpoint."""
+    assert [d.hl_refusals() for d in sim.drones] == [0] * sim.n
+    assert [d.bad_setpoints() for d in sim.drones] == [0] * sim.n
+
+
+def test_that_a_battery_sag_under_thrust_does_not_land(flying):
+    flying.drones[0].set_battery(3.0)  # below battery_min_v 3.3 V and the firmware's 3.2 V
+    flying.advance(1500)
+    flying.drones[0].set_battery(4.0)
+    flying.advance(3000)
+    assert flying.states() == ["RUN"] * 3 and flying.last_error(0) == 0
+
+
+def test_that_a_low_battery_lands_after_the_documented_hold(flying):
+    before = flying.drones[0].log_get("pm.vbat")
+    t_drop = flying.t_ms
+    flying.drones[0].set_battery(3.1)
+    assert flying.wait_for(lambda s: s[0] != "RUN", 8.0)
+    held = (flying.t_ms - t_drop) / 1000.0
+    # The filtered voltage (tau 1 s) falls from `before` to 3.1 V and crosses the 3.3 V
+    # limit after tau ln((before - 3.1) / (3.3 - 3.1)); then it must stay below for 2 s.
+    expected = 1.0 * math.log((before - 3.1) / (3.3 - 3.1)) + 2.0
+    assert abs(held - expected) < 0.1, (held, expected)
+    assert_landed(flying, 0, ERR_BATTERY)
+    no_refusals(flying)
+
+
+def test_that_the_run_limit_lands_a_swarm_whose_ground_stopped_commanding():
+    # The simulated ground keeps its heartbeats going (a ground that hangs after START with
+    # its heartbeat thread alive): only the drones' own limit on the time in RUN lands them.
+    sim = make_sim("circle", "yaw", run_limit_s=4.0)
+    try:
+        fly_to_run(sim)
+        t_run = sim.t_ms
+        assert sim.wait_for(lambda s: "RUN" not in s, 6.0)
+        assert 3.9 <= (sim.t_ms - t_run) / 1000.0 <= 4.2
+        for k in range(sim.n):
+            assert_landed(sim, k, ERR_RUN_TIME)
+        no_refusals(sim)
+    finally:
+        sim.close()
+
+
+def test_that_a_refused_law_step_lands_once_with_its_own_code(flying):
+    # 20 km away: the law refuses the pose (|x| >= 1e4), before any other check of that step.
+    tr = flying.drones[1].truth()
+    flying.drones[1].place(2e4, tr["y"], tr["z"], tr["yaw"])
+    assert_landed(flying, 1, ERR_LAW_STEP)
+    assert "law step refused: pose" in flying.drones[1].console()
+    no_refusals(flying)  # one land call: the planner refuses a second one while landing
+
+
+def test_that_a_non_finite_setpoint_is_never_sent_and_lands():
+    # Virtual heading mode holds the yaw it had when RUN started: a NaN yaw estimate then
+    # (a NaN quaternion from MoCap) would be streamed as the yaw setpoint. It must not be.
+    sim = make_sim("circle", "virtual")
+    try:
+        sim.advance(100)
+        sim.upload()
+        assert sim.wait_for(lambda s: all(x == "CONFIGURED" for x in s), 2.0)
+        sim.command(Command.TAKEOFF)
+        assert sim.wait_for(lambda s: all(x == "HOVER" for x in s), 8.0)
+        sim.command(Command.GO_TO_START)
+        assert sim.wait_for(lambda s: all(x == "HOLD" for x in s), 20.0)
+        sim.mocap_enabled[2] = False
+        tr = sim.drones[2].truth()
+        sim.drones[2].send_extpose(tr["x"], tr["y"], tr["z"], 0.0, 0.0, float("nan"), 1.0)
+        sim.advance(20)
+        sim.mocap_enabled[2] = True
+        sim.command(Command.START)
+        assert sim.wait_for(lambda s: s[2] == "IDLE", 8.0), sim.states()
+        assert sim.last_error(2) == ERR_SETPOINT
+        assert "setpoint not finite or out of range" in sim.drones[2].console()
+        assert sim.drones[2].bad_setpoints() == 0
+        assert sim.drones[2].truth()["z"] < 0.05 and sim.states()[:2] == ["RUN", "RUN"]
+    finally:
+        sim.close()
+
+
+@pytest.mark.parametrize("loss", ["mocap", "heartbeat"])
+def test_that_failsafes_stay_armed_during_a_commanded_landing(flying, loss):
+    flying.command(Command.LAND)
+    flying.advance(400)
+    assert flying.states() == ["LANDING"] * 3
+    if loss == "mocap":
+        flying.mocap_enabled[0] = False
+        code = ERR_MOCAP
+    else:
+        flying.heartbeat_enabled = False
+        code = ERR_HEARTBEAT
+    # The landing goes on (a second land would be refused); the drone reports why it became
+    # a failsafe landing, and is down within the landing's own time bound.
+    assert flying.wait_for(lambda s: s[0] == "ABORT", 2.0), flying.states()
+    assert flying.last_error(0) == code
+    assert_landed(flying, 0, code)
+    assert flying.wait_for(lambda s: all(x == "IDLE" for x in s), 5.0)
+    no_refusals(flying)
+
+
+def test_that_an_abort_during_a_landing_keeps_landing_and_says_so(flying):
+    flying.command(Command.LAND, 0)
+    flying.advance(300)
+    flying.command(Command.ABORT, 0)
+    flying.advance(100)
+    assert flying.states()[0] == "ABORT" and flying.last_error(0) == ERR_ABORT
+    assert_landed(flying, 0, ERR_ABORT)
+    no_refusals(flying)

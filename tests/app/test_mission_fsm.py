@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import ctypes
+import math
 
 import pytest
 from phasebal.swarm.backend import library_path
@@ -148,8 +149,8 @@ class Machine:
         )
         return out
 
-    def to_run(self) -> None:
-        assert self.configure() == 0
+    def to_run(self, lim=None) -> None:
+        assert self.configure(lim) == 0
         assert self.command(CMD_TAKEOFF, z=0.0, flying=False) == (0, 0)
         assert self.step().action == ACT_TAKEOFF
         self.step(0.2)
@@ -249,3 +250,120 @@ def test_that_limits_outside_the_arena_are_refused(lib):
     assert lib.pbFsmCheckLimits(ctypes.byref(limits(height=3.0))) == 66
     assert lib.pbFsmCheckLimits(ctypes.byref(limits(mocapTimeoutS=0.0))) == 71
     assert lib.pbFsmCheckLimits(ctypes.byref(limits())) == 0
+
+
+# ---- layout, ticks, supervisor, landing, battery, run limit -------------------------------
+WRAP = 1 << 32
+
+
+def test_that_the_struct_mirrors_match_the_c_layout(lib):
+    for which, mirror in enumerate((Fsm, Limits, Input, Output)):
+        assert lib.pbFsmSizeof(which) == ctypes.sizeof(mirror), mirror.__name__
+
+
+@pytest.mark.parametrize("run_before_wrap_ms", [1, 300, 900])
+def test_that_every_timer_is_right_across_the_tick_wrap(lib, run_before_wrap_ms):
+    m = Machine(lib, t0_ms=WRAP - run_before_wrap_ms - 480)  # to_run takes 0.48 s
+    m.to_run(limits(runLimitS=1.0))
+    t_run = m.t
+    assert t_run < WRAP < t_run + 990  # the wrap falls inside the run
+    while m.t - t_run < 990:  # just under the 1 s run limit, across the wrap
+        assert m.step(0.01).stream == STREAM_LAW and m.fsm.state == RUN, m.t - t_run
+    m.step(0.02)
+    assert (m.fsm.state, m.fsm.lastError) == (ABORT, 91)
+    m.step(0.5, z=0.0, flying=False)
+    assert m.fsm.state == IDLE
+
+
+def test_that_a_landing_that_never_reports_down_ends_after_its_bound_across_the_wrap(lib):
+    m = Machine(lib, t0_ms=WRAP - 2000)
+    m.to_run()
+    m.command(CMD_LAND)
+    m.step()
+    t = m.t
+    while m.fsm.state == LANDING:
+        m.step(0.1, trajectoryFinished=False)
+        assert m.t - t < 6000
+    # land_s 2.5 s + the 3 s grace, whatever the tick did meanwhile
+    assert 5400 <= m.t - t <= 5700 and m.fsm.state == IDLE
+
+
+def test_that_no_landing_is_asked_of_a_drone_the_supervisor_stopped(lib):
+    m = Machine(lib)
+    m.to_run()
+    out = m.step(canFly=False, tumbled=True)
+    assert (m.fsm.state, out.action, m.fsm.lastError) == (ABORT, ACT_NONE, 87)
+    m.step(0.2, canFly=False, flying=False)
+    assert m.fsm.state == IDLE
+    m = Machine(lib)
+    m.to_run()
+    out = m.step(canFly=False)
+    assert (m.fsm.state, out.action, m.fsm.lastError) == (ABORT, ACT_NONE, 93)
+
+
+def test_that_takeoff_is_refused_while_the_supervisor_blocks_flight(lib):
+    m = Machine(lib)
+    m.configure()
+    assert m.command(CMD_TAKEOFF, z=0.0, canFly=False) == (8, 93)
+
+
+def test_that_a_failsafe_during_a_commanded_landing_lands_once_and_names_itself(lib):
+    m = Machine(lib)
+    m.to_run()
+    m.command(CMD_LAND)
+    assert m.step().action == ACT_LAND
+    out = m.step(heartbeatAgeS=5.0)
+    assert (m.fsm.state, out.action, m.fsm.lastError) == (ABORT, ACT_NONE, 81)
+    out = m.step(mocapAgeS=5.0)  # a second failsafe keeps the first reason, no new action
+    assert (out.action, m.fsm.lastError) == (ACT_NONE, 81)
+    m.step(0.5, z=0.0, flying=False)
+    assert m.fsm.state == IDLE
+
+
+@pytest.mark.parametrize("action, state, error", [
+    (ACT_TAKEOFF, IDLE, 90), (ACT_GOTO, ABORT, 90), (ACT_LAND, ABORT, 82)])
+def test_that_a_refused_firmware_call_has_a_defined_outcome(lib, action, state, error):
+    m = Machine(lib)
+    m.configure()
+    m.command(CMD_TAKEOFF, z=0.0)
+    if action != ACT_TAKEOFF:
+        m.step()
+        m.step(0.2)
+        m.command(CMD_GO_TO_START)
+    if action == ACT_LAND:
+        m.step()
+        m.step(0.2)
+        m.command(CMD_START)
+        m.step(eNorm=1.5)  # tube failsafe: asks for the landing that is then refused
+    lib.pbFsmActionRefused(ctypes.byref(m.fsm), action, ctypes.byref(inputs(m.t)))
+    assert (m.fsm.state, m.fsm.lastError) == (state, error)
+    assert lib.pbFsmTakeAction(ctypes.byref(m.fsm)) in (ACT_NONE, ACT_LAND)
+
+
+def test_that_the_tube_failsafe_needs_a_finite_norm_of_this_step(lib):
+    m = Machine(lib)
+    m.to_run()
+    out = m.step(eNorm=float("nan"))
+    assert (m.fsm.state, out.action, m.fsm.lastError) == (ABORT, ACT_LAND, 82)
+
+
+def test_that_the_battery_failsafe_filters_and_holds(lib):
+    m = Machine(lib)
+    m.to_run()
+    for _ in range(75):  # a 1.5 s sag to 2.5 V: the filter dips below 3.3 V, not for 2 s
+        assert m.step(vbat=2.5).action == ACT_NONE and m.fsm.state == RUN
+    for _ in range(100):
+        m.step(vbat=4.0)
+    assert m.fsm.state == RUN
+    v0 = m.fsm.vbatFiltered
+    steps = 0
+    while m.fsm.state == RUN:
+        m.step(vbat=3.2)
+        steps += 1
+    # v0 -> 3.2 V crosses 3.3 V after tau ln((v0 - 3.2) / 0.1) (tau 1 s), then 2 s held
+    expected = math.log((v0 - 3.2) / 0.1) + 2.0
+    assert m.fsm.lastError == 84 and abs(steps * 0.02 - expected) < 0.05, (steps, expected)
+    for bad in (float("nan"), float("inf")):  # never a pass for a non-finite sample
+        m = Machine(lib)
+        m.configure()
+        assert m.command(CMD_TAKEOFF, z=0.0, vbat=bad) == (8, 84)

@@ -195,14 +195,15 @@ static bool lagInRange(float lag) {
   return pbIsFinite(lag) && lag >= LAG_MIN_S && lag <= LAG_MAX_S;
 }
 
-/* In integer milliseconds: %f would need double arithmetic (and the
- * firmware's eprintf converts floats through int). */
-static void printLagValue(const char* what, float v) {
-  if (pbIsFinite(v) && fabsf(v) < 1e6f) {
-    DEBUG_PRINT("%s %d ms", what, (int)(v * 1000.0f));
-  } else {
-    DEBUG_PRINT("%s a non-finite or huge value", what);
+/* A lag as integer milliseconds for the console (%f would need double
+ * arithmetic, and the firmware's eprintf converts floats through int);
+ * false if it has no such form (non-finite or huge). */
+static bool lagMs(float v, int* ms) {
+  if (!(pbIsFinite(v) && fabsf(v) < 1e6f)) {
+    return false;
   }
+  *ms = (int)(v * 1000.0f);
+  return true;
 }
 
 /* A lag param was written (param task, after the value was stored and the
@@ -220,10 +221,18 @@ static void lagChanged(float* var, float* kept, bool* ok, paramVarId_t id, const
     *ok = true;
     return;
   }
-  DEBUG_PRINT("phasebal.%s: ", name);
-  printLagValue("refused", v);
-  printLagValue(", must be finite in [0, 1] s; keeping", *kept);
-  DEBUG_PRINT("\n");
+  int vMs = 0;
+  int keptMs = 0;
+  if (!lagMs(*kept, &keptMs)) {
+    DEBUG_PRINT("phasebal.%s: refused, must be finite in [0, 1] s; keeping the invalid stored "
+                "value (missions stay refused)\n", name);
+  } else if (lagMs(v, &vMs)) {
+    DEBUG_PRINT("phasebal.%s: refused %d ms, must be finite in [0, 1] s; keeping %d ms\n", name, vMs,
+                keptMs);
+  } else {
+    DEBUG_PRINT("phasebal.%s: refused a non-finite or huge value, must be finite in [0, 1] s; "
+                "keeping %d ms\n", name, keptMs);
+  }
   restoring = true;
   *var = *kept;
   if (PARAM_VARID_IS_VALID(id)) {
@@ -247,9 +256,14 @@ static void checkStoredLag(const float* var, float* kept, bool* ok, const char* 
   *kept = *var;
   *ok = lagInRange(*var);
   if (!*ok) {
-    DEBUG_PRINT("phasebal.%s: ", name);
-    printLagValue("stored", *var);
-    DEBUG_PRINT(" is outside [0, 1] s: missions are refused until a valid value is written\n");
+    int ms = 0;
+    if (lagMs(*var, &ms)) {
+      DEBUG_PRINT("phasebal.%s: stored %d ms is outside [0, 1] s: missions are refused until a "
+                  "valid value is written\n", name, ms);
+    } else {
+      DEBUG_PRINT("phasebal.%s: the stored value is not finite: missions are refused until a "
+                  "valid value is written\n", name);
+    }
   }
 }
 

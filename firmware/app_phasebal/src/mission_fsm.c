@@ -198,9 +198,11 @@ void pbFsmActionRefused(pbFsm_t* fsm, pbFsmAction_t action, const pbFsmInput_t* 
 }
 
 /* Battery filter and hold (mission_fsm.h): true once the filtered voltage has
- * been below the limit for PB_FSM_BATTERY_HOLD_S. Non-finite samples are not
- * filtered in (they would poison the filter); they do not reset the hold. */
-static bool batteryExhausted(pbFsm_t* fsm, const pbFsmInput_t* in) {
+ * been below the limit for PB_FSM_BATTERY_HOLD_S in the air (on the ground the
+ * filter runs but the hold does not: time on the ground with an old battery
+ * must not count against the fresh one). Non-finite samples are not filtered
+ * in (they would poison the filter); they do not reset the hold. */
+static bool batteryExhausted(pbFsm_t* fsm, const pbFsmInput_t* in, bool airborne) {
   if (pbIsFinite(in->vbat)) {
     if (!fsm->vbatSeen) {
       fsm->vbatSeen = true;
@@ -215,7 +217,7 @@ static bool batteryExhausted(pbFsm_t* fsm, const pbFsmInput_t* in) {
     fsm->vbatLastMs = in->nowMs;
   }
   const bool low = !fsm->vbatSeen || !(fsm->vbatFiltered >= fsm->limits.batteryMinV);
-  if (!low) {
+  if (!low || !airborne) {
     fsm->vbatLowTiming = false;
     return false;
   }
@@ -232,10 +234,10 @@ static int32_t groundSafety(const pbFsm_t* fsm, const pbFsmInput_t* in) {
   if (!in->canFly) {
     return PB_APP_ERR_CANNOT_FLY;
   }
-  /* On the ground there is no thrust to sag under: the sample and the
-   * filtered value must both be above the limit. */
-  const float filtered = fsm->vbatSeen ? fsm->vbatFiltered : in->vbat;
-  if (in->batteryLow || !(filtered >= l->batteryMinV) || !(in->vbat >= l->batteryMinV)) {
+  /* On the ground there is no thrust to sag under: the sample itself counts
+   * (the filter would lag a battery just changed by a few tenths of a second,
+   * well inside the airborne hold). */
+  if (in->batteryLow || !pbIsFinite(in->vbat) || !(in->vbat >= l->batteryMinV)) {
     return PB_APP_ERR_BATTERY;
   }
   if (in->mocapAgeS < 0.0f || !(in->mocapAgeS <= l->mocapTimeoutS)) {
@@ -316,7 +318,7 @@ int32_t pbFsmCommand(pbFsm_t* fsm, int32_t command, const pbFsmInput_t* in, int3
  * written so that NaN fails them (a NaN input is a failsafe, never a pass). */
 static int32_t airborneFailsafe(pbFsm_t* fsm, const pbFsmInput_t* in) {
   const pbFsmLimits_t* l = &fsm->limits;
-  const bool exhausted = batteryExhausted(fsm, in);
+  const bool exhausted = batteryExhausted(fsm, in, true);
   if (in->tumbled) {
     return PB_APP_ERR_TUMBLED;
   }
@@ -363,7 +365,7 @@ void pbFsmStep(pbFsm_t* fsm, const pbFsmInput_t* in, pbFsmOutput_t* out) {
       pbFsmFailsafe(fsm, reason, in);
     }
   } else {
-    (void)batteryExhausted(fsm, in); /* keep the filter running on the ground */
+    (void)batteryExhausted(fsm, in, false); /* keep the filter running on the ground */
   }
   const float inState = secondsSince(in->nowMs, fsm->enteredMs);
 

@@ -10,16 +10,27 @@
 
 #define PHASE_LIMIT 1e3f
 
-/* First transmit tick >= nowMs in own slot, given the frame origin. */
-static uint32_t nextSlot(const pbPeerTable_t* t, uint32_t nowMs) {
+/* Schedule the first transmit tick >= nowMs in own slot, given the frame
+ * origin, and move the origin to the frame of that slot. Ticks wrap at 2^32,
+ * which is not a multiple of the frame: the signed difference below is right
+ * only within 2^31 ms of the origin, so the origin is kept within a frame of
+ * now (a free-running agent would otherwise jump slots after 24.8 days). */
+static void scheduleSlot(pbPeerTable_t* t, uint32_t nowMs) {
   const uint32_t offset = (uint32_t)t->self * t->slotMs;
-  /* Signed difference (ticks wrap at 2^32, which is not a multiple of the
-   * frame), then a non-negative remainder. */
   int32_t since = (int32_t)(nowMs - t->origin - offset) % (int32_t)t->frameMs;
   if (since < 0) {
     since += (int32_t)t->frameMs;
   }
-  return (since == 0) ? nowMs : nowMs + (t->frameMs - (uint32_t)since);
+  t->nextTx = (since == 0) ? nowMs : nowMs + (t->frameMs - (uint32_t)since);
+  t->origin = t->nextTx - offset;
+}
+
+/* Age in ms, right across the wrap. A tick slightly ahead of nowMs (recorded
+ * by the syslink task after the app task read nowMs) is age 0, not 49 days. */
+#define AHEAD_TOLERANCE_MS 1000u
+static uint32_t ageMs(uint32_t nowMs, uint32_t thenMs) {
+  const uint32_t age = nowMs - thenMs;
+  return (age > 0u - AHEAD_TOLERANCE_MS) ? 0u : age;
 }
 
 bool pbPeerTableInit(pbPeerTable_t* t, int32_t nAgents, int32_t self, uint32_t nowMs) {
@@ -42,7 +53,7 @@ bool pbPeerTableInit(pbPeerTable_t* t, int32_t nAgents, int32_t self, uint32_t n
   t->windowStart = nowMs;
   t->jitterState = ((uint32_t)self + 1u) * 2654435761u ^ nowMs;
   t->unalignedSince = nowMs;
-  t->nextTx = nextSlot(t, nowMs);
+  scheduleSlot(t, nowMs);
   return true;
 }
 
@@ -72,12 +83,12 @@ bool pbPeerTableRecord(pbPeerTable_t* t, int32_t sender, float phase, bool runni
 
   /* Align to the lowest-index agent below self heard recently (alignment
    * is one-way, so two agents never chase each other's frames). */
-  const bool refStale = t->reference < 0 || (rxMs - t->referenceTick) > PB_BEACON_REF_TIMEOUT_MS;
+  const bool refStale = t->reference < 0 || ageMs(rxMs, t->referenceTick) > PB_BEACON_REF_TIMEOUT_MS;
   if (sender < t->self && (refStale || sender <= t->reference)) {
     t->reference = sender;
     t->referenceTick = rxMs;
     t->origin = rxMs - PB_BEACON_LATENCY_MS - (uint32_t)sender * t->slotMs;
-    t->nextTx = nextSlot(t, rxMs + 1u);
+    scheduleSlot(t, rxMs + 1u);
   }
   return true;
 }
@@ -92,7 +103,7 @@ int32_t pbPeerTableFill(const pbPeerTable_t* t, uint32_t nowMs, pbPeer_t* peers)
       continue;
     }
     peers[n].phase = t->phase[j];
-    peers[n].ageS = t->heard[j] ? (float)(nowMs - t->rxTick[j]) * 0.001f : -1.0f;
+    peers[n].ageS = t->heard[j] ? (float)ageMs(nowMs, t->rxTick[j]) * 0.001f : -1.0f;
     n++;
   }
   return n;
@@ -104,7 +115,7 @@ int32_t pbPeerTableFresh(const pbPeerTable_t* t, uint32_t nowMs, uint32_t timeou
   }
   int32_t n = 0;
   for (int32_t j = 0; j < t->nAgents && j < PB_MAX_AGENTS; j++) {
-    if (j != t->self && t->heard[j] && (nowMs - t->rxTick[j]) <= timeoutMs) {
+    if (j != t->self && t->heard[j] && ageMs(nowMs, t->rxTick[j]) <= timeoutMs) {
       n++;
     }
   }
@@ -118,7 +129,7 @@ bool pbPeerTableTxDue(pbPeerTable_t* t, uint32_t nowMs) {
   if ((int32_t)(nowMs - t->nextTx) < 0) {
     return false;
   }
-  const bool aligned = t->reference >= 0 && (nowMs - t->referenceTick) <= PB_BEACON_REF_TIMEOUT_MS;
+  const bool aligned = t->reference >= 0 && ageMs(nowMs, t->referenceTick) <= PB_BEACON_REF_TIMEOUT_MS;
   if (aligned) {
     t->unalignedSince = nowMs;
   }
@@ -129,7 +140,7 @@ bool pbPeerTableTxDue(pbPeerTable_t* t, uint32_t nowMs) {
     t->jitterState = t->jitterState * 1664525u + 1013904223u;
     t->origin += (t->jitterState >> 16) % t->frameMs;
   }
-  t->nextTx = nextSlot(t, nowMs + 1u);
+  scheduleSlot(t, nowMs + 1u);
   return true;
 }
 

@@ -111,8 +111,10 @@ def _warn_stale(full_name: str) -> None:
 
 
 def _hl_status(rc: int) -> int:
-    # The host returns -1 where the firmware's planner refuses; CRTP carries an errno byte.
-    return 0 if rc == 0 else errno.EINVAL
+    # The host returns what crtp_commander_high_level.c answers (EBUSY while blocked, the
+    # planner's 1 otherwise; CRTP carries it as one status byte), or -1 for what the model
+    # does not fly (a linear go-to): that is answered EINVAL.
+    return rc if 0 <= rc < 256 else errno.EINVAL
 
 
 class AppBackend:
@@ -239,8 +241,10 @@ class AppBackend:
     def write_param(self, index: int, value: bytes) -> None:
         """Set param ``index``: the host's (its callback runs, as in the param task) or stored.
 
-        As on the drone, any value of the right size is taken; checking it is
-        the user's (the app checks its own params).
+        As param_logic.c, any value of the right size is taken (NaN included) and
+        the write is answered: refusing a value is the param's callback's job (the
+        app's put the previous value back, and the client is told: see
+        :meth:`take_param_updates`).
         """
         spec = self._param_index(index)
         if spec.readonly:
@@ -266,6 +270,12 @@ class AppBackend:
             if f"{spec.group}.{spec.name}" == full_name:
                 return spec.type.unpack(self.read_param(index))
         raise KeyError(full_name)
+
+    def take_param_updates(self) -> list[int]:
+        """Params (TOC indices) the drone set itself since the last call: paramSetInt/Float
+        send them to the client as value-updated (param_logic.c)."""
+        toc = {host: index for index, host in self._param_host.items()}
+        return [toc[host] for host in self.drone.param_updates() if host in toc]
 
     def log_toc(self) -> list[LogSpec]:
         """The log TOC: the firmware's, in its order."""

@@ -73,6 +73,7 @@ _TOC_GET_INFO_V2 = 3
 # Param channels and misc commands (param_logic.c).
 _PARAM_TOC, _PARAM_READ, _PARAM_WRITE, _PARAM_MISC = 0, 1, 2, 3
 _MISC_SET_BY_NAME = 0
+_MISC_VALUE_UPDATED = 1
 _MISC_GET_EXTENDED_TYPE = 2
 _MISC_PERSISTENT_STORE = 3
 _MISC_PERSISTENT_GET_STATE = 4
@@ -286,6 +287,13 @@ class VirtualCrazyflie:
                                 block.owner))
             streams = [Packet(Port.PLATFORM, _PLATFORM_APP_CHANNEL, data[:MAX_PAYLOAD])
                        for data in self.backend.app_channel_take_outgoing()]
+            # Params the drone set itself (paramSetInt/Float, e.g. a callback
+            # that put back a refused value): param_logic.c tells the client.
+            take_updates = getattr(self.backend, "take_param_updates", None)
+            for index in take_updates() if take_updates else []:
+                value = self.backend.read_param(index)
+                streams.append(self._misc(bytes([_MISC_VALUE_UPDATED])
+                                          + struct.pack("<H", index) + value))
             self._console_backlog += self.backend.console_take_text().encode("utf-8", "replace")
             if self._clients:
                 streams += [Packet(Port.CONSOLE, 0, chunk)

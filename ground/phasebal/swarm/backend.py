@@ -222,6 +222,9 @@ def _bind(lib: ctypes.CDLL) -> None:
         ),
         "pbHostLogRead": (c.c_int32, [c.c_int32, c.c_char_p]),
         "pbHostSizeofSetpoint": (c.c_int32, []),
+        "pbHostParamUpdatedPop": (c.c_int32, []),
+        "pbHostBadSetpoints": (c.c_uint32, []),
+        "pbHostHlRefusals": (c.c_uint32, []),
         # Firmware API the host platform implements for the app, used by the CRTP services.
         "commanderRelaxPriority": (None, []),
         "commanderGetInactivityTime": (c.c_uint32, []),
@@ -341,6 +344,24 @@ class VirtualCrazyflie:
             raise BackendError(
                 f"{e.full_name}: write of {len(data)} bytes refused ({e.size} expected)"
             )
+
+    def bad_setpoints(self) -> int:
+        """Setpoints with a non-finite field handed to the commander so far (must stay 0)."""
+        return int(self._lib.pbHostBadSetpoints())
+
+    def hl_refusals(self) -> int:
+        """High-level commander calls refused so far (the app must cause none)."""
+        return int(self._lib.pbHostHlRefusals())
+
+    def param_updates(self) -> list[int]:
+        """Indices of params the drone set itself since the last call (paramSetInt/Float).
+
+        The firmware tells a connected client each such value (MISC_VALUE_UPDATED).
+        """
+        out = []
+        while (index := int(self._lib.pbHostParamUpdatedPop())) >= 0:
+            out.append(index)
+        return out
 
     def param_get(self, name: str) -> float | int:
         """Value of a parameter as a Python number."""

@@ -285,9 +285,33 @@ unsigned int paramGetUint(paramVarId_t varid) {
   return p ? (unsigned int)paramValue(p) : 0u;
 }
 
+/* paramSetInt / paramSetFloat tell a connected client the new value
+ * (param_logic.c sends MISC_VALUE_UPDATED): the indices wait here for the
+ * virtual Crazyflie to send them (pbHostParamUpdatedPop). */
+#define PARAM_UPDATES 32
+static uint16_t paramUpdated[PARAM_UPDATES];
+static int nParamUpdated;
+
+static void noteParamUpdated(uint16_t index) {
+  if (nParamUpdated < PARAM_UPDATES) {
+    paramUpdated[nParamUpdated++] = index;
+  }
+}
+
+int32_t pbHostParamUpdatedPop(void) {
+  if (nParamUpdated == 0) {
+    return -1;
+  }
+  const int32_t index = paramUpdated[0];
+  memmove(&paramUpdated[0], &paramUpdated[1], sizeof(paramUpdated[0]) * (size_t)(nParamUpdated - 1));
+  nParamUpdated--;
+  return index;
+}
+
 void paramSetInt(paramVarId_t varid, int valuei) {
   struct param_s* p = paramAt(varid.index, NULL);
   if (p) {
+    noteParamUpdated(varid.index); /* before the callback, as the firmware sends first */
     paramAssign(p, valuei);
   }
 }
@@ -295,6 +319,7 @@ void paramSetInt(paramVarId_t varid, int valuei) {
 void paramSetFloat(paramVarId_t varid, float valuef) {
   struct param_s* p = paramAt(varid.index, NULL);
   if (p) {
+    noteParamUpdated(varid.index);
     paramAssign(p, valuef);
   }
 }
@@ -748,7 +773,25 @@ static void hlCurrent(double p[3], double* yaw) {
   }
 }
 
+/* Instrumentation for the tests: non-finite setpoints received (what the app
+ * sets: z, x/y velocity, yaw and yaw rate), high-level calls refused. */
+static uint32_t badSetpoints;
+static uint32_t hlRefusals;
+
+uint32_t pbHostBadSetpoints(void) { return badSetpoints; }
+uint32_t pbHostHlRefusals(void) { return hlRefusals; }
+
+static int32_t hlRefuse(int32_t code) {
+  hlRefusals++;
+  return code;
+}
+
 void commanderSetSetpoint(setpoint_t* setpoint, int prio) {
+  if (setpoint != NULL &&
+      !(isfinite(setpoint->position.z) && isfinite(setpoint->velocity.x) && isfinite(setpoint->velocity.y) &&
+        isfinite(setpoint->attitude.yaw) && isfinite(setpoint->attitudeRate.yaw))) {
+    badSetpoints++;
+  }
   if (setpoint == NULL || prio < priority) {
     return;
   }
@@ -784,10 +827,10 @@ static bool plannerLanding(void) {
 
 int crtpCommanderHighLevelTakeoffYaw(const float height, const float duration, const float yaw) {
   if (!supervisorCanFly()) {
-    return EBUSY; /* crtpCommanderBlock(!canFly) */
+    return hlRefuse(EBUSY); /* crtpCommanderBlock(!canFly) */
   }
   if (plan.active) {
-    return 1; /* plan_takeoff: only from TRAJECTORY_STATE_IDLE */
+    return hlRefuse(1); /* plan_takeoff: only from TRAJECTORY_STATE_IDLE */
   }
   double from[3], fromYaw;
   memcpy(from, est, sizeof(from));
@@ -806,10 +849,10 @@ int crtpCommanderHighLevelTakeoff(const float height, const float duration) {
 
 int crtpCommanderHighLevelLandYaw(const float height, const float duration, const float yaw) {
   if (!supervisorCanFly()) {
-    return EBUSY;
+    return hlRefuse(EBUSY);
   }
   if (plannerLanding()) {
-    return 1; /* plan_land: refused while TRAJECTORY_STATE_LANDING */
+    return hlRefuse(1); /* plan_land: refused while TRAJECTORY_STATE_LANDING */
   }
   double from[3], fromYaw;
   hlCurrent(from, &fromYaw);
@@ -832,7 +875,7 @@ int crtpCommanderHighLevelStop() {
 int crtpCommanderHighLevelGoTo(const float x, const float y, const float z, const float yaw,
                                const float duration, const bool relative) {
   if (!supervisorCanFly()) {
-    return EBUSY; /* go_to: refused only while blocked */
+    return hlRefuse(EBUSY); /* go_to: refused only while blocked */
   }
   double from[3], fromYaw;
   hlCurrent(from, &fromYaw);

@@ -90,9 +90,14 @@ int32_t pbHostParamCount(void);
 int32_t pbHostParamInfo(int32_t index, const char** group, const char** name, int32_t* type);
 int32_t pbHostParamRead(int32_t index, uint8_t* out);
 int32_t pbHostParamWrite(int32_t index, const uint8_t* data, int32_t len);
+/** Next param the firmware side set itself (paramSetInt/Float: the client is told), or -1. */
+int32_t pbHostParamUpdatedPop(void);
 int32_t pbHostLogCount(void);
 int32_t pbHostLogInfo(int32_t index, const char** group, const char** name, int32_t* type);
 int32_t pbHostLogRead(int32_t index, uint8_t* out);
 int32_t pbHostSizeofSetpoint(void);
+/** Test instrumentation: non-finite setpoints handed to commanderSetSetpoint, HL calls refused. */
+uint32_t pbHostBadSetpoints(void);
+uint32_t pbHostHlRefusals(void);
 
 #endif /* PB_HOST_PLATFORM_EXPORTS_H */
