@@ -5,6 +5,7 @@ from __future__ import annotations
 import contextlib
 import itertools
 import os
+import threading
 from pathlib import Path
 
 import pytest
@@ -83,3 +84,57 @@ def landed(swarm) -> bool:
 @pytest.fixture
 def cache_dir(tmp_path_factory):
     return str(tmp_path_factory.getbasetemp() / "cflib-toc")
+
+
+class CuttableFactory:
+    """cflib's CachedCfFactory, with one drone's link cut on demand, either way or both.
+
+    ``up`` cut: the drone hears nothing from the ground (cflib's sends are
+    dropped); ``down`` cut: the ground hears nothing from the drone (cflib's
+    receives are dropped). Each is a ``threading.Event``: set to cut, clear to
+    restore.
+    """
+
+    def __init__(self, uri: str, cache: str):
+        import cflib.crtp
+        from cflib.crazyflie.swarm import CachedCfFactory
+
+        cflib.crtp.init_drivers()
+        self.uri = uri
+        self.up = threading.Event()
+        self.down = threading.Event()
+        self.inner = CachedCfFactory(rw_cache=cache)
+
+    def cut(self, up: bool = True, down: bool = True) -> None:
+        if up:
+            self.up.set()
+        if down:
+            self.down.set()
+
+    def restore(self) -> None:
+        self.up.clear()
+        self.down.clear()
+
+    def construct(self, uri: str):
+        scf = self.inner.construct(uri)
+        if uri != self.uri:
+            return scf
+        cf = scf.cf
+        send = cf.send_packet
+
+        def cut_send(pk, *args, **kwargs):
+            if not self.up.is_set():
+                send(pk, *args, **kwargs)
+
+        def patch_receive(_uri):
+            receive = cf.link.receive_packet
+
+            def cut_receive(wait=0):
+                pk = receive(wait)
+                return None if self.down.is_set() else pk
+
+            cf.link.receive_packet = cut_receive
+
+        cf.send_packet = cut_send
+        cf.link_established.add_callback(patch_receive)
+        return scf

@@ -238,6 +238,14 @@ class DroneLink:
                 return ack
         raise LinkError(self.name, f"no ack to {command.name} within {tries} x {timeout:g} s")
 
+    def send_command(self, mission_id: int, command: Command) -> int:
+        """Send ``command`` without waiting for its ack (to a drone we cannot hear); its seq."""
+        return self._send(lambda: self.sender.command(mission_id, command))
+
+    def emergency_stop(self) -> None:
+        """The supervisor's emergency stop (motors off, locked until reboot), fire-and-forget."""
+        self.cf.supervisor.send_emergency_stop()
+
     def heartbeat(self, mission_id: int) -> None:
         """Fire-and-forget PB_CMD_HEARTBEAT (its ack is ignored)."""
         self._send(lambda: self.sender.command(mission_id, Command.HEARTBEAT))

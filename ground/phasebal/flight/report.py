@@ -91,14 +91,31 @@ def mocap_statistics(run_dir: Path) -> dict[str, Any] | None:
     return {"frames": stats.frames, "frame_rate_hz": stats.frame_rate_hz(), "bodies": bodies}
 
 
+def _read_whole_lines(path: Path, read: Any) -> Any:
+    """``read(path)``, without a last line cut short (a process killed mid-write)."""
+    data = path.read_bytes()
+    if not data or data.endswith(b"\n"):
+        return read(path)
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as tmp:
+        whole = Path(tmp) / path.name
+        whole.write_bytes(data[: data.rfind(b"\n") + 1])
+        return read(whole)
+
+
 def status_statistics(run_dir: Path) -> dict[str, Any]:
     """Beacon loss and peers heard in RUN, per drone, from status.csv."""
     path = run_dir / "status.csv"
     out: dict[str, Any] = {}
     if not path.exists():
         return out
-    with path.open(encoding="utf-8", newline="") as f:
-        rows = [r for r in csv.DictReader(f) if r["state"] == "6"]
+
+    def rows_in_run(p: Path) -> list[dict[str, str]]:
+        with p.open(encoding="utf-8", newline="") as f:
+            return [r for r in csv.DictReader(f) if r["state"] == "6"]
+
+    rows = _read_whole_lines(path, rows_in_run)
     for name in sorted({r["agent"] for r in rows}):
         mine = [r for r in rows if r["agent"] == name]
         loss = np.array([float(r["beacon_loss"]) for r in mine])
@@ -123,7 +140,7 @@ def make_report(run_dir: str | Path) -> dict[str, Any]:
             raise ReportError(f"{meta_path} is not valid JSON: {err}") from None
     mission = _mission(run_dir, meta)
     try:
-        telemetry = read_telemetry_csv(run_dir / TELEMETRY_FILE)
+        telemetry = _read_whole_lines(run_dir / TELEMETRY_FILE, read_telemetry_csv)
     except FileNotFoundError:
         telemetry = None
     except TelemetryError as err:
@@ -156,7 +173,14 @@ def make_report(run_dir: str | Path) -> dict[str, Any]:
             "mission_id": meta.get("mission_id"), "timings_s": meta.get("timings_s"),
             "failsafes": meta.get("failsafes", []), "mocap_source": meta.get("mocap"),
             "heading_mode": meta.get("plan", {}).get("heading_mode"),
+            "lost_drones": meta.get("lost_drones", {}),
+            "ground_failures": meta.get("ground_failures", []),
         }
+        if meta.get("outcome") == "in_progress":
+            summary["flight"]["note"] = (
+                f"the ground process ended during phase {meta.get('phase')!r} without finishing "
+                f"the record (it was killed or crashed): the record ends at "
+                f"{meta.get('updated_s')} s")
         summary["links"] = {"counters": meta.get("links", {}),
                             "in_run": status_statistics(run_dir)}
         summary["mocap"] = mocap_statistics(run_dir)
@@ -171,9 +195,15 @@ def _json(value: Any) -> Any:
 
 
 def failsafe_lines(summary: dict[str, Any]) -> list[str]:
-    """One line per failsafe recorded in a flight summary."""
+    """One line per failsafe recorded in a flight summary (and per ground failure)."""
     lines = []
-    for f in (summary.get("flight") or {}).get("failsafes", []):
-        lines.append(f"{f['drone']}: {f.get('failsafe') or error_text(f['code'])} "
-                     f"(error {f['code']}) at {f['t']:.1f} s, {f['how']}")
+    flight = summary.get("flight") or {}
+    for f in flight.get("failsafes", []):
+        code = f.get("code")
+        what = f.get("failsafe") or (error_text(code) if code is not None else "unknown")
+        when = f"at {f['t']:.1f} s" if f.get("t") is not None else "time unknown"
+        error = f" (error {code})" if code is not None else ""
+        lines.append(f"{f['drone']}: {what}{error} {when}, {f['how']}")
+    for g in flight.get("ground_failures", []):
+        lines.append(f"ground: {g['problem']} at {g['t']:.1f} s")
     return lines

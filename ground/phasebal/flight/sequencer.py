@@ -12,11 +12,26 @@ Sequence (the app's state machine, firmware/app_phasebal/README.md):
 
 Everything before TAKEOFF is refused as a :class:`PreflightError` (nothing
 flies). From TAKEOFF on, the whole flight sits in ``try/finally``: Ctrl-C,
-an exception, a drone's failsafe, a silent link or lost MoCap lands every
-drone that can still hear us (LAND, else ABORT, else the param
-``phasebal.abort``), with poses and heartbeats streaming until they are all
-down. A drone whose link is gone lands by its own heartbeat failsafe; the
-flight waits for its link to come back to read which failsafe it took.
+an exception, a drone's failsafe, a silent link, lost MoCap or a failed
+ground thread (pose streaming, MoCap recording, heartbeats, telemetry, the
+run-directory writer) lands every drone that can still hear us (LAND, else
+ABORT, else the param ``phasebal.abort``), with poses and heartbeats
+streaming until they are all down.
+
+A drone the ground cannot hear (nothing received for :data:`LINK_TIMEOUT_S`)
+is never abandoned: its heartbeats stop at once (so its own heartbeat
+failsafe lands it even if it still hears us), and it gets PB_CMD_LAND every
+:data:`LOST_LAND_PERIOD_S` for as long as the process lives; if its landing
+is not confirmed (link back and on the ground) within its heartbeat timeout
+plus its landing time plus :data:`LOST_STOP_GRACE_S`, it also gets the
+supervisor's emergency stop, every second. Its MoCap body tells when it came
+down; when its link returns, the drone tells which failsafe it took. The
+metadata records each of these with the time it was measured.
+
+The run directory is written as the flight goes (:mod:`.run_writer`):
+telemetry, MoCap and status flushed at least once a second, metadata.json at
+every phase, so a killed ground process leaves a record ``phasebal report``
+reads.
 """
 
 from __future__ import annotations
@@ -24,6 +39,7 @@ from __future__ import annotations
 import logging
 import math
 import platform
+import threading
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -34,7 +50,7 @@ from rich.console import Console
 
 from ..analysis import gap_error, gaps_ahead
 from ..mission import Mission
-from ..mocap import MissingBodyError, MocapError, MocapRecorder, MocapSource, MocapTimeoutError
+from ..mocap import MissingBodyError, MocapError, MocapSource, MocapTimeoutError
 from ..mocap.streaming import airtime_budget
 from ..protocol import PROTOCOL_VERSION, Command, Result, State
 from ..swarm import state_name
@@ -60,7 +76,9 @@ from .preflight import (
     check_standing,
     describe_far,
 )
-from .streams import Heartbeat, PoseStream
+from .run_writer import STATUS_COLUMNS, STATUS_FIELDS, RunWriter, csv_lines, write_text_atomically
+from .streams import Heartbeat, MocapWriter, PoseStream, Supervised
+from .telemetry_log import COLUMNS as TELEMETRY_COLUMNS
 from .telemetry_log import TelemetryLog, start_logging
 
 AIRBORNE = {State.TAKEOFF, State.HOVER, State.GOTO_START, State.HOLD, State.RUN,
@@ -69,6 +87,13 @@ AIRBORNE = {State.TAKEOFF, State.HOVER, State.GOTO_START, State.HOLD, State.RUN,
 LANDABLE = {State.TAKEOFF, State.HOVER, State.GOTO_START, State.HOLD, State.RUN}
 #: A link with nothing received for this long (s) counts as lost.
 LINK_TIMEOUT_S = 1.0
+#: A lost drone gets PB_CMD_LAND this often (s).
+LOST_LAND_PERIOD_S = 0.5
+#: After its heartbeat timeout and its landing time, plus this (s), an unconfirmed lost
+#: drone also gets the emergency stop (the app declares a landing done 3 s after land_s).
+LOST_STOP_GRACE_S = 3.0
+#: MoCap height (m) below which a drone counts as on the ground.
+LANDED_Z_M = 0.05
 #: Estimate within this distance (m) of the MoCap pose counts as converged.
 CONVERGED_M = 0.1
 
@@ -104,6 +129,19 @@ class FlightResult:
     metadata: dict[str, Any] = field(default_factory=dict)
 
 
+class LostKeeper(Supervised):
+    """Keeps commanding the drones the ground lost (see the module docstring), until stopped."""
+
+    def __init__(self, flight: Flight):
+        super().__init__("phasebal-lost-drones")
+        self.flight = flight
+
+    def work(self) -> None:
+        """Every 0.1 s: the flight's :meth:`Flight.command_lost`."""
+        while not self.stopping.wait(0.1):
+            self.flight.command_lost()
+
+
 class Flight:
     """One flight of ``mission`` with ``drones`` (see the module docstring).
 
@@ -136,11 +174,21 @@ class Flight:
         self.events: list[dict[str, Any]] = []
         self.failsafes: list[dict[str, Any]] = []
         self.lost: dict[str, float] = {}
+        #: What the ground did and saw about each lost drone (s on the run's clock).
+        self.lost_info: dict[str, dict[str, Any]] = {}
         self.links: SwarmLinks | None = None
         self.telemetry = TelemetryLog([d.name for d in self.drones])
         self.poses: PoseStream | None = None
         self.heartbeat: Heartbeat | None = None
-        self.recorder: MocapRecorder | None = None
+        self.recorder: MocapWriter | None = None
+        self.writer: RunWriter | None = None
+        self.keeper: LostKeeper | None = None
+        self.outcome = "in_progress"
+        #: Failures of the ground's own threads (what and when), as they were found.
+        self.ground_failures: list[dict[str, Any]] = []
+        self.reason = ""
+        self.airborne = False
+        self._lost_lock = threading.Lock()
         self.crcs: dict[str, int] = {}
         self.budget: dict[str, Any] = {}
         self.firmware: dict[str, dict[str, str]] = {}
@@ -163,6 +211,8 @@ class Flight:
         self.phase = name
         self.timings[name] = round(self.now(), 3)
         self.event(f"phase {name}")
+        if self.writer is not None:
+            self.writer.request_metadata()
         if self.on_phase is not None:
             self.on_phase(name)
 
@@ -259,6 +309,108 @@ class Flight:
         })
         self.event(f"failsafe: {error_text(code)} (error {code}), {how}", link.name)
 
+    def mark_lost(self, link: DroneLink, silent: float) -> None:
+        """The ground cannot hear ``link``'s drone: stop its heartbeats, start commanding it."""
+        now = self.now()
+        with self._lost_lock:
+            if link.name in self.lost:
+                return
+            self.lost[link.name] = now
+            seen = self.poses.positions().get(link.name) if self.poses else None
+            self.lost_info[link.name] = {
+                "lost_at_s": round(now, 3), "silent_for_s": round(silent, 3),
+                "heartbeats_stopped_at_s": None, "land_commands": 0, "first_land_at_s": None,
+                "stop_commands": 0, "first_stop_at_s": None, "mocap_z_at_loss_m": (
+                    round(seen[2], 3) if seen else None),
+                "mocap_descent_at_s": None, "mocap_landed_at_s": None, "back_at_s": None,
+                "state_read_back": None, "last_error_read_back": None,
+            }
+        if self.heartbeat is not None:
+            self.heartbeat.drop(link.name)
+            self.lost_info[link.name]["heartbeats_stopped_at_s"] = round(self.now(), 3)
+        self.event(f"link lost: nothing received for {silent:.1f} s; heartbeats to it stopped "
+                   f"(its heartbeat failsafe fires after {self.plan.heartbeat_timeout_s:g} s), "
+                   f"LAND sent every {LOST_LAND_PERIOD_S:g} s until it is confirmed down",
+                   link.name)
+
+    def command_lost(self) -> None:
+        """LAND (and, once overdue, the emergency stop) to every unconfirmed lost drone."""
+        stop_after = self.plan.heartbeat_timeout_s + self.plan.land_s + LOST_STOP_GRACE_S
+        by_name = self.links.by_name() if self.links else {}
+        with self._lost_lock:
+            lost = [(name, info) for name, info in self.lost_info.items()
+                    if info["back_at_s"] is None]
+        for name, info in lost:
+            link = by_name.get(name)
+            if link is None:
+                continue
+            now = self.now()
+            last = info.get("_last_land_s")
+            if last is None or now - last >= LOST_LAND_PERIOD_S:
+                info["_last_land_s"] = now
+                try:
+                    link.send_command(self.mission_id, Command.LAND)
+                    info["land_commands"] += 1
+                    if info["first_land_at_s"] is None:
+                        info["first_land_at_s"] = round(now, 3)
+                except Exception:  # noqa: BLE001 - a dead link: keep trying while we live
+                    info["send_errors"] = info.get("send_errors", 0) + 1
+            if now - info["lost_at_s"] >= stop_after:
+                last_stop = info.get("_last_stop_s")
+                if last_stop is None or now - last_stop >= 1.0:
+                    info["_last_stop_s"] = now
+                    try:
+                        link.emergency_stop()
+                        info["stop_commands"] += 1
+                        if info["first_stop_at_s"] is None:
+                            info["first_stop_at_s"] = round(now, 3)
+                            self.event("landing still unconfirmed after "
+                                       f"{stop_after:g} s: emergency stop sent", name)
+                    except Exception:  # noqa: BLE001
+                        info["send_errors"] = info.get("send_errors", 0) + 1
+
+    def watch_lost(self) -> None:
+        """Measure what a lost drone does: its MoCap descent and touchdown, its link's return."""
+        positions = self.poses.positions() if self.poses else {}
+        by_name = self.links.by_name() if self.links else {}
+        for name, info in list(self.lost_info.items()):
+            pos = positions.get(name)
+            if pos is not None:
+                z0 = info["mocap_z_at_loss_m"]
+                if info["mocap_descent_at_s"] is None and z0 is not None and pos[2] < z0 - 0.1:
+                    info["mocap_descent_at_s"] = round(self.now(), 3)
+                if info["mocap_landed_at_s"] is None and pos[2] < LANDED_Z_M:
+                    info["mocap_landed_at_s"] = round(self.now(), 3)
+                    self.event(f"MoCap: on the ground (z {pos[2]:.2f} m)", name)
+            link = by_name.get(name)
+            if link is None or info["back_at_s"] is not None:
+                continue
+            if link.silent_for() < 0.5 and link.status is not None \
+                    and link.status_time > self.t0 + info["lost_at_s"]:
+                state = State(link.status["state"])
+                if state in AIRBORNE:
+                    continue  # heard again, still coming down: wait for the ground
+                code = int(link.status["last_error"])
+                info["back_at_s"] = round(self.now(), 3)
+                info["state_read_back"] = state.name
+                info["last_error_read_back"] = code
+                if code in FAILSAFE_ERRORS:
+                    self._note_failsafe(link, code, True, "read back when the link returned")
+                else:
+                    self.event(f"link back: {state.name}, last error {error_text(code)} (it "
+                               "landed on the LAND commands it heard)", name)
+
+    def thread_problems(self) -> list[str]:
+        """What is wrong with the ground's own threads and telemetry (empty when healthy)."""
+        out = []
+        for thread in (self.poses, self.recorder, self.heartbeat, self.writer, self.keeper):
+            problem = thread.problem() if thread is not None else None
+            if problem:
+                out.append(problem)
+        if self.telemetry.failure is not None:
+            out.append(f"telemetry failed: {self.telemetry.failure_text}")
+        return out
+
     def check_failures(self) -> str | None:
         """Why the flight must land now, or None. Records failsafes and lost links."""
         reasons = []
@@ -267,19 +419,21 @@ class Flight:
                 continue
             silent = link.silent_for()
             if silent > LINK_TIMEOUT_S:
-                self.lost[link.name] = self.now()
-                self.event(f"link lost: nothing received for {silent:.1f} s; the drone lands by "
-                           f"its heartbeat failsafe after {self.plan.heartbeat_timeout_s:g} s",
-                           link.name)
+                self.mark_lost(link, silent)
                 reasons.append(f"{link.name}: link lost")
                 continue
             code = self.last_error(link)
             if code in FAILSAFE_ERRORS:
                 self._note_failsafe(link, code, True, "reported by the drone")
                 reasons.append(f"{link.name}: failsafe {error_text(code)}")
-        if self.poses is not None and self.poses.error is not None:
-            if isinstance(self.poses.error, MocapTimeoutError) or not self.poses.is_alive():
-                reasons.append(f"MoCap: {self.poses.error}")
+        self.watch_lost()
+        if self.poses is not None and isinstance(self.poses.error, MocapTimeoutError):
+            reasons.append(f"MoCap: {self.poses.error}")
+        for problem in self.thread_problems():
+            if not any(problem == f.get("problem") for f in self.ground_failures):
+                self.ground_failures.append({"t": round(self.now(), 3), "problem": problem})
+                self.event(f"ground failure: {problem}")
+            reasons.append(problem)
         return "; ".join(reasons) if reasons else None
 
     def wait_states(self, targets: set[State], timeout_s: float, what: str) -> None:
@@ -317,12 +471,17 @@ class Flight:
         """Fly; returns the result (PreflightError and KeyboardInterrupt before take-off raise)."""
         self.run_dir.mkdir(parents=True, exist_ok=True)
         log_handler = _capture_cflib_log(self.run_dir / "cflib.log")
+        self.outcome, self.reason = "in_progress", ""
+        self.writer = RunWriter(self.run_dir, self.telemetry, lambda: self.link_list,
+                                self.metadata_record, self.t0)
+        self.writer.start()
+        self.keeper = LostKeeper(self)
+        self.keeper.start()
         outcome, reason = "refused", ""
-        airborne = False
         try:
             with self.live:
                 self.prepare()
-                airborne = True
+                self.airborne = True
                 try:
                     outcome, reason = self.fly()
                 except KeyboardInterrupt:
@@ -335,6 +494,7 @@ class Flight:
                     outcome, reason = "aborted", f"{type(err).__name__}: {err}"
                     self.event(f"landing everyone after an error: {reason}")
                 finally:
+                    self.outcome, self.reason = outcome, reason
                     try:
                         self.land_all()
                     except KeyboardInterrupt:
@@ -347,8 +507,9 @@ class Flight:
             outcome, reason = "interrupted", "Ctrl-C before take-off"
             raise
         finally:
+            self.outcome, self.reason = outcome, reason
             self.shutdown()
-            self.metadata = self.write_metadata(outcome, reason, airborne)
+            self.metadata = self.write_metadata(outcome, reason, self.airborne)
             _release_cflib_log(log_handler)
         return FlightResult(outcome, reason, self.run_dir, self.metadata)
 
@@ -395,7 +556,8 @@ class Flight:
             raise PreflightError(str(err)) from None
 
         self.print_budget()
-        self.recorder = MocapRecorder(self.run_dir / "mocap.csv")
+        self.recorder = MocapWriter(self.run_dir / "mocap.csv")
+        self.recorder.start()
         self.poses = PoseStream(self.mocap, self.link_list, plan.pose_rate_hz, self.recorder)
         self.poses.start()
 
@@ -605,74 +767,91 @@ class Flight:
                 pass
 
     def await_lost(self) -> None:
-        """Wait for lost links to come back and read which failsafe landed each drone."""
+        """Wait for lost links to come back and read which failsafe landed each drone.
+
+        Meanwhile the keeper goes on sending LAND (and, once overdue, the
+        emergency stop). A drone whose link never returns is recorded with what
+        was measured: when it was lost, what was sent to it and when its MoCap
+        body came down; no failsafe is assumed for it.
+        """
         if not self.lost:
             return
-        grace = self.plan.heartbeat_timeout_s + self.plan.land_s + 6.0
+        stop_after = self.plan.heartbeat_timeout_s + self.plan.land_s + LOST_STOP_GRACE_S
+        grace = stop_after + 3.0  # the emergency stop goes out before we give up waiting
         deadline = time.monotonic() + grace
-        waiting = {link.name: link for link in self.link_list if link.name in self.lost}
-        while waiting and time.monotonic() < deadline:
-            for name, link in list(waiting.items()):
-                if link.silent_for() < 0.5 and link.status is not None \
-                        and link.status_time > self.t0 + self.lost[name]:
-                    code = int(link.status["last_error"])
-                    state = State(link.status["state"])
-                    if state in AIRBORNE - {State.LANDING, State.ABORT}:
-                        continue
-                    if state in (State.LANDING, State.ABORT):
-                        continue  # still coming down
-                    self._note_failsafe(link, code, True, "read back when the link returned")
-                    waiting.pop(name)
+        while time.monotonic() < deadline:
+            self.check_failures()
+            if all(info["back_at_s"] is not None for info in self.lost_info.values()):
+                break
             self.draw()
             time.sleep(0.1)
-        for name in waiting:
+        for name, info in self.lost_info.items():
+            if info["back_at_s"] is not None:
+                continue
+            landed = info["mocap_landed_at_s"]
             self.failsafes.append({
-                "drone": name, "code": 81, "failsafe": error_text(81),
-                "t": round(self.lost[name] + self.plan.heartbeat_timeout_s, 3),
-                "confirmed": False,
-                "how": f"link lost at {self.lost[name]:.1f} s and not back within {grace:.0f} s",
+                "drone": name, "code": None,
+                "failsafe": "unknown: the link did not return",
+                "t": landed, "confirmed": False,
+                "how": (f"link lost at {info['lost_at_s']:.1f} s; heartbeats stopped, "
+                        f"{info['land_commands']} LAND commands and {info['stop_commands']} "
+                        "emergency stops sent; "
+                        + (f"MoCap saw it on the ground at {landed:.1f} s" if landed is not None
+                           else "MoCap did not see it come down")),
             })
-            self.event("link still lost: it lands by its heartbeat failsafe "
-                       f"(heartbeat_timeout_s = {self.plan.heartbeat_timeout_s:g}); unconfirmed",
-                       name)
+            self.event("link still lost: "
+                       + ("on the ground by MoCap" if landed is not None
+                          else "NOT seen on the ground by MoCap: check the drone"), name)
 
     def shutdown(self) -> None:
-        """Stop the streams, write the telemetry, close MoCap and links."""
-        if self.heartbeat is not None:
-            self.heartbeat.stop()
-        if self.poses is not None:
-            self.poses.stop()
+        """Stop the streams, finish the run directory, close MoCap and links."""
+        for thread in (self.heartbeat, self.poses, self.keeper):
+            if thread is not None:
+                thread.stop()
         if self.recorder is not None:
-            self.recorder.close()
+            self.recorder.stop()
         try:
             self.mocap.close()
         except Exception:  # noqa: BLE001 - closing must not hide the flight's own outcome
             pass
-        self.telemetry.write(self.run_dir / "telemetry.csv", self.t0)
-        self.write_status()
+        if self.writer is not None:
+            try:
+                self.writer.finish()
+            except OSError as err:
+                self.event(f"could not finish the run directory: {err}")
+        try:
+            self.write_final_tables()
+        except OSError as err:
+            self.event(f"could not rewrite telemetry.csv and status.csv: {err}")
         if self.links is not None:
             self.links.close()
 
-    def write_status(self) -> None:
-        """status.csv: every PB_STATUS frame received (t, agent and its fields)."""
-        import csv
+    def write_final_tables(self) -> None:
+        """telemetry.csv and status.csv once more, whole and in time order.
 
-        fields = ("state", "curve_phase", "u", "e_norm", "battery_mv", "fresh_peers",
-                  "beacon_loss", "last_error", "flags")
-        with (self.run_dir / "status.csv").open("w", newline="", encoding="utf-8") as f:
-            w = csv.writer(f, lineterminator="\n")
-            w.writerow(("t", "agent", *fields))
-            rows: list[tuple[Any, ...]] = []
-            for link in self.link_list:
-                for t, pkt in list(link.history):
-                    rows.append((round(t - self.t0, 4), link.name, *(pkt[k] for k in fields)))
-            rows.sort(key=lambda r: r[0])
-            w.writerows(rows)
+        The telemetry gets the final clock alignment; each file is replaced only
+        once the new one is complete (the incremental file stays until then).
+        """
+        table = self.telemetry.table(self.t0)
+        if table is not None:
+            columns = [table[c] for c in TELEMETRY_COLUMNS]
+            rows = list(zip(*(c.tolist() for c in columns), strict=True))
+            write_text_atomically(self.run_dir / "telemetry.csv",
+                                  ",".join(TELEMETRY_COLUMNS) + "\n" + csv_lines(rows))
+        status = []
+        for link in self.link_list:
+            status += [(round(t - self.t0, 4), link.name, *(pkt[k] for k in STATUS_FIELDS))
+                       for t, pkt in list(link.history)]
+        status.sort(key=lambda r: r[0])
+        write_text_atomically(self.run_dir / "status.csv",
+                              ",".join(STATUS_COLUMNS) + "\n" + csv_lines(status))
 
-    def write_metadata(self, outcome: str, reason: str, airborne: bool) -> dict[str, Any]:
-        """metadata.json: mission, versions, drones, timings, events, failsafes, links."""
-        import json
+    def metadata_record(self) -> dict[str, Any]:
+        """metadata.json as of now: mission, versions, drones, timings, events, failsafes, links.
 
+        Written at every phase and every flush while flying (outcome
+        ``in_progress`` and the current ``phase``), and once more at the end.
+        """
         import cflib
 
         from .. import __version__ as phasebal_version
@@ -688,12 +867,20 @@ class Flight:
                 "longest_log_gap_s": round(c.longest_log_gap_s, 3),
                 "lost_at_s": self.lost.get(link.name),
             }
+        lost = {name: {k: v for k, v in info.items() if not k.startswith("_")}
+                for name, info in list(self.lost_info.items())}
+        threads = {}
+        for thread in (self.poses, self.recorder, self.heartbeat, self.writer, self.keeper):
+            if thread is not None:
+                threads[thread.name] = thread.problem() or "ok"
         meta = {
             "format": "phasebal-run/1",
             "kind": "flight",
-            "outcome": outcome,
-            "reason": reason,
-            "airborne": airborne,
+            "outcome": self.outcome,
+            "reason": self.reason,
+            "phase": self.phase,
+            "updated_s": round(self.now(), 3),
+            "airborne": self.airborne,
             "started_unix": self.started_wall,
             "mission_id": self.mission_id,
             "mission_path": str(self.mission.path) if self.mission.path else None,
@@ -708,15 +895,31 @@ class Flight:
             "mocap": self.mocap_spec,
             "plan": {k: getattr(self.plan, k) for k in self.plan.__dataclass_fields__},
             "config_crc": self.crcs,
-            "timings_s": self.timings,
-            "events": self.events,
-            "failsafes": self.failsafes,
+            "timings_s": dict(self.timings),
+            "events": list(self.events),
+            "failsafes": list(self.failsafes),
+            "lost_drones": lost,
+            "ground_failures": list(self.ground_failures),
+            "ground_threads": threads,
             "links": links,
             "airtime": self.budget,
-            "pose_stream": {"frames": self.poses.frames, "sent": self.poses.sent}
-            if self.poses else None,
+            "pose_stream": {"frames": self.poses.frames, "sent": self.poses.sent,
+                            "send_errors": self.poses.send_errors} if self.poses else None,
+            "mocap_recording": {"frames_written": self.recorder.frames_written,
+                                "frames_dropped": self.recorder.dropped}
+            if self.recorder else None,
+            "heartbeats": {"sent": self.heartbeat.sent, "send_errors": self.heartbeat.send_errors,
+                           "stopped_for": {n: round(t - self.t0, 3)
+                                           for n, t in self.heartbeat.dropped.items()}}
+            if self.heartbeat else None,
         }
-        (self.run_dir / "metadata.json").write_text(json.dumps(meta, indent=2, default=str)
-                                                    + "\n", encoding="utf-8")
         return meta
 
+    def write_metadata(self, outcome: str, reason: str, airborne: bool) -> dict[str, Any]:
+        """The final metadata.json (replaced atomically); returns it."""
+        from .run_writer import write_json_atomically
+
+        self.outcome, self.reason, self.airborne = outcome, reason, airborne
+        meta = self.metadata_record()
+        write_json_atomically(self.run_dir / "metadata.json", meta)
+        return meta

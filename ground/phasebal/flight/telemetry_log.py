@@ -7,12 +7,19 @@ Two log blocks per drone, both at ``telemetry_hz`` (10 ms resolution):
   npeers,lastErr,loss}`` (uint8): 24 of 26 bytes;
 - ``pb_pose``: ``stateEstimate.{x,y,z,yaw}`` and ``pm.vbat`` (float): 20 bytes.
 
-Every sample is kept raw (drone timestamp, ground receive time) and turned
-into the run's telemetry table at the end. Time alignment: each drone logs on
-its own clock. Its offset to the ground clock is the smallest (receive time -
-drone timestamp) seen, i.e. the packet that was least delayed; a law sample's
-time is then its ``lawTick`` on that clock, so the phases of different drones
-are compared at the instants the law computed them.
+Every sample is kept raw (drone timestamp, ground receive time). The run's
+telemetry table is written as the flight goes (:meth:`TelemetryLog.new_rows`:
+each law sample once the drone's pose samples cover its instant) and once
+more, whole and in time order, at the end (:meth:`TelemetryLog.table`).
+Time alignment: each drone logs on its own clock. Its offset to the ground
+clock is the smallest (receive time - drone timestamp) seen, i.e. the packet
+that was least delayed; a law sample's time is then its ``lawTick`` on that
+clock, so the phases of different drones are compared at the instants the law
+computed them. Rows written during the flight use the offset known then
+(it only ever shrinks by the delay of a less delayed packet, a few ms).
+
+A failure inside a log callback (on cflib's thread) is kept as
+:attr:`TelemetryLog.failure` for the flight to report and land on.
 """
 
 from __future__ import annotations
@@ -47,6 +54,8 @@ POSE_VARS = (
 )
 #: Extra columns of a flight's telemetry.csv, after the base ones.
 FLIGHT_COLUMNS = ("z", "yaw", "vbat", "state", "npeers", "last_err", "loss", "t_recv")
+#: Every column of a flight's telemetry.csv, in file order.
+COLUMNS = ("t", "agent", "x", "y", "theta", "psi", "u", "e", *FLIGHT_COLUMNS)
 _TICK_WRAP = 1 << 24  # log timestamps are 24-bit ms
 
 
@@ -91,6 +100,17 @@ class TelemetryLog:
         self.records = {name: DroneRecord(name) for name in names}
         self._lock = threading.Lock()
         self._unwrap: dict[tuple[str, str], tuple[int, int]] = {}
+        self._written: dict[str, int] = {}  # law samples already returned by new_rows
+        #: The first exception raised while taking a sample in (None while healthy).
+        self.failure: BaseException | None = None
+        self.failure_text = ""
+
+    def fail(self, err: BaseException) -> None:
+        """Keep the first failure of a log callback (the flight reports it and lands)."""
+        with self._lock:
+            if self.failure is None:
+                self.failure = err
+                self.failure_text = f"{type(err).__name__}: {err}"
 
     def _ts(self, name: str, block: str, ts: int) -> int:
         last, base = self._unwrap.get((name, block), (ts, 0))
@@ -126,47 +146,75 @@ class TelemetryLog:
                     out[name] = 0.0
         return out
 
+    @staticmethod
+    def _pose_arrays(rec: DroneRecord) -> tuple[np.ndarray, dict[str, np.ndarray], np.ndarray]:
+        pose_t = np.array([ts / 1000.0 for ts, _, _ in rec.pose])
+        pose = {k: np.array([v[k] for _, _, v in rec.pose]) for k, _ in POSE_VARS}
+        yaw = np.unwrap(np.radians(pose["stateEstimate.yaw"]))
+        return pose_t, pose, yaw
+
+    @staticmethod
+    def _row(rec: DroneRecord, ts: int, received: float, v: dict, t0: float, pose_t: np.ndarray,
+             pose: dict[str, np.ndarray], yaw: np.ndarray) -> tuple:
+        """One telemetry row (in :data:`COLUMNS` order) of one law sample."""
+        t_law = rec.law_time(ts, v)
+        t_drone = t_law - rec.offset_s
+        state = _state_name(v["phasebal.state"])
+
+        def at(k: str) -> float:
+            return float(np.interp(t_drone, pose_t, pose[k]))
+        in_run = state == "RUN"
+        heading = float(np.interp(t_drone, pose_t, yaw))
+        return (
+            t_law - t0, rec.name, at("stateEstimate.x"), at("stateEstimate.y"),
+            float(v["phasebal.theta"]) if in_run else heading,
+            float(v["phasebal.psi"]) % (2 * math.pi),
+            float(v["phasebal.u"]) if in_run else 0.0,
+            float(v["phasebal.e"]) if in_run else math.nan,
+            at("stateEstimate.z"), heading, at("pm.vbat"), state, int(v["phasebal.npeers"]),
+            int(v["phasebal.lastErr"]), int(v["phasebal.loss"]), received - t0,
+        )
+
     def table(self, t0: float) -> Telemetry | None:
         """The run's telemetry table (times in s since ``t0``, ground monotonic), or None."""
-        cols: dict[str, list] = {c: [] for c in ("t", "agent", "x", "y", "theta", "psi", "u",
-                                                  "e", *FLIGHT_COLUMNS)}
+        rows = []
         with self._lock:
-            for name, rec in self.records.items():
+            for rec in self.records.values():
                 if not rec.law or not rec.pose:
                     continue
-                pose_t = np.array([ts / 1000.0 for ts, _, _ in rec.pose])
-                pose = {k: np.array([v[k] for _, _, v in rec.pose]) for k, _ in POSE_VARS}
-                yaw = np.unwrap(np.radians(pose["stateEstimate.yaw"]))
-                for ts, received, v in rec.law:
-                    t_law = rec.law_time(ts, v)
-                    t_drone = t_law - rec.offset_s
-                    state = _state_name(v["phasebal.state"])
-
-                    def at(k: str, t_drone: float = t_drone) -> float:
-                        return float(np.interp(t_drone, pose_t, pose[k]))  # noqa: B023
-                    in_run = state == "RUN"
-                    cols["t"].append(t_law - t0)
-                    cols["agent"].append(name)
-                    cols["x"].append(at("stateEstimate.x"))
-                    cols["y"].append(at("stateEstimate.y"))
-                    heading = float(np.interp(t_drone, pose_t, yaw))
-                    cols["theta"].append(float(v["phasebal.theta"]) if in_run else heading)
-                    cols["psi"].append(float(v["phasebal.psi"]) % (2 * math.pi))
-                    cols["u"].append(float(v["phasebal.u"]) if in_run else 0.0)
-                    cols["e"].append(float(v["phasebal.e"]) if in_run else math.nan)
-                    cols["z"].append(at("stateEstimate.z"))
-                    cols["yaw"].append(heading)
-                    cols["vbat"].append(at("pm.vbat"))
-                    cols["state"].append(state)
-                    cols["npeers"].append(int(v["phasebal.npeers"]))
-                    cols["last_err"].append(int(v["phasebal.lastErr"]))
-                    cols["loss"].append(int(v["phasebal.loss"]))
-                    cols["t_recv"].append(received - t0)
-        if not cols["t"]:
+                arrays = self._pose_arrays(rec)
+                rows += [self._row(rec, ts, received, v, t0, *arrays)
+                         for ts, received, v in rec.law]
+        if not rows:
             return None
-        order = np.argsort(np.array(cols["t"]), kind="stable")
-        arrays = {k: np.asarray(v)[order] for k, v in cols.items()}
-        return Telemetry(arrays)
+        order = np.argsort(np.array([r[0] for r in rows]), kind="stable")
+        columns = list(zip(*rows, strict=True))
+        return Telemetry({name: np.asarray(columns[i])[order] for i, name in enumerate(COLUMNS)})
+
+    def new_rows(self, t0: float) -> list[tuple]:
+        """Rows (in :data:`COLUMNS` order) of the law samples not returned before.
+
+        A sample is returned once the drone's pose samples reach its instant (its
+        estimate is interpolated, never extrapolated); each sample exactly once.
+        """
+        rows = []
+        with self._lock:
+            for name, rec in self.records.items():
+                if not rec.law or not rec.pose or not math.isfinite(rec.offset_s):
+                    continue
+                arrays = self._pose_arrays(rec)
+                last_pose = arrays[0][-1]
+                i = self._written.get(name, 0)
+                while i < len(rec.law):
+                    ts, received, v = rec.law[i]
+                    # (1 us: the offset added and taken away again is not exact in float)
+                    if rec.law_time(ts, v) - rec.offset_s > last_pose + 1e-6:
+                        break
+                    rows.append(self._row(rec, ts, received, v, t0, *arrays))
+                    i += 1
+                self._written[name] = i
+        rows.sort(key=lambda r: r[0])
+        return rows
 
     def write(self, path: Path, t0: float) -> Path | None:
         """Write telemetry.csv (None if nothing was logged)."""
@@ -189,8 +237,11 @@ def start_logging(link, log: TelemetryLog, period_ms: int) -> list:
             conf.add_variable(var, fetch)
 
         def on_data(timestamp, data, _conf, block=block):
-            link.note_rx()
-            log.add(link.name, block, timestamp, data, time.monotonic())
+            try:
+                link.note_rx()
+                log.add(link.name, block, timestamp, data, time.monotonic())
+            except Exception as err:  # noqa: BLE001 - on cflib's thread: kept, reported, landed
+                log.fail(err)
 
         conf.data_received_cb.add_callback(on_data)
         link.cf.log.add_config(conf)
