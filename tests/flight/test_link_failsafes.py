@@ -52,7 +52,7 @@ def second_mission_flies_normally(swarm, tmp_path, factory) -> None:
 
 
 @pytest.mark.parametrize("direction", ["ground_cannot_hear_the_drone", "full_cut"])
-def test_a_drone_the_ground_cannot_hear_is_landed_and_what_happened_is_measured(tmp_path,
+def test_that_a_drone_the_ground_cannot_hear_is_landed_and_what_happened_is_measured(tmp_path,
                                                                                 direction):
     with virtual_swarm(mission_text("circle_paper")) as (swarm, _):
         factory = CuttableFactory(swarm.uris[1], str(tmp_path / "cache"))
@@ -85,7 +85,8 @@ def test_a_drone_the_ground_cannot_hear_is_landed_and_what_happened_is_measured(
         second_mission_flies_normally(swarm, tmp_path, factory)
 
 
-def test_a_drone_that_cannot_hear_the_ground_lands_by_its_failsafe_and_the_rest_follow(tmp_path):
+def test_that_a_drone_that_cannot_hear_the_ground_lands_by_its_failsafe_and_the_rest_follow(
+        tmp_path):
     with virtual_swarm(mission_text("circle_paper")) as (swarm, _):
         factory = CuttableFactory(swarm.uris[2], str(tmp_path / "cache"))
         code, meta = fly(swarm, tmp_path, "first", 30.0, factory,
