@@ -18,9 +18,10 @@ from phasebal.flight.cli import fly_mission
 from phasebal.flight.preflight import DroneSpec
 from phasebal.mission import parse_mission
 
-#: Quick missions: short take-off, go-to and landing; a 0.4 s heartbeat timeout.
+#: Quick missions: short take-off, go-to and landing. The heartbeat timeout is the default 1 s:
+#: shorter ones fire on a loaded machine when the ground's own threads stall.
 QUICK = "takeoff_s = 1.0\ngoto_speed = 1.0\nland_s = 1.5\n"
-SAFETY = "heartbeat_timeout_s = 0.4\n"
+SAFETY = "heartbeat_timeout_s = 1.0\n"
 CUT_AFTER_S = 2.0  # into the maneuver
 
 
@@ -73,32 +74,40 @@ def test_that_a_drone_the_ground_cannot_hear_is_landed_and_what_happened_is_meas
         assert lost["back_at_s"] is not None and lost["state_read_back"] == "IDLE"
         assert lost["stop_commands"] == 0  # confirmed down before the emergency stop was due
         if direction == "full_cut":
-            # It heard nothing: its own heartbeat failsafe landed it.
-            assert lost["last_error_read_back"] == 81
+            # It heard nothing, its MoCap poses included (they come over the same link): its
+            # own MoCap failsafe (2 x 0.3 s) landed it before its heartbeat one (1 s) could.
+            assert lost["last_error_read_back"] == 80
             fs = [f for f in meta["failsafes"] if f["drone"] == "cf2"]
-            assert fs and fs[0]["code"] == 81 and fs[0]["confirmed"], meta["failsafes"]
+            assert fs and fs[0]["code"] == 80 and fs[0]["confirmed"], meta["failsafes"]
+            assert fs[0]["how"] == "read back when the link returned"
         else:
-            # It still heard the ground: the LAND commands (and, missing heartbeats, its own
-            # failsafe during the descent) brought it down; nothing was assumed.
-            assert lost["last_error_read_back"] in (0, 81)
+            # It still heard the ground: the LAND commands brought it down at once, and the
+            # heartbeats it no longer got made it a failsafe landing (1 s into the 1.5 s
+            # descent): its own failsafe fired although it heard the ground.
+            assert lost["mocap_landed_at_s"] - lost["first_land_at_s"] < 1.5 + 0.6
+            assert lost["last_error_read_back"] == 81
         assert all(f["code"] is not None for f in meta["failsafes"])
         second_mission_flies_normally(swarm, tmp_path, factory)
 
 
 def test_that_a_drone_that_cannot_hear_the_ground_lands_by_its_failsafe_and_the_rest_follow(
         tmp_path):
+    # 1.5 s of silence towards the drone: its MoCap poses come over that link too, so its
+    # first failsafe is the MoCap one (hover after 0.3 s, land after 0.6 s), before its
+    # heartbeat one (1 s). The drone still answers a ground it heard within 2 s, so the
+    # ground hears it all along and sees the failsafe as it happens.
     with virtual_swarm(mission_text("circle_paper")) as (swarm, _):
         factory = CuttableFactory(swarm.uris[2], str(tmp_path / "cache"))
         code, meta = fly(swarm, tmp_path, "first", 30.0, factory,
-                         cut_during_run(factory, up=True, down=False, restore_after_s=4.0))
+                         cut_during_run(factory, up=True, down=False, restore_after_s=1.5))
         assert code == 1 and "cf3: failsafe" in meta["reason"]
         assert landed(swarm)
         assert meta["lost_drones"] == {}  # the ground heard it all along
         fs = [f for f in meta["failsafes"] if f["drone"] == "cf3"]
-        assert fs and fs[0]["code"] == 81 and fs[0]["how"] == "reported by the drone"
+        assert fs and fs[0]["code"] == 80 and fs[0]["how"] == "reported by the drone", fs
         run_at = meta["timings_s"]["run"]
-        # Measured when the ground saw it: the 0.4 s heartbeat timeout after the cut, plus
-        # one telemetry period or two.
-        assert run_at + CUT_AFTER_S + 0.3 <= fs[0]["t"] <= run_at + CUT_AFTER_S + 1.2
+        # Measured when the ground saw it: 0.6 s after the cut, plus a telemetry period or two.
+        assert run_at + CUT_AFTER_S + 0.5 <= fs[0]["t"] <= run_at + CUT_AFTER_S + 1.4
         assert meta["timings_s"]["emergency_land"] >= fs[0]["t"]
+        assert not any(f["drone"] != "cf3" for f in meta["failsafes"])  # the rest were landed
         second_mission_flies_normally(swarm, tmp_path, factory)

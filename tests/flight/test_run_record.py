@@ -44,7 +44,7 @@ def _rows(path: Path) -> list[dict[str, str]]:
 def test_that_a_killed_ground_leaves_a_record_that_report_reads(tmp_path):
     with virtual_swarm(mission_text("circle_paper"), qtm=True) as (swarm, qtm):
         text = mission_text("circle_paper", maneuver_s=60, uris=swarm.uris, flight=QUICK,
-                            safety="heartbeat_timeout_s = 0.4\n")
+                            safety="heartbeat_timeout_s = 1.0\n")
         mission = write_mission(tmp_path, text)
         env = _env()
         env["XDG_CACHE_HOME"] = str(tmp_path / "cache")
@@ -75,8 +75,8 @@ def test_that_a_killed_ground_leaves_a_record_that_report_reads(tmp_path):
             if proc.poll() is None:
                 proc.kill()
         reader.join(5)
-        # Nobody lands them: each drone's heartbeat failsafe does (0.4 s, then 1.5 s down).
-        deadline = killed_at + 6.0
+        # Nobody lands them: each drone's heartbeat failsafe does (1 s, then 1.5 s down).
+        deadline = killed_at + 7.0
         while not landed(swarm) and time.monotonic() < deadline:
             time.sleep(0.1)
         assert landed(swarm), "".join(lines)

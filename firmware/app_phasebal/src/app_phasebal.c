@@ -164,7 +164,10 @@ static bool velocityLagOk = true;
 static float yawRateLagS = 0.1f;
 static float yawRateLagKept = 0.1f;
 static bool yawRateLagOk = true;
-static paramVarId_t idVelLag, idYawLag;
+/* Invalid until appMain looks them up: a write refused before that (the param
+ * task may run first) puts the value back without the client notification. */
+static paramVarId_t idVelLag = {0xffffu, 0xffffu};
+static paramVarId_t idYawLag = {0xffffu, 0xffffu};
 /* 1 until the first law step of a RUN: no turn-rate derivative yet. */
 static uint8_t firstLawStep;
 
@@ -498,7 +501,12 @@ static void handleGround(uint32_t now, const pbFsmInput_t* in) {
         if (ev.command != PB_CMD_ABORT && (!haveMission || ev.missionId != mission.missionId)) {
           result = haveMission ? PB_RESULT_WRONG_MISSION : PB_RESULT_NOT_CONFIGURED;
         } else {
-          heartbeatTick = now;
+          /* Only a heartbeat says the ground is alive: a ground that lost this drone
+           * stops them and keeps sending LAND, and the drone must then take its
+           * heartbeat failsafe even if it hears those LANDs. */
+          if (ev.command == PB_CMD_HEARTBEAT) {
+            heartbeatTick = now;
+          }
           result = (uint8_t)pbFsmCommand(&fsm, ev.command, in, &detail);
         }
         sendFrame(tx, pbLinkEncodeCommandAck(&link, haveMission ? mission.missionId : 0u, ev.command, result,
@@ -655,11 +663,14 @@ static void streamLaw(const pbFsmInput_t* in, const pbPose_t* pose, const pbLawO
   if (fsm.state != PB_FSM_RUN) {
     return; /* refused: nothing of this step is applied */
   }
-  uApplied = out->u;
+  uApplied = out->u; /* finite: the setpoint built from it passed the check */
   lawMemory = lawTrial; /* the turn rate is flown: the law remembers it */
   lawTick = xTaskGetTickCount();
-  lawZeta = out->zeta;
-  logPsi = out->phase;
+  lawZeta = pbIsFinite(out->zeta) ? out->zeta : 0.0f;
+  /* Telemetry and beacons carry only finite values (the wire refuses others). */
+  if (pbIsFinite(out->phase)) {
+    logPsi = out->phase;
+  }
   logU = out->u;
   logTheta = pose->theta;
   inTube = out->eNorm < law.config.delta;

@@ -222,24 +222,28 @@ class Flight:
         return self.links.links if self.links else []
 
     # ---- state ----------------------------------------------------------------------------------
-    def drone_state(self, link: DroneLink) -> State | None:
-        """Latest state: from the 20 Hz log block, else the 4 Hz status."""
+    def latest_report(self, link: DroneLink) -> tuple[float, State, int] | None:
+        """(ground time, state, last error) of the newest of the 20 Hz log block and the
+        4 Hz PB_STATUS (a drone whose log blocks stopped still sends its status)."""
         law, _ = self.telemetry.snapshot(link.name)
         candidates = []
         if law is not None:
-            candidates.append((law[0], State(int(law[1]["phasebal.state"]))))
+            candidates.append((law[0], State(int(law[1]["phasebal.state"])),
+                               int(law[1]["phasebal.lastErr"])))
         if link.status is not None:
-            candidates.append((link.status_time, State(link.status["state"])))
-        if not candidates:
-            return None
-        return max(candidates, key=lambda c: c[0])[1]
+            candidates.append((link.status_time, State(link.status["state"]),
+                               int(link.status["last_error"])))
+        return max(candidates, key=lambda c: c[0]) if candidates else None
+
+    def drone_state(self, link: DroneLink) -> State | None:
+        """Latest state (log block or status, whichever is newer)."""
+        report = self.latest_report(link)
+        return None if report is None else report[1]
 
     def last_error(self, link: DroneLink) -> int:
-        """Latest onboard last error (log block, else status)."""
-        law, _ = self.telemetry.snapshot(link.name)
-        if law is not None:
-            return int(law[1]["phasebal.lastErr"])
-        return int(link.status["last_error"]) if link.status is not None else 0
+        """Latest onboard last error (log block or status, whichever is newer)."""
+        report = self.latest_report(link)
+        return 0 if report is None else report[2]
 
     def live_phases(self) -> dict[str, float]:
         """Each drone's curve phase carried to now at the nominal rate (rad), RUN drones only."""
@@ -323,7 +327,10 @@ class Flight:
                 "stop_commands": 0, "first_stop_at_s": None, "mocap_z_at_loss_m": (
                     round(seen[2], 3) if seen else None),
                 "mocap_descent_at_s": None, "mocap_landed_at_s": None, "back_at_s": None,
-                "state_read_back": None, "last_error_read_back": None,
+                "state_read_back": None, "last_error_read_back": None, "send_errors": 0,
+                # (the keeper's own bookkeeping: never written; present from the start so
+                # that the dict never changes size while the run writer copies it)
+                "_last_land_s": None, "_last_stop_s": None,
             }
         if self.heartbeat is not None:
             self.heartbeat.drop(link.name)
@@ -345,7 +352,7 @@ class Flight:
             if link is None:
                 continue
             now = self.now()
-            last = info.get("_last_land_s")
+            last = info["_last_land_s"]
             if last is None or now - last >= LOST_LAND_PERIOD_S:
                 info["_last_land_s"] = now
                 try:
@@ -354,9 +361,9 @@ class Flight:
                     if info["first_land_at_s"] is None:
                         info["first_land_at_s"] = round(now, 3)
                 except Exception:  # noqa: BLE001 - a dead link: keep trying while we live
-                    info["send_errors"] = info.get("send_errors", 0) + 1
+                    info["send_errors"] += 1
             if now - info["lost_at_s"] >= stop_after:
-                last_stop = info.get("_last_stop_s")
+                last_stop = info["_last_stop_s"]
                 if last_stop is None or now - last_stop >= 1.0:
                     info["_last_stop_s"] = now
                     try:
@@ -366,8 +373,8 @@ class Flight:
                             info["first_stop_at_s"] = round(now, 3)
                             self.event("landing still unconfirmed after "
                                        f"{stop_after:g} s: emergency stop sent", name)
-                    except Exception:  # noqa: BLE001
-                        info["send_errors"] = info.get("send_errors", 0) + 1
+                    except Exception:  # noqa: BLE001 - a dead link: keep trying while we live
+                        info["send_errors"] += 1
 
     def watch_lost(self) -> None:
         """Measure what a lost drone does: its MoCap descent and touchdown, its link's return."""
@@ -385,12 +392,12 @@ class Flight:
             link = by_name.get(name)
             if link is None or info["back_at_s"] is not None:
                 continue
-            if link.silent_for() < 0.5 and link.status is not None \
-                    and link.status_time > self.t0 + info["lost_at_s"]:
-                state = State(link.status["state"])
+            report = self.latest_report(link)
+            if link.silent_for() < 0.5 and report is not None \
+                    and report[0] > self.t0 + info["lost_at_s"]:
+                _, state, code = report
                 if state in AIRBORNE:
                     continue  # heard again, still coming down: wait for the ground
-                code = int(link.status["last_error"])
                 info["back_at_s"] = round(self.now(), 3)
                 info["state_read_back"] = state.name
                 info["last_error_read_back"] = code
