@@ -82,11 +82,14 @@
       <entry value="14" name="PB_LAW_STATUS_HARMONICS"><description>law.harmonics: neither splay nor 0..32.</description></entry>
       <entry value="15" name="PB_LAW_STATUS_PEER_TIMEOUT"><description>law.peer_timeout_s: not finite or not positive.</description></entry>
       <entry value="16" name="PB_LAW_STATUS_SAMPLED_CORRECTION"><description>law.sampled_correction: neither 0 nor 1.</description></entry>
+      <entry value="17" name="PB_LAW_STATUS_RATE_LOW"><description>law.rate_hz: too low for this ellipse, speed and delta (the sampling residual would exceed 0.1 % of delta).</description></entry>
+      <entry value="18" name="PB_LAW_STATUS_SPEED_LATENCY"><description>law.speed: too fast for this ellipse and delta (25 ms of measurement latency would move e by more than 10 % of delta).</description></entry>
       <entry value="32" name="PB_LAW_STATUS_NULL"><description>A required pointer argument was NULL.</description></entry>
       <entry value="33" name="PB_LAW_STATUS_POSE"><description>Step input: pose not finite or beyond 10000.</description></entry>
-      <entry value="34" name="PB_LAW_STATUS_U_APPLIED"><description>Step input: applied turn rate not finite.</description></entry>
+      <entry value="34" name="PB_LAW_STATUS_MEMORY"><description>Step input: the law's memory of commanded turn rates is not 0..32 finite entries.</description></entry>
       <entry value="35" name="PB_LAW_STATUS_PEER_COUNT"><description>Step input: peer count outside 0..64.</description></entry>
       <entry value="36" name="PB_LAW_STATUS_NOT_CONFIGURED"><description>The law has no valid configuration yet.</description></entry>
+      <entry value="37" name="PB_LAW_STATUS_NON_FINITE"><description>The step computed a non-finite or out-of-range turn rate, phase or zeta; nothing was applied.</description></entry>
     </enum>
     <enum name="PB_APP_CHECK">
       <description>The app's own configuration checks (last_error, and detail of CONFIG_INVALID): the mission was refused on the ground, nothing flew.</description>

@@ -140,12 +140,15 @@ typedef enum PB_LAW_STATUS
    PB_LAW_STATUS_HARMONICS=14, /* law.harmonics: neither splay nor 0..32. | */
    PB_LAW_STATUS_PEER_TIMEOUT=15, /* law.peer_timeout_s: not finite or not positive. | */
    PB_LAW_STATUS_SAMPLED_CORRECTION=16, /* law.sampled_correction: neither 0 nor 1. | */
+   PB_LAW_STATUS_RATE_LOW=17, /* law.rate_hz: too low for this ellipse, speed and delta (the sampling residual would exceed 0.1 % of delta). | */
+   PB_LAW_STATUS_SPEED_LATENCY=18, /* law.speed: too fast for this ellipse and delta (25 ms of measurement latency would move e by more than 10 % of delta). | */
    PB_LAW_STATUS_NULL=32, /* A required pointer argument was NULL. | */
    PB_LAW_STATUS_POSE=33, /* Step input: pose not finite or beyond 10000. | */
-   PB_LAW_STATUS_U_APPLIED=34, /* Step input: applied turn rate not finite. | */
+   PB_LAW_STATUS_MEMORY=34, /* Step input: the law's memory of commanded turn rates is not 0..32 finite entries. | */
    PB_LAW_STATUS_PEER_COUNT=35, /* Step input: peer count outside 0..64. | */
    PB_LAW_STATUS_NOT_CONFIGURED=36, /* The law has no valid configuration yet. | */
-   PB_LAW_STATUS_ENUM_END=37, /*  | */
+   PB_LAW_STATUS_NON_FINITE=37, /* The step computed a non-finite or out-of-range turn rate, phase or zeta; nothing was applied. | */
+   PB_LAW_STATUS_ENUM_END=38, /*  | */
 } PB_LAW_STATUS;
 #endif
 
