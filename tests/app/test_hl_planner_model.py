@@ -59,8 +59,8 @@ def test_that_every_call_but_stop_is_busy_while_the_supervisor_blocks_flight():
         cf.start()
         cf.hl_takeoff(0.5, 1.0)
         cf.advance(1500)
-        cf.emergency_stop()  # the supervisor locks: crtpCommanderBlock(true)
-        cf.advance(10)
+        cf.emergency_stop()  # the supervisor locks at its next update (25 Hz): crtpCommanderBlock
+        cf.advance(100)
         assert cf.hl_takeoff(0.5, 1.0) == errno.EBUSY
         assert cf.hl_land(0.0, 1.0) == errno.EBUSY
         assert cf.hl_go_to(0.0, 0.0, 0.5, 0.0, 1.0) == errno.EBUSY

@@ -88,7 +88,9 @@ def test_that_a_stale_crtp_stream_keeps_the_commander_until_notify_setpoint_stop
         backend.advance(0.01)
     assert backend.drone.truth()["z"] == 0.0
     send(services, Port.COMMANDER_GENERIC, 1, struct.pack("<BI", 0, 0))
-    assert backend.hl_takeoff(0.4, 1.0, None, 0) == 0
+    # The first take-off's plan now drives; a second is refused while the planner flies
+    # (plan_takeoff returns 1 unless it is idle, as in the firmware).
+    assert backend.hl_takeoff(0.4, 1.0, None, 0) == 1
     for _ in range(200):
         backend.advance(0.01)
     assert backend.drone.truth()["z"] == pytest.approx(0.4, abs=0.05)

@@ -216,7 +216,9 @@ def test_that_memory_out_of_range_and_undefined_trajectories_are_answered_as_the
 def test_that_a_spiral_starts_where_the_drone_is_and_ends_on_its_circle(
         drone, angle, r0, r_f, ascent, duration, sideways, clockwise):
     backend, services = drone
-    assert hl(services, "<BBff?f", 7, 0, 1.0, 0.0, True, 0.5) == 0  # take off (or go) to 1 m
+    # Take off to 1 m; on the next examples the drone is flying already and plan_takeoff
+    # refuses (1), as the firmware's: the spiral then starts from where the last one ended.
+    assert hl(services, "<BBff?f", 7, 0, 1.0, 0.0, True, 0.5) in (0, 1)
     backend.drone.advance(2000)
     p0, _, yaw0 = target(backend)
     assert hl(services, "<BBBBfffff", 11, 0, sideways, clockwise, angle, r0, r_f, ascent,

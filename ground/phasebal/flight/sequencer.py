@@ -53,6 +53,7 @@ from ..mission import Mission
 from ..mocap import MissingBodyError, MocapError, MocapSource, MocapTimeoutError
 from ..mocap.streaming import airtime_budget
 from ..protocol import PROTOCOL_VERSION, Command, Result, State
+from ..protocol.generated import phasebal as _gen
 from ..swarm import state_name
 from .config import FlightPlan, flight_plan, mission_configs, mission_id_for
 from .link import (
@@ -94,6 +95,10 @@ LOST_LAND_PERIOD_S = 0.5
 LOST_STOP_GRACE_S = 3.0
 #: MoCap height (m) below which a drone counts as on the ground.
 LANDED_Z_M = 0.05
+#: How long a take-off refused for "cannot fly" is retried (s): the supervisor's re-arm.
+REARM_WAIT_S = 2.0
+#: PB_FAILSAFE_CANNOT_FLY: the supervisor does not let the drone fly.
+FAILSAFE_CANNOT_FLY = _gen.PB_FAILSAFE_CANNOT_FLY
 #: Estimate within this distance (m) of the MoCap pose counts as converged.
 CONVERGED_M = 0.1
 
@@ -462,15 +467,35 @@ class Flight:
             time.sleep(0.05)
 
     def command_all(self, command: Command, ok_states: set[State]) -> None:
-        """Send ``command`` to every drone; a refusal (unless already done) interrupts."""
-        for link in self.link_list:
-            ack = link.command(self.mission_id, command)
-            if ack["result"] != Result.OK and State(ack["state"]) not in ok_states:
+        """Send ``command`` to every drone; a refusal (unless already done) interrupts.
+
+        A take-off refused because the supervisor does not let the drone fly
+        yet is retried for :data:`REARM_WAIT_S`: the firmware disarms and
+        re-arms a drone a few seconds after each landing (for about 0.2 s it
+        cannot fly), which a second mission right after the first can meet.
+        """
+        deadline = time.monotonic() + REARM_WAIT_S
+        pending = list(self.link_list)
+        while pending:
+            again = []
+            for link in pending:
+                ack = link.command(self.mission_id, command)
+                if ack["result"] == Result.OK or State(ack["state"]) in ok_states:
+                    continue
                 detail = ack["detail"]
+                if (command == Command.TAKEOFF and ack["result"] == Result.UNSAFE
+                        and detail == FAILSAFE_CANNOT_FLY and time.monotonic() < deadline):
+                    again.append(link)
+                    continue
                 raise FlightInterrupted(
                     f"{link.name} refused {command.name}: {Result(ack['result']).name}"
                     + (f" ({error_text(detail)})" if detail else "")
                     + f", state {State(ack['state']).name}")
+            if again:
+                self.event(f"{command.name}: {', '.join(link.name for link in again)} not "
+                           "allowed to fly yet (the supervisor re-arming): retrying")
+                time.sleep(0.1)
+            pending = again
         self.event(f"{command.name} acknowledged by all")
 
     # ---- the flight ---------------------------------------------------------------------------
