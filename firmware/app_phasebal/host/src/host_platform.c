@@ -832,12 +832,9 @@ int crtpCommanderHighLevelTakeoffYaw(const float height, const float duration, c
   if (plan.active) {
     return hlRefuse(1); /* plan_takeoff: only from TRAJECTORY_STATE_IDLE */
   }
-  double from[3], fromYaw;
+  double from[3], fromYaw;  /* an idle planner: from the estimate */
   memcpy(from, est, sizeof(from));
   fromYaw = estYaw;
-  if (plan.active) {
-    hlCurrent(from, &fromYaw);
-  }
   const double to[3] = {from[0], from[1], (double)height};
   hlPlanFrom(from, fromYaw, to, (double)yaw, (double)duration, false);
   return 0;
