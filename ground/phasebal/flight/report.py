@@ -14,6 +14,9 @@ directory holds:
   law-block sample;
 - ``mocap.csv``: every MoCap frame read (``t,body,x,y,z,qx,qy,qz,qw``);
 - ``status.csv``: every PB_STATUS frame; ``cflib.log``: cflib's own log;
+- ``positioning.csv``: the positioning system's health and the estimator's
+  position std. dev. per drone (:mod:`phasebal.flight.positioning_report`
+  sums it up and plots it beside |e| in ``uncertainty.png``);
 - ``summary.json`` and the plots: written by this report.
 
 A ``phasebal sim`` run directory (no metadata.json) is re-analysed with the
@@ -184,6 +187,12 @@ def make_report(run_dir: str | Path) -> dict[str, Any]:
         summary["links"] = {"counters": meta.get("links", {}),
                             "in_run": status_statistics(run_dir)}
         summary["mocap"] = mocap_statistics(run_dir)
+    from .positioning_report import positioning_section
+
+    positioning, files = positioning_section(run_dir, mission, telemetry)
+    if positioning is not None:
+        summary["positioning"] = positioning
+        summary["files"] = [*summary.get("files", []), *files]
     write_summary(summary, run_dir, default=_json)
     return summary
 
