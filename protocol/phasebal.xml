@@ -14,8 +14,8 @@
   <enums>
     <enum name="PB_PROTOCOL">
       <description>Protocol version carried by PB_HELLO and PB_COMMAND.</description>
-      <entry value="3" name="PB_PROTOCOL_VERSION">
-        <description>Version of this definition; drone and ground must agree. v2 added PB_CFG_TIMING; v3 the run limit, the beacon's sender rule, the app's error codes and the app's state names.</description>
+      <entry value="4" name="PB_PROTOCOL_VERSION">
+        <description>Version of this definition; drone and ground must agree. v2 added PB_CFG_TIMING; v3 the run limit, the beacon's sender rule, the app's error codes and the app's state names; v4 the positioning part (Lighthouse, Loco) and the ground-link policy, the position byte of PB_STATUS.</description>
       </entry>
     </enum>
     <enum name="PB_ROLE">
@@ -41,6 +41,7 @@
       <entry value="2" name="PB_AGENT_FLAG_SATURATED"><description>Turn rate limited at u_max.</description></entry>
       <entry value="4" name="PB_AGENT_FLAG_MOCAP_FRESH"><description>Last MoCap pose younger than the MoCap timeout.</description></entry>
       <entry value="8" name="PB_AGENT_FLAG_BATTERY_LOW"><description>Battery below the mission threshold.</description></entry>
+      <entry value="16" name="PB_AGENT_FLAG_POSITION_OK"><description>The position source's verdict is OK (any positioning system; since v4).</description></entry>
     </enum>
     <enum name="PB_CMD">
       <description>Commands of PB_COMMAND; each is answered by PB_COMMAND_ACK.</description>
@@ -102,6 +103,7 @@
       <entry value="70" name="PB_APP_CHECK_START_TUBE"><description>Start pose not inside the tube (|e| &lt; delta).</description></entry>
       <entry value="71" name="PB_APP_CHECK_LIMITS"><description>A timeout, margin, battery or time limit not finite or not positive.</description></entry>
       <entry value="72" name="PB_APP_CHECK_LAG"><description>phasebal.velLag or phasebal.yawLag outside [0, 1] s (a stored value from before the check): write a valid value.</description></entry>
+      <entry value="73" name="PB_APP_CHECK_POSITIONING"><description>positioning.*: system or ground link unknown, std_max_m not in (0, 10] m, health_timeout_s not in (0, 60] s, or min_base_stations not 1..16 (Lighthouse).</description></entry>
     </enum>
     <enum name="PB_FAILSAFE">
       <description>Failsafes: the drone leaves the mission by itself and lands (state ABORT), with this code as last_error. A drone whose supervisor stopped the motors (tumbled, locked) is not asked to land.</description>
@@ -117,11 +119,14 @@
       <entry value="91" name="PB_FAILSAFE_RUN_TIME"><description>Longer in RUN than the mission's run limit (flight.maneuver_s plus a margin), as when the ground died with heartbeats off: lands.</description></entry>
       <entry value="92" name="PB_FAILSAFE_SETPOINT"><description>A setpoint was not finite or out of range: it is not sent; lands from the last good one.</description></entry>
       <entry value="93" name="PB_FAILSAFE_CANNOT_FLY"><description>The supervisor does not let the drone fly (locked, crashed, not armed): motors stopped by the firmware; refuses take-off.</description></entry>
+      <entry value="94" name="PB_FAILSAFE_POSITION"><description>Lighthouse or Loco position lost: the estimator's position std. dev. above twice positioning.std_max_m, or the system's health bad for twice positioning.health_timeout_s (in RUN first a hover hold): lands. Also refuses take-off while the position is not ready.</description></entry>
+      <entry value="95" name="PB_FAILSAFE_ALONE"><description>With safety.ground_link = optional, in RUN without the ground and a peer silent: nobody watches and the swarm is no longer whole: lands.</description></entry>
     </enum>
     <enum name="PB_APP_NOTE">
       <description>Notes in last_error that do not land the drone.</description>
       <entry value="86" name="PB_APP_NOTE_PEER_SILENT"><description>A peer fell silent: it leaves the coupling sum after law.peer_timeout_s; the drone keeps flying its curve.</description></entry>
       <entry value="88" name="PB_APP_NOTE_VERSION"><description>A message of another protocol version was refused.</description></entry>
+      <entry value="96" name="PB_APP_NOTE_GROUND_LOST"><description>With safety.ground_link = optional, the ground heartbeat was lost in RUN: the drone flies on while its position, its peers and its run limit allow.</description></entry>
     </enum>
     <enum name="PB_WIRE_REASON">
       <description>Why a decoder rejected a packet (C pbWireDecode and Python decode alike).</description>
@@ -140,6 +145,17 @@
       <description>Curve kinds (pbCurveKind_t).</description>
       <entry value="0" name="PB_CURVE_KIND_CIRCLE"><description>Circle of radius a (b = a).</description></entry>
       <entry value="1" name="PB_CURVE_KIND_ELLIPSE"><description>Ellipse with semi-axes a, b.</description></entry>
+    </enum>
+    <enum name="PB_POSITIONING">
+      <description>How the drone knows its position (positioning.system; since v4).</description>
+      <entry value="0" name="PB_POSITIONING_MOCAP"><description>External poses from motion capture, streamed by the ground.</description></entry>
+      <entry value="1" name="PB_POSITIONING_LIGHTHOUSE"><description>Lighthouse deck and base stations: estimated onboard.</description></entry>
+      <entry value="2" name="PB_POSITIONING_LOCO"><description>Loco deck and UWB anchors: estimated onboard.</description></entry>
+    </enum>
+    <enum name="PB_GROUND_LINK">
+      <description>What losing the ground heartbeat means (safety.ground_link; since v4).</description>
+      <entry value="0" name="PB_GROUND_LINK_REQUIRED"><description>Land (PB_FAILSAFE_HEARTBEAT).</description></entry>
+      <entry value="1" name="PB_GROUND_LINK_OPTIONAL"><description>In RUN fly on while position, peers and run limit allow; elsewhere land.</description></entry>
     </enum>
     <enum name="PB_HEADING_MODE">
       <description>How the drone realises the unicycle heading.</description>
@@ -190,9 +206,10 @@
       <field type="uint8_t" name="beacon_loss" units="%">Beacons lost over the last second, 0..100.</field>
       <field type="uint8_t" name="last_error">Last error code: PB_LAW_STATUS, PB_APP_CHECK, PB_FAILSAFE or PB_APP_NOTE; 0 if none.</field>
       <field type="uint8_t" name="flags" enum="PB_AGENT_FLAG" display="bitmask">Condition bits.</field>
+      <field type="uint8_t" name="position">Position source (since v4): bits 0-1 the verdict (0 OK, 1 HOLD, 2 LOST), bits 2-7 why it is not OK (position_source.h PB_POS_WHY_* shifted left by 2).</field>
     </message>
     <message id="10" name="PB_CFG_CURVE">
-      <description>Mission configuration part 1/6: curve geometry.</description>
+      <description>Mission configuration part 1/7: curve geometry.</description>
       <field type="float" name="a" units="m">Semi-axis along the curve's x axis (circle: radius).</field>
       <field type="float" name="b" units="m">Semi-axis along the curve's y axis (circle: = a).</field>
       <field type="float" name="center_x" units="m">Curve centre, world frame.</field>
@@ -201,7 +218,7 @@
       <field type="uint16_t" name="mission_id">Mission this part belongs to (nonzero).</field>
     </message>
     <message id="11" name="PB_CFG_LAW">
-      <description>Mission configuration part 2/6: law gains.</description>
+      <description>Mission configuration part 2/7: law gains.</description>
       <field type="float" name="kc" units="m">Barrier gain Kc.</field>
       <field type="float" name="k">Phase coupling gain K (&gt; 0 balances, &lt; 0 synchronises).</field>
       <field type="float" name="delta" units="m">Tube half-width.</field>
@@ -210,7 +227,7 @@
       <field type="uint16_t" name="mission_id">Mission this part belongs to (nonzero).</field>
     </message>
     <message id="12" name="PB_CFG_FLIGHT">
-      <description>Mission configuration part 3/6: rates, swarm and modes.</description>
+      <description>Mission configuration part 3/7: rates, swarm and modes.</description>
       <field type="float" name="height" units="m">Flight height.</field>
       <field type="float" name="rate_hz" units="Hz">Control rate.</field>
       <field type="float" name="peer_timeout_s" units="s">Peers older than this leave the coupling sum.</field>
@@ -224,7 +241,7 @@
       <field type="uint8_t" name="sampled_correction">1: evaluate the law half a period ahead; 0: plain.</field>
     </message>
     <message id="13" name="PB_CFG_SAFETY">
-      <description>Mission configuration part 4/6: safety limits (integers: mm, ms, mV).</description>
+      <description>Mission configuration part 4/7: safety limits (integers: mm, ms, mV).</description>
       <field type="int16_t" name="arena_min_x" units="mm">Arena box minimum, world frame.</field>
       <field type="int16_t" name="arena_min_y" units="mm">Arena box minimum.</field>
       <field type="int16_t" name="arena_min_z" units="mm">Arena box minimum.</field>
@@ -238,23 +255,32 @@
       <field type="uint16_t" name="battery_min_mv" units="mV">Refuse takeoff / land below this voltage.</field>
     </message>
     <message id="14" name="PB_CFG_START">
-      <description>Mission configuration part 5/6: this agent's start pose.</description>
+      <description>Mission configuration part 5/7: this agent's start pose.</description>
       <field type="float" name="start_x" units="m">Start position, world frame.</field>
       <field type="float" name="start_y" units="m">Start position, world frame.</field>
       <field type="float" name="start_heading" units="rad">Start heading, CCW from the world x axis.</field>
       <field type="uint16_t" name="mission_id">Mission this part belongs to (nonzero).</field>
     </message>
     <message id="17" name="PB_CFG_TIMING">
-      <description>Mission configuration part 6/6 (since v2; run_limit_s since v3): high-level commander durations and speed, and the longest time in RUN.</description>
+      <description>Mission configuration part 6/7 (since v2; run_limit_s since v3): high-level commander durations and speed, and the longest time in RUN.</description>
       <field type="float" name="takeoff_s" units="s">Take-off duration, 0.5..10.</field>
       <field type="float" name="land_s" units="s">Landing duration, 0.5..10.</field>
       <field type="float" name="goto_speed" units="m/s">Go-to-start speed, 0.1..2.0 (duration = distance / speed, at least 1 s).</field>
       <field type="float" name="run_limit_s" units="s">Longest time in RUN, 1..3600: the drone lands by itself after it (failsafe RUN_TIME).</field>
       <field type="uint16_t" name="mission_id">Mission this part belongs to (nonzero).</field>
     </message>
+    <message id="18" name="PB_CFG_POSITIONING">
+      <description>Mission configuration part 7/7 (since v4): positioning system, its failsafe bounds and the ground-link policy.</description>
+      <field type="uint16_t" name="std_max_mm" units="mm">Lighthouse/Loco: estimator position std. dev. for a hover hold (twice: landing), 1..10000; 0 with MoCap.</field>
+      <field type="uint16_t" name="health_timeout_ms" units="ms">Lighthouse/Loco: the system's health may be bad this long before a hover hold (twice: landing), 1..60000; with MoCap the MoCap timeout applies.</field>
+      <field type="uint16_t" name="mission_id">Mission this part belongs to (nonzero).</field>
+      <field type="uint8_t" name="system" enum="PB_POSITIONING">Positioning system.</field>
+      <field type="uint8_t" name="ground_link" enum="PB_GROUND_LINK">Ground-link policy.</field>
+      <field type="uint8_t" name="min_base_stations">Lighthouse: active base stations needed, 1..16; 0 otherwise.</field>
+    </message>
     <message id="15" name="PB_CFG_COMMIT">
       <description>Use the configuration: every part of mission_id must have arrived and their CRC-32 must match. Answered by PB_CONFIG_ACK.</description>
-      <field type="uint32_t" name="config_crc">CRC-32 (zlib) of the six part payloads in part order.</field>
+      <field type="uint32_t" name="config_crc">CRC-32 (zlib) of the seven part payloads in part order.</field>
       <field type="uint16_t" name="mission_id">Mission to commit (nonzero).</field>
     </message>
     <message id="16" name="PB_CONFIG_ACK">

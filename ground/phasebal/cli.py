@@ -204,11 +204,6 @@ def _run(mission_loader, out_dir: Path, stack: Stack = Stack.law, force: bool = 
         fail(f"{exc}")
     for note in mission.notes:
         _err.print(Text(f"note: {note}"), soft_wrap=True)
-    if stack is Stack.app:
-        from .flight.positioning import not_flown_yet
-
-        if (why := not_flown_yet(mission)) is not None:
-            fail(why)
     claim_run_dir(out_dir, "sim", mission, force)
     try:
         summary = run_sim(mission, out_dir) if stack is Stack.law else run_app_sim(mission, out_dir)

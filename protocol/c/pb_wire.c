@@ -35,8 +35,8 @@ static const pbWireMessageInfo_t kMessages[] = {
     PB_WIRE_INFO(PB_HELLO),      PB_WIRE_INFO(PB_BEACON),     PB_WIRE_INFO(PB_COMMAND),
     PB_WIRE_INFO(PB_COMMAND_ACK), PB_WIRE_INFO(PB_STATUS),    PB_WIRE_INFO(PB_CFG_CURVE),
     PB_WIRE_INFO(PB_CFG_LAW),    PB_WIRE_INFO(PB_CFG_FLIGHT), PB_WIRE_INFO(PB_CFG_SAFETY),
-    PB_WIRE_INFO(PB_CFG_START),  PB_WIRE_INFO(PB_CFG_TIMING), PB_WIRE_INFO(PB_CFG_COMMIT),
-    PB_WIRE_INFO(PB_CONFIG_ACK),
+    PB_WIRE_INFO(PB_CFG_START),  PB_WIRE_INFO(PB_CFG_TIMING), PB_WIRE_INFO(PB_CFG_POSITIONING),
+    PB_WIRE_INFO(PB_CFG_COMMIT), PB_WIRE_INFO(PB_CONFIG_ACK),
 };
 #define PB_WIRE_N_MESSAGES ((int32_t)(sizeof(kMessages) / sizeof(kMessages[0])))
 
@@ -143,6 +143,7 @@ static void checkStatus(const mavlink_pb_status_t* m, pbWireVerdict_t* verdict) 
   CHECK_RANGE(m->fresh_peers <= PB_MAX_AGENTS, fresh_peers);
   CHECK_RANGE(m->beacon_loss <= 100u, beacon_loss);
   CHECK_RANGE((m->flags & (uint8_t)~PB_WIRE_AGENT_FLAG_MASK) == 0u, flags);
+  CHECK_RANGE((m->position & PB_WIRE_POSITION_VERDICT_MASK) <= PB_WIRE_POSITION_VERDICT_MAX, position);
 }
 
 static void checkCfgCurve(const mavlink_pb_cfg_curve_t* m, pbWireVerdict_t* verdict) {
@@ -209,6 +210,16 @@ static void checkCfgTiming(const mavlink_pb_cfg_timing_t* m, pbWireVerdict_t* ve
   CHECK_RANGE(m->mission_id != 0u, mission_id);
 }
 
+static void checkCfgPositioning(const mavlink_pb_cfg_positioning_t* m, pbWireVerdict_t* verdict) {
+  CHECK_RANGE(m->std_max_mm <= PB_WIRE_POSITION_STD_MAX_MM, std_max_mm);
+  CHECK_RANGE(m->health_timeout_ms >= 1u && m->health_timeout_ms <= PB_WIRE_HEALTH_TIMEOUT_MAX_MS,
+              health_timeout_ms);
+  CHECK_RANGE(m->mission_id != 0u, mission_id);
+  CHECK_RANGE(m->system < PB_POSITIONING_ENUM_END, system);
+  CHECK_RANGE(m->ground_link < PB_GROUND_LINK_ENUM_END, ground_link);
+  CHECK_RANGE(m->min_base_stations <= PB_WIRE_MAX_BASE_STATIONS, min_base_stations);
+}
+
 static void checkCfgCommit(const mavlink_pb_cfg_commit_t* m, pbWireVerdict_t* verdict) {
   CHECK_RANGE(m->mission_id != 0u, mission_id);
 }
@@ -232,6 +243,9 @@ static pbWireVerdict_t checkFields(const pbWireMessage_t* msg) {
     case MAVLINK_MSG_ID_PB_CFG_SAFETY: checkCfgSafety(&msg->body.cfgSafety, &verdict); break;
     case MAVLINK_MSG_ID_PB_CFG_START: checkCfgStart(&msg->body.cfgStart, &verdict); break;
     case MAVLINK_MSG_ID_PB_CFG_TIMING: checkCfgTiming(&msg->body.cfgTiming, &verdict); break;
+    case MAVLINK_MSG_ID_PB_CFG_POSITIONING:
+      checkCfgPositioning(&msg->body.cfgPositioning, &verdict);
+      break;
     case MAVLINK_MSG_ID_PB_CFG_COMMIT: checkCfgCommit(&msg->body.cfgCommit, &verdict); break;
     case MAVLINK_MSG_ID_PB_CONFIG_ACK: checkConfigAck(&msg->body.configAck, &verdict); break;
     default:
@@ -440,6 +454,7 @@ int32_t pbWireConfigAddPart(pbWireConfigAssembly_t* cfg, const pbWireMessage_t* 
     case MAVLINK_MSG_ID_PB_CFG_SAFETY: missionId = msg->body.cfgSafety.mission_id; break;
     case MAVLINK_MSG_ID_PB_CFG_START: missionId = msg->body.cfgStart.mission_id; break;
     case MAVLINK_MSG_ID_PB_CFG_TIMING: missionId = msg->body.cfgTiming.mission_id; break;
+    case MAVLINK_MSG_ID_PB_CFG_POSITIONING: missionId = msg->body.cfgPositioning.mission_id; break;
     default: return PB_WIRE_REASON_UNKNOWN_MESSAGE;
   }
   if (missionId != cfg->missionId) {
@@ -452,7 +467,8 @@ int32_t pbWireConfigAddPart(pbWireConfigAssembly_t* cfg, const pbWireMessage_t* 
     case MAVLINK_MSG_ID_PB_CFG_FLIGHT: cfg->flight = msg->body.cfgFlight; cfg->partsHeld |= 4u; break;
     case MAVLINK_MSG_ID_PB_CFG_SAFETY: cfg->safety = msg->body.cfgSafety; cfg->partsHeld |= 8u; break;
     case MAVLINK_MSG_ID_PB_CFG_START: cfg->start = msg->body.cfgStart; cfg->partsHeld |= 16u; break;
-    default: cfg->timing = msg->body.cfgTiming; cfg->partsHeld |= 32u; break;
+    case MAVLINK_MSG_ID_PB_CFG_TIMING: cfg->timing = msg->body.cfgTiming; cfg->partsHeld |= 32u; break;
+    default: cfg->positioning = msg->body.cfgPositioning; cfg->partsHeld |= 64u; break;
   }
   return PB_WIRE_REASON_OK;
 }
@@ -467,7 +483,8 @@ uint32_t pbWireConfigCrc(const pbWireConfigAssembly_t* cfg) {
   crc = pbWireCrc32((const uint8_t*)&cfg->flight, MAVLINK_MSG_ID_PB_CFG_FLIGHT_LEN, crc);
   crc = pbWireCrc32((const uint8_t*)&cfg->safety, MAVLINK_MSG_ID_PB_CFG_SAFETY_LEN, crc);
   crc = pbWireCrc32((const uint8_t*)&cfg->start, MAVLINK_MSG_ID_PB_CFG_START_LEN, crc);
-  return pbWireCrc32((const uint8_t*)&cfg->timing, MAVLINK_MSG_ID_PB_CFG_TIMING_LEN, crc);
+  crc = pbWireCrc32((const uint8_t*)&cfg->timing, MAVLINK_MSG_ID_PB_CFG_TIMING_LEN, crc);
+  return pbWireCrc32((const uint8_t*)&cfg->positioning, MAVLINK_MSG_ID_PB_CFG_POSITIONING_LEN, crc);
 }
 
 int32_t pbWireConfigCommit(const pbWireConfigAssembly_t* cfg, const mavlink_pb_cfg_commit_t* commit,
@@ -531,6 +548,11 @@ int32_t pbWireConfigCommit(const pbWireConfigAssembly_t* cfg, const mavlink_pb_c
   out->landDurationS = cfg->timing.land_s;
   out->gotoSpeed = cfg->timing.goto_speed;
   out->runLimitS = cfg->timing.run_limit_s;
+  out->positioningSystem = (int32_t)cfg->positioning.system;
+  out->groundLink = (int32_t)cfg->positioning.ground_link;
+  out->positionStdMaxM = (float)cfg->positioning.std_max_mm * 0.001f;
+  out->healthTimeoutMs = cfg->positioning.health_timeout_ms;
+  out->minBaseStations = (int32_t)cfg->positioning.min_base_stations;
   return PB_RESULT_OK;
 }
 

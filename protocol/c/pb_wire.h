@@ -51,14 +51,14 @@
 #define PB_WIRE_GROUND_SYSTEM_ID 255u
 /** MAVLink component id of app_phasebal and of the ground station. */
 #define PB_WIRE_COMPONENT_ID 1u
-/** Configuration parts before a commit (curve, law, flight, safety, start, timing). */
-#define PB_WIRE_CONFIG_PARTS 6
+/** Configuration parts before a commit (curve, law, flight, safety, start, timing, positioning). */
+#define PB_WIRE_CONFIG_PARTS 7
 /** partsHeld value once every configuration part arrived. */
 #define PB_WIRE_CONFIG_ALL_PARTS ((uint8_t)((1u << PB_WIRE_CONFIG_PARTS) - 1u))
 /** Every defined PB_AGENT_FLAG bit. */
 #define PB_WIRE_AGENT_FLAG_MASK                                                  \
   ((uint8_t)(PB_AGENT_FLAG_IN_TUBE | PB_AGENT_FLAG_SATURATED |                   \
-             PB_AGENT_FLAG_MOCAP_FRESH | PB_AGENT_FLAG_BATTERY_LOW))
+             PB_AGENT_FLAG_MOCAP_FRESH | PB_AGENT_FLAG_BATTERY_LOW | PB_AGENT_FLAG_POSITION_OK))
 /** PB_CFG_TIMING ranges: take-off and landing durations, s. */
 #define PB_WIRE_HL_DURATION_MIN_S 0.5f
 #define PB_WIRE_HL_DURATION_MAX_S 10.0f
@@ -68,6 +68,14 @@
 /** PB_CFG_TIMING range: longest time in RUN, s. */
 #define PB_WIRE_RUN_LIMIT_MIN_S 1.0f
 #define PB_WIRE_RUN_LIMIT_MAX_S 3600.0f
+/** PB_CFG_POSITIONING ranges: std. dev. bound (mm), health timeout (ms), base stations. */
+#define PB_WIRE_POSITION_STD_MAX_MM 10000u
+#define PB_WIRE_HEALTH_TIMEOUT_MAX_MS 60000u
+#define PB_WIRE_MAX_BASE_STATIONS 16u
+/** PB_STATUS position byte: the verdict in bits 0-1 (at most 2), the why bits above. */
+#define PB_WIRE_POSITION_VERDICT_MASK 0x03u
+#define PB_WIRE_POSITION_VERDICT_MAX 2u
+#define PB_WIRE_POSITION_WHY_SHIFT 2u
 
 /** Any one message of the protocol, decoded. */
 typedef struct {
@@ -89,6 +97,7 @@ typedef struct {
     mavlink_pb_cfg_safety_t cfgSafety;
     mavlink_pb_cfg_start_t cfgStart;
     mavlink_pb_cfg_timing_t cfgTiming;
+    mavlink_pb_cfg_positioning_t cfgPositioning;
     mavlink_pb_cfg_commit_t cfgCommit;
     mavlink_pb_config_ack_t configAck;
   } body;
@@ -104,13 +113,14 @@ typedef struct {
 /** Configuration parts being collected for one mission (static, one per drone). */
 typedef struct {
   uint16_t missionId;  /**< mission being assembled; 0 = none */
-  uint8_t partsHeld;   /**< bit i set: part i held (curve, law, flight, safety, start, timing) */
+  uint8_t partsHeld;   /**< bit i set: part i held (curve, law, flight, safety, start, timing, positioning) */
   mavlink_pb_cfg_curve_t curve;
   mavlink_pb_cfg_law_t law;
   mavlink_pb_cfg_flight_t flight;
   mavlink_pb_cfg_safety_t safety;
   mavlink_pb_cfg_start_t start;
   mavlink_pb_cfg_timing_t timing;
+  mavlink_pb_cfg_positioning_t positioning;
 } pbWireConfigAssembly_t;
 
 /** A complete, checksum-verified mission configuration in the app's units. */
@@ -134,6 +144,11 @@ typedef struct {
   float landDurationS;         /**< s, HL landing duration (0.5..10) */
   float gotoSpeed;             /**< m/s, go-to-start speed (0.1..2.0) */
   float runLimitS;             /**< s, longest time in RUN (1..3600) */
+  int32_t positioningSystem;   /**< PB_POSITIONING */
+  int32_t groundLink;          /**< PB_GROUND_LINK */
+  float positionStdMaxM;       /**< m, Lighthouse/Loco hover bound (0 with MoCap) */
+  uint32_t healthTimeoutMs;    /**< ms, Lighthouse/Loco health timeout */
+  int32_t minBaseStations;     /**< Lighthouse: active base stations needed */
 } pbMissionConfig_t;
 
 /**
@@ -197,7 +212,7 @@ void pbWireConfigReset(pbWireConfigAssembly_t* cfg);
  */
 int32_t pbWireConfigAddPart(pbWireConfigAssembly_t* cfg, const pbWireMessage_t* msg);
 
-/** CRC-32 over the six held part payloads in part order (what PB_CFG_COMMIT carries). */
+/** CRC-32 over the seven held part payloads in part order (what PB_CFG_COMMIT carries). */
 uint32_t pbWireConfigCrc(const pbWireConfigAssembly_t* cfg);
 
 /**

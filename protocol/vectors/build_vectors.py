@@ -80,6 +80,8 @@ SAFETY = dict(
 )
 START = dict(start_x=1.75, start_y=0.5, start_heading=f32(math.pi / 2), mission_id=MISSION)
 TIMING = dict(takeoff_s=3.0, land_s=2.25, goto_speed=0.75, run_limit_s=45.5, mission_id=MISSION)
+POSITIONING = dict(std_max_mm=80, health_timeout_ms=750, mission_id=MISSION, system=1,
+                   ground_link=1, min_base_stations=3)
 PARTS = [
     ("PB_CFG_CURVE", CURVE),
     ("PB_CFG_LAW", LAW),
@@ -87,6 +89,7 @@ PARTS = [
     ("PB_CFG_SAFETY", SAFETY),
     ("PB_CFG_START", START),
     ("PB_CFG_TIMING", TIMING),
+    ("PB_CFG_POSITIONING", POSITIONING),
 ]
 CRC = wire.config_crc(PARTS)
 
@@ -153,7 +156,8 @@ VALID = [
             fresh_peers=5,
             beacon_loss=12,
             last_error=0,
-            flags=3,
+            flags=3 | 16,
+            position=2 | (8 << 2),
         ),
         200,
         3,
@@ -177,6 +181,14 @@ VALID = [
         "PB_CFG_TIMING",
         dict(takeoff_s=10.0, land_s=0.5, goto_speed=2.0, run_limit_s=3600.0, mission_id=MISSION),
         10,
+        255,
+    ),
+    (
+        "config_positioning_mocap",
+        "PB_CFG_POSITIONING",
+        dict(std_max_mm=0, health_timeout_ms=60000, mission_id=MISSION, system=0, ground_link=0,
+             min_base_stations=0),
+        11,
         255,
     ),
     ("config_commit", "PB_CFG_COMMIT", dict(config_crc=CRC, mission_id=MISSION), 6, 255),
@@ -293,12 +305,15 @@ def main() -> None:
     add("beacon_from_the_ground_id", beacon_raw({}, sysid=255), "RANGE", "sender")
     add("beacon_state_10", beacon_raw({"state": 10}), "RANGE", "state")
     add("beacon_state_8_is_no_state", beacon_raw({"state": 8}), "RANGE", "state")
-    add("beacon_unknown_flag", beacon_raw({"flags": 16}), "RANGE", "flags")
+    add("beacon_unknown_flag", beacon_raw({"flags": 32}), "RANGE", "flags")
     sdict = dict(VALID[7][2])
     add("status_nan_u", raw("PB_STATUS", {**sdict, "u": math.nan}), "NOT_FINITE", "u")
     add("status_negative_e", raw("PB_STATUS", {**sdict, "e_norm": -1.0}), "RANGE", "e_norm")
     add("status_loss_101", raw("PB_STATUS", {**sdict, "beacon_loss": 101}), "RANGE", "beacon_loss")
     add("status_state_8", raw("PB_STATUS", {**sdict, "state": 8}), "RANGE", "state")
+    add("status_position_verdict_3", raw("PB_STATUS", {**sdict, "position": 3}), "RANGE",
+        "position")
+    add("status_flag_32", raw("PB_STATUS", {**sdict, "flags": 32}), "RANGE", "flags")
     add("curve_inf_a", raw("PB_CFG_CURVE", {**CURVE, "a": math.inf}), "NOT_FINITE", "a")
     add("law_nan_u_max", raw("PB_CFG_LAW", {**LAW, "u_max": math.nan}), "NOT_FINITE", "u_max")
     add("flight_n_agents_0", raw("PB_CFG_FLIGHT", {**FLIGHT, "n_agents": 0}), "RANGE", "n_agents")
@@ -380,6 +395,18 @@ def main() -> None:
         ("timing_mission_zero", {"mission_id": 0}, "RANGE", "mission_id"),
     ):
         add(label, raw("PB_CFG_TIMING", {**TIMING, **change}), reason, field)
+    for label, change, field in (
+        ("positioning_std_10001", {"std_max_mm": 10001}, "std_max_mm"),
+        ("positioning_timeout_0", {"health_timeout_ms": 0}, "health_timeout_ms"),
+        ("positioning_timeout_60001", {"health_timeout_ms": 60001}, "health_timeout_ms"),
+        ("positioning_mission_zero", {"mission_id": 0}, "mission_id"),
+        ("positioning_system_3", {"system": 3}, "system"),
+        ("positioning_ground_link_2", {"ground_link": 2}, "ground_link"),
+        ("positioning_base_stations_17", {"min_base_stations": 17}, "min_base_stations"),
+        ("positioning_timeout_before_system", {"health_timeout_ms": 0, "system": 9},
+         "health_timeout_ms"),
+    ):
+        add(label, raw("PB_CFG_POSITIONING", {**POSITIONING, **change}), "RANGE", field)
     add(
         "commit_mission_zero",
         raw("PB_CFG_COMMIT", dict(config_crc=CRC, mission_id=0)),
@@ -428,6 +455,11 @@ def main() -> None:
         landDurationS=2.25,
         gotoSpeed=0.75,
         runLimitS=45.5,
+        positioningSystem=1,
+        groundLink=1,
+        positionStdMaxM=f32(80 * f32(0.001)),
+        healthTimeoutMs=750,
+        minBaseStations=3,
     )
     sequences = [
         dict(
@@ -450,6 +482,13 @@ def main() -> None:
             # A protocol v1 upload: the five v1 parts and a commit, no PB_CFG_TIMING.
             name="missing_timing",
             frames=part_hex[:5] + [commit],
+            result="CONFIG_INCOMPLETE",
+            crc_held=0,
+        ),
+        dict(
+            # A protocol v3 upload: six parts and a commit, no PB_CFG_POSITIONING.
+            name="missing_positioning",
+            frames=part_hex[:6] + [commit],
             result="CONFIG_INCOMPLETE",
             crc_held=0,
         ),

@@ -27,13 +27,17 @@ class Limits(ctypes.Structure):
                 "runLimitS",
             )
         ]
+        + [("groundLink", ctypes.c_int32), ("positionError", ctypes.c_int32)]
     )
 
 
 class Input(ctypes.Structure):
     _fields_ = (
         [("nowMs", ctypes.c_uint32)]
-        + [(n, F) for n in ("x", "y", "z", "mocapAgeS", "heartbeatAgeS", "eNorm", "vbat")]
+        + [(n, F) for n in ("x", "y", "z")]
+        + [("position", ctypes.c_int32), ("positionReady", ctypes.c_bool),
+           ("peerSilent", ctypes.c_bool)]
+        + [(n, F) for n in ("heartbeatAgeS", "eNorm", "vbat")]
         + [
             (n, ctypes.c_bool)
             for n in ("batteryLow", "trajectoryFinished", "flying", "tumbled", "canFly")
@@ -75,6 +79,9 @@ def lib():
     lib.pbFsmCommand.restype = ctypes.c_int32
     lib.pbFsmConfigure.argtypes = [ctypes.POINTER(Fsm), ctypes.POINTER(Limits), ctypes.c_uint32]
     lib.pbFsmCheckLimits.restype = ctypes.c_int32
+    lib.pbPosStep.restype = ctypes.c_int32
+    lib.pbPosConfigure.restype = ctypes.c_int32
+    lib.pbPosTakeoffOk.restype = ctypes.c_bool
     return lib
 
 
@@ -95,19 +102,53 @@ def limits(**kw) -> Limits:
         gotoSpeed=0.5,
         landDurationS=2.5,
         runLimitS=60.0,
+        groundLink=0,
+        positionError=80,
     )
     for k, v in kw.items():
         setattr(lim, k, v)
     return lim
 
 
-def inputs(t_ms: int, **kw) -> Input:
+class _PosLimits(ctypes.Structure):
+    _fields_ = [("system", ctypes.c_int32), ("timeoutMs", ctypes.c_uint32), ("stdMaxM", F),
+                ("minBaseStations", ctypes.c_uint8)]
+
+
+class _PosInput(ctypes.Structure):
+    _fields_ = [("nowMs", ctypes.c_uint32), ("mocapAgeS", F), ("varX", F), ("varY", F),
+                ("varZ", F), ("bsActive", ctypes.c_uint16), ("lhStatus", ctypes.c_uint8),
+                ("rangingState", ctypes.c_uint16), ("locoMode", ctypes.c_uint8)]
+
+
+class _Pos(ctypes.Structure):
+    _fields_ = [("limits", _PosLimits), ("configured", ctypes.c_bool),
+                ("unhealthy", ctypes.c_bool), ("unhealthySinceMs", ctypes.c_uint32),
+                ("verdict", ctypes.c_uint8), ("why", ctypes.c_uint8), ("sources", ctypes.c_uint8),
+                ("stdM", F)]
+
+
+def mocap_verdict(lib, t_ms: int, age_s: float, timeout_s: float = 0.3) -> tuple[int, bool]:
+    """(verdict, ready) of a MoCap pose age, as the app gets them from position_source.c."""
+    pos = _Pos()
+    lim = _PosLimits(0, int(round(timeout_s * 1000)), 0.0, 0)
+    assert lib.pbPosConfigure(ctypes.byref(pos), ctypes.byref(lim)) == 0
+    verdict = lib.pbPosStep(ctypes.byref(pos), ctypes.byref(_PosInput(t_ms % (1 << 32), age_s)))
+    return verdict, bool(lib.pbPosTakeoffOk(ctypes.byref(pos)))
+
+
+def inputs(t_ms: int, lib=None, **kw) -> Input:
+    """One step's input; ``mocapAgeS`` becomes the position verdict the app would feed."""
+    age = kw.pop("mocapAgeS", 0.01)
+    position, ready = mocap_verdict(lib, t_ms, age) if lib is not None else (0, True)
     i = Input(
         nowMs=t_ms % (1 << 32),
         x=1.0,
         y=0.0,
         z=0.6,
-        mocapAgeS=0.01,
+        position=position,
+        positionReady=ready,
+        peerSilent=False,
         heartbeatAgeS=0.1,
         eNorm=0.1,
         vbat=4.0,
@@ -137,7 +178,8 @@ class Machine:
     def command(self, cmd: int, **kw) -> tuple[int, int]:
         detail = ctypes.c_int32()
         r = self.lib.pbFsmCommand(
-            ctypes.byref(self.fsm), cmd, ctypes.byref(inputs(self.t, **kw)), ctypes.byref(detail)
+            ctypes.byref(self.fsm), cmd, ctypes.byref(inputs(self.t, self.lib, **kw)),
+            ctypes.byref(detail)
         )
         return r, detail.value
 
@@ -145,7 +187,7 @@ class Machine:
         self.t += int(round(dt * 1000))
         out = Output()
         self.lib.pbFsmStep(
-            ctypes.byref(self.fsm), ctypes.byref(inputs(self.t, **kw)), ctypes.byref(out)
+            ctypes.byref(self.fsm), ctypes.byref(inputs(self.t, self.lib, **kw)), ctypes.byref(out)
         )
         return out
 

@@ -197,7 +197,13 @@ def test_that_the_codec_builds_for_the_crazyflie_without_double_math(tmp_path):
 
 def test_that_the_timing_part_fits_an_app_channel_frame():
     assert protocol.frame_size("PB_CFG_TIMING") == 26  # v3 added run_limit_s (float)
-    assert protocol.CONFIG_PARTS[-1] == "PB_CFG_TIMING" and len(protocol.CONFIG_PARTS) == 6
+    assert protocol.CONFIG_PARTS[-2] == "PB_CFG_TIMING" and len(protocol.CONFIG_PARTS) == 7
+
+
+def test_that_the_positioning_part_fits_and_is_the_last_part():
+    assert protocol.frame_size("PB_CFG_POSITIONING") == 17  # v4: 9-byte payload
+    assert protocol.CONFIG_PARTS[-1] == "PB_CFG_POSITIONING"
+    assert protocol.frame_size("PB_STATUS") == 30  # v4 added the position byte: a full packet
 
 
 @pytest.mark.parametrize(

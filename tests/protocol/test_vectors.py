@@ -39,6 +39,11 @@ class MissionConfig(ctypes.Structure):
         ("landDurationS", ctypes.c_float),
         ("gotoSpeed", ctypes.c_float),
         ("runLimitS", ctypes.c_float),
+        ("positioningSystem", ctypes.c_int32),
+        ("groundLink", ctypes.c_int32),
+        ("positionStdMaxM", ctypes.c_float),
+        ("healthTimeoutMs", ctypes.c_uint32),
+        ("minBaseStations", ctypes.c_int32),
     ]
 
 
@@ -185,6 +190,11 @@ def test_that_the_drone_assembles_only_a_complete_unmixed_config(config_sequence
         landDurationS=out.landDurationS,
         gotoSpeed=out.gotoSpeed,
         runLimitS=out.runLimitS,
+        positioningSystem=out.positioningSystem,
+        groundLink=out.groundLink,
+        positionStdMaxM=out.positionStdMaxM,
+        healthTimeoutMs=out.healthTimeoutMs,
+        minBaseStations=out.minBaseStations,
     )
     assert got == want
 

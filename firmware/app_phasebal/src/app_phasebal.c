@@ -56,6 +56,7 @@
 #include "pb_math.h"
 #include "pb_status.h"
 #include "peer_table.h"
+#include "position_source.h"
 #include "phase_law.h"
 
 /** P2P port of the phase beacons (4 bits). */
@@ -121,6 +122,10 @@ static volatile uint32_t p2pTail;
 static volatile uint32_t p2pOverflow;
 
 static logVarId_t idX, idY, idZ, idYaw, idPoseTick;
+/* The position source's firmware logs (position_source.h): estimator variance,
+ * Lighthouse and Loco health. Any one missing reads as "no position". */
+static logVarId_t idVarX, idVarY, idVarZ, idBsActive, idLhStatus, idRanging, idLocoMode;
+static pbPos_t posSource;
 static paramVarId_t idController, idEstimator;
 
 static uint32_t periodMs = IDLE_PERIOD_MS;
@@ -150,6 +155,9 @@ static uint8_t logState;
 static uint8_t logPeers;
 static uint8_t logLastErr;
 static uint8_t logLoss;
+static uint8_t logPosition;     /* verdict | why << 2 */
+static float logPositionStd;    /* m */
+static bool mocapFresh;         /* last MoCap pose younger than the MoCap timeout */
 static uint32_t statusRecord;
 static uint16_t logMissionId;
 static uint8_t abortRequest;
@@ -285,6 +293,46 @@ static void drainBeacons(void) {
   }
 }
 
+static float readLogFloat(logVarId_t id) {
+  return logVarIdIsValid(id) ? logGetFloat(id) : NAN;
+}
+
+static uint32_t readLogUint(logVarId_t id) {
+  return logVarIdIsValid(id) ? (uint32_t)logGetUint(id) : 0u;
+}
+
+/* MoCap pose age (s, < 0: never): locSrvZ.tick is the uint16 tick of the last
+ * external pose, tracked into a 32-bit tick so the age survives the 65 s wrap. */
+static float mocapAge(uint32_t now) {
+  const uint16_t tick16 = (uint16_t)logGetUint(idPoseTick);
+  if (tick16 != lastPoseTick16) {
+    lastPoseTick16 = tick16;
+    lastPoseTick = now - (uint16_t)((uint16_t)now - tick16);
+    poseSeen = true;
+  }
+  return poseSeen ? (float)(now - lastPoseTick) * 0.001f : -1.0f;
+}
+
+/* This step's position verdict (position_source.c) into the state machine's input. */
+static void readPosition(uint32_t now, pbFsmInput_t* in) {
+  pbPosInput_t pin;
+  memset(&pin, 0, sizeof(pin));
+  pin.nowMs = now;
+  pin.mocapAgeS = mocapAge(now);
+  pin.varX = readLogFloat(idVarX);
+  pin.varY = readLogFloat(idVarY);
+  pin.varZ = readLogFloat(idVarZ);
+  pin.bsActive = (uint16_t)readLogUint(idBsActive);
+  pin.lhStatus = (uint8_t)readLogUint(idLhStatus);
+  pin.rangingState = (uint16_t)readLogUint(idRanging);
+  pin.locoMode = (uint8_t)readLogUint(idLocoMode);
+  mocapFresh = pin.mocapAgeS >= 0.0f && pin.mocapAgeS <= fsm.limits.mocapTimeoutS;
+  in->position = pbPosStep(&posSource, &pin);
+  in->positionReady = pbPosTakeoffOk(&posSource);
+  logPosition = (uint8_t)(posSource.verdict | (uint8_t)(posSource.why << 2));
+  logPositionStd = posSource.stdM;
+}
+
 static uint8_t agentFlags(const pbFsmInput_t* in) {
   uint8_t flags = 0;
   if (inTube) {
@@ -293,8 +341,11 @@ static uint8_t agentFlags(const pbFsmInput_t* in) {
   if (saturated) {
     flags |= PB_AGENT_FLAG_SATURATED;
   }
-  if (in->mocapAgeS >= 0.0f && in->mocapAgeS <= fsm.limits.mocapTimeoutS) {
+  if (mocapFresh) {
     flags |= PB_AGENT_FLAG_MOCAP_FRESH;
+  }
+  if (posSource.verdict == PB_POS_OK) {
+    flags |= PB_AGENT_FLAG_POSITION_OK;
   }
   if (in->batteryLow) {
     flags |= PB_AGENT_FLAG_BATTERY_LOW;
@@ -411,6 +462,21 @@ static int32_t acceptMission(const pbMissionConfig_t* cfg, uint32_t nowMs) {
   limits.gotoSpeed = cfg->gotoSpeed;
   limits.landDurationS = cfg->landDurationS;
   limits.runLimitS = cfg->runLimitS;
+  limits.groundLink = cfg->groundLink;
+  /* MoCap keeps its pose-age timeout; Lighthouse and Loco get their own bounds. */
+  pbPosLimits_t posLimits;
+  memset(&posLimits, 0, sizeof(posLimits));
+  posLimits.system = cfg->positioningSystem;
+  posLimits.timeoutMs = cfg->positioningSystem == PB_POS_SYSTEM_MOCAP ? cfg->mocapTimeoutMs
+                                                                      : cfg->healthTimeoutMs;
+  posLimits.stdMaxM = cfg->positionStdMaxM;
+  posLimits.minBaseStations = (uint8_t)cfg->minBaseStations;
+  limits.positionError =
+      cfg->positioningSystem == PB_POS_SYSTEM_MOCAP ? PB_APP_ERR_MOCAP : PB_APP_ERR_POSITION;
+  if (pbPosCheckLimits(&posLimits) != PB_POS_LIMITS_OK ||
+      (cfg->groundLink != PB_FSM_GROUND_LINK_REQUIRED && cfg->groundLink != PB_FSM_GROUND_LINK_OPTIONAL)) {
+    return PB_APP_ERR_POSITIONING;
+  }
   status = pbFsmCheckLimits(&limits);
   if (status != PB_APP_OK) {
     return status;
@@ -422,6 +488,7 @@ static int32_t acceptMission(const pbMissionConfig_t* cfg, uint32_t nowMs) {
   if (pbFsmConfigure(&fsm, &limits, nowMs) != PB_FSM_RESULT_OK) {
     return -1;
   }
+  (void)pbPosConfigure(&posSource, &posLimits); /* checked above */
   law = candidate;
   mission = *cfg;
   haveMission = true;
@@ -450,15 +517,7 @@ static void readInputs(uint32_t now, pbFsmInput_t* in) {
   in->x = logGetFloat(idX);
   in->y = logGetFloat(idY);
   in->z = logGetFloat(idZ);
-  /* locSrvZ.tick is the uint16 tick of the last external pose: track changes
-   * into a 32-bit tick so the age survives the 65 s wrap. */
-  const uint16_t tick16 = (uint16_t)logGetUint(idPoseTick);
-  if (tick16 != lastPoseTick16) {
-    lastPoseTick16 = tick16;
-    lastPoseTick = now - (uint16_t)((uint16_t)now - tick16);
-    poseSeen = true;
-  }
-  in->mocapAgeS = poseSeen ? (float)(now - lastPoseTick) * 0.001f : -1.0f;
+  readPosition(now, in);
   in->heartbeatAgeS = (float)(now - heartbeatTick) * 0.001f;
   in->eNorm = NAN; /* set in RUN from this step's law evaluation */
   in->vbat = pmGetBatteryVoltage();
@@ -729,6 +788,12 @@ static void controlStep(uint32_t now) {
       in.eNorm = lawOut.eNorm;
     }
   }
+  /* A peer silent for twice the peer timeout (the PEER_SILENT note's rule): with
+   * an optional ground link, a drone that also lost the ground lands. */
+  in.peerSilent = haveMission && fsm.state == PB_FSM_RUN &&
+                  pbPeerTableFresh(&peerTable, now, (uint32_t)(law.config.peerTimeoutS * 1000.0f)) <
+                      law.config.nAgents - 1 &&
+                  (float)(now - fsm.enteredMs) * 0.001f > 2.0f * law.config.peerTimeoutS;
   pbFsmOutput_t out;
   pbFsmStep(&fsm, &in, &out);
   runAction(out.action, &in, &out);
@@ -782,6 +847,7 @@ static void controlStep(uint32_t now) {
       st.beaconLoss = logLoss;
       st.lastError = logLastErr;
       st.flags = agentFlags(&in);
+      st.position = logPosition;
       sendFrame(tx, pbLinkEncodeStatus(&link, &st, tx));
     }
   }
@@ -800,6 +866,14 @@ void appMain(void) {
   idZ = logGetVarId("stateEstimate", "z");
   idYaw = logGetVarId("stateEstimate", "yaw");
   idPoseTick = logGetVarId("locSrvZ", "tick");
+  idVarX = logGetVarId("kalman", "varX");
+  idVarY = logGetVarId("kalman", "varY");
+  idVarZ = logGetVarId("kalman", "varZ");
+  idBsActive = logGetVarId("lighthouse", "bsActive");
+  idLhStatus = logGetVarId("lighthouse", "status");
+  idRanging = logGetVarId("ranging", "state");
+  idLocoMode = logGetVarId("loco", "mode");
+  pbPosInit(&posSource);
   idController = paramGetVarId("stabilizer", "controller");
   idEstimator = paramGetVarId("stabilizer", "estimator");
   idVelLag = paramGetVarId("phasebal", "velLag");
@@ -832,7 +906,6 @@ void appMain(void) {
     if (beaconing() && pbPeerTableTxDue(&peerTable, now)) {
       pbFsmInput_t in;
       memset(&in, 0, sizeof(in));
-      in.mocapAgeS = poseSeen ? (float)(now - lastPoseTick) * 0.001f : -1.0f;
       in.batteryLow = pmIsBatteryLow();
       sendBeacon(agentFlags(&in));
     }
@@ -864,6 +937,10 @@ LOG_ADD(LOG_UINT8, loss, &logLoss)
 LOG_ADD(LOG_UINT32, status, &statusRecord)
 /** @brief Tick of the law step psi, u, e, theta belong to (ms), to align telemetry */
 LOG_ADD(LOG_UINT32, lawTick, &lawTick)
+/** @brief Position source: verdict (0 OK, 1 HOLD, 2 LOST) | why bits << 2 (position_source.h) */
+LOG_ADD(LOG_UINT8, pos, &logPosition)
+/** @brief Estimator position std. dev. the verdict used (m; Lighthouse/Loco, NaN with MoCap) */
+LOG_ADD(LOG_FLOAT, posStd, &logPositionStd)
 LOG_GROUP_STOP(phasebal)
 
 /**

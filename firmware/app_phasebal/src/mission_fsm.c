@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "pb_math.h"
+#include "position_source.h"
 
 /* Below this height with the trajectory finished, a landing is complete. */
 #define LANDED_HEIGHT_M 0.05f
@@ -75,7 +76,9 @@ int32_t pbFsmCheckLimits(const pbFsmLimits_t* l) {
       !finitePositive(l->mocapTimeoutS) || !finitePositive(l->heartbeatTimeoutS) ||
       !pbIsFinite(l->batteryMinV) || l->batteryMinV < 0.0f || !finitePositive(l->takeoffDurationS) ||
       !finitePositive(l->gotoSpeed) || !finitePositive(l->landDurationS) ||
-      !finitePositive(l->runLimitS)) {
+      !finitePositive(l->runLimitS) ||
+      (l->groundLink != PB_FSM_GROUND_LINK_REQUIRED && l->groundLink != PB_FSM_GROUND_LINK_OPTIONAL) ||
+      (l->positionError != PB_APP_ERR_MOCAP && l->positionError != PB_APP_ERR_POSITION)) {
     return PB_APP_ERR_LIMITS;
   }
   return PB_APP_OK;
@@ -134,6 +137,8 @@ bool pbFsmIsFailsafe(int32_t error) {
     case PB_APP_ERR_RUN_TIME:
     case PB_APP_ERR_SETPOINT:
     case PB_APP_ERR_CANNOT_FLY:
+    case PB_APP_ERR_POSITION:
+    case PB_APP_ERR_ALONE:
       return true;
     default:
       return false;
@@ -240,8 +245,8 @@ static int32_t groundSafety(const pbFsm_t* fsm, const pbFsmInput_t* in) {
   if (in->batteryLow || !pbIsFinite(in->vbat) || !(in->vbat >= l->batteryMinV)) {
     return PB_APP_ERR_BATTERY;
   }
-  if (in->mocapAgeS < 0.0f || !(in->mocapAgeS <= l->mocapTimeoutS)) {
-    return PB_APP_ERR_MOCAP;
+  if (!in->positionReady) {
+    return l->positionError;
   }
   if (!(in->x >= l->arenaMin[0] && in->x <= l->arenaMax[0] && in->y >= l->arenaMin[1] &&
         in->y <= l->arenaMax[1])) {
@@ -329,14 +334,24 @@ static int32_t airborneFailsafe(pbFsm_t* fsm, const pbFsmInput_t* in) {
     return PB_APP_ERR_BATTERY;
   }
   if (!(in->heartbeatAgeS <= l->heartbeatTimeoutS)) {
-    return PB_APP_ERR_HEARTBEAT;
+    /* Optional ground link: a swarm in RUN finishes without the ground while it
+     * is whole (every peer heard); anywhere else the ground is needed. */
+    if (l->groundLink != PB_FSM_GROUND_LINK_OPTIONAL || fsm->state != PB_FSM_RUN) {
+      return PB_APP_ERR_HEARTBEAT;
+    }
+    if (in->peerSilent) {
+      return PB_APP_ERR_ALONE;
+    }
+    if (fsm->lastError == PB_APP_OK || fsm->lastError == PB_APP_ERR_PEER_SILENT) {
+      fsm->lastError = PB_APP_ERR_GROUND_LOST;
+    }
   }
   if (!(in->x >= l->arenaMin[0] && in->x <= l->arenaMax[0] && in->y >= l->arenaMin[1] &&
         in->y <= l->arenaMax[1] && in->z <= l->arenaMax[2])) {
     return PB_APP_ERR_ARENA_EXIT;
   }
-  if (in->mocapAgeS < 0.0f || !(in->mocapAgeS <= 2.0f * l->mocapTimeoutS)) {
-    return PB_APP_ERR_MOCAP;
+  if (in->position != PB_POS_OK && in->position != PB_POS_HOLD) {
+    return l->positionError; /* LOST, or any value that is not a verdict */
   }
   if (fsm->state == PB_FSM_RUN) {
     if (!(in->eNorm < l->delta * (1.0f + l->tubeMargin))) {
@@ -381,7 +396,7 @@ void pbFsmStep(pbFsm_t* fsm, const pbFsmInput_t* in, pbFsmOutput_t* out) {
       }
       break;
     case PB_FSM_RUN:
-      out->stream = (in->mocapAgeS > fsm->limits.mocapTimeoutS) ? PB_FSM_STREAM_HOVER : PB_FSM_STREAM_LAW;
+      out->stream = (in->position == PB_POS_OK) ? PB_FSM_STREAM_LAW : PB_FSM_STREAM_HOVER;
       break;
     case PB_FSM_LANDING:
     case PB_FSM_ABORT: {

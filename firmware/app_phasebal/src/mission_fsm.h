@@ -2,10 +2,12 @@
  * @file mission_fsm.h
  * The onboard mission state machine and its failsafes, pure C over a state
  * struct: no RTOS call, no firmware call, so it is unit-tested on the host.
- * app_phasebal.c feeds it the estimate, the ages of the MoCap pose and of the
- * ground heartbeat, |e| of this step's law evaluation, the battery and the
- * supervisor's view, and carries out what it asks (high-level takeoff,
- * go-to, land; streaming the law or a hover hold).
+ * app_phasebal.c feeds it the estimate, the position source's verdict
+ * (position_source.c: MoCap pose age, or the Lighthouse/Loco estimator
+ * variance and system health), the age of the ground heartbeat, |e| of this
+ * step's law evaluation, the battery and the supervisor's view, and carries
+ * out what it asks (high-level takeoff, go-to, land; streaming the law or a
+ * hover hold).
  *
  *   IDLE -> CONFIGURED -> TAKEOFF -> HOVER -> GOTO_START -> HOLD -> RUN -> LANDING -> IDLE
  *   any airborne state -> ABORT (failsafe or abort command: a landing) -> IDLE
@@ -21,10 +23,13 @@
  * Failsafes (checked every step in every airborne state, first match wins):
  *  tumbled; the supervisor no longer lets the drone fly; battery (filtered,
  *  held, see below) or pmIsBatteryLow; ground heartbeat older than
- *  heartbeatTimeoutS; estimate outside the arena box; MoCap pose older than
- *  2 x mocapTimeoutS (in RUN: older than mocapTimeoutS first holds position
- *  with a hover setpoint, 2 x lands); in RUN, |e| >= delta (1 + tubeMargin)
- *  at this step, and more than runLimitS in RUN. Each lands (state ABORT) and
+ *  heartbeatTimeoutS (with groundLink OPTIONAL, in RUN: the drone flies on,
+ *  noting PB_APP_ERR_GROUND_LOST, unless a peer is silent too, which lands
+ *  with PB_APP_ERR_ALONE); estimate outside the arena box; the position
+ *  source LOST (positionError: PB_APP_ERR_MOCAP for MoCap, PB_APP_ERR_POSITION
+ *  for Lighthouse/Loco; in RUN a HOLD verdict first holds position with a
+ *  hover setpoint); in RUN, |e| >= delta (1 + tubeMargin) at this step, and
+ *  more than runLimitS in RUN. Each lands (state ABORT) and
  *  records the reason as the last error. A drone whose supervisor does not
  *  let it fly (tumbled, locked) is not asked to land: the firmware refuses
  *  the call and its motors are already stopped.
@@ -99,6 +104,7 @@ typedef enum {
   PB_APP_ERR_START_TUBE = 70,     /**< start pose not inside the tube |e| < delta */
   PB_APP_ERR_LIMITS = 71,         /**< a timeout, margin, battery or time limit not finite / positive */
   PB_APP_ERR_LAG = 72,            /**< phasebal.velLag or yawLag outside [0, 1] s */
+  PB_APP_ERR_POSITIONING = 73,    /**< positioning limits refused (position_source.c) */
   PB_APP_ERR_MOCAP = 80,          /**< MoCap pose too old */
   PB_APP_ERR_HEARTBEAT = 81,      /**< ground heartbeat lost */
   PB_APP_ERR_TUBE = 82,           /**< |e| >= delta (1 + margin) */
@@ -113,7 +119,16 @@ typedef enum {
   PB_APP_ERR_RUN_TIME = 91,       /**< longer in RUN than the mission's run limit */
   PB_APP_ERR_SETPOINT = 92,       /**< a setpoint was not finite or out of range (not sent) */
   PB_APP_ERR_CANNOT_FLY = 93,     /**< the supervisor does not let the drone fly (locked, crashed) */
+  PB_APP_ERR_POSITION = 94,       /**< Lighthouse/Loco position lost (or not ready for take-off) */
+  PB_APP_ERR_ALONE = 95,          /**< ground link optional: no ground and a peer silent in RUN */
+  PB_APP_ERR_GROUND_LOST = 96,    /**< ground link optional: heartbeat lost in RUN, flying on (note) */
 } pbAppError_t;
+
+/** What losing the ground heartbeat means (values of PB_GROUND_LINK). */
+typedef enum {
+  PB_FSM_GROUND_LINK_REQUIRED = 0,  /**< land (PB_APP_ERR_HEARTBEAT) */
+  PB_FSM_GROUND_LINK_OPTIONAL = 1,  /**< in RUN fly on while position, peers, run limit allow */
+} pbFsmGroundLink_t;
 
 /** What the mission fixes for the state machine (from the configuration). */
 typedef struct {
@@ -131,13 +146,17 @@ typedef struct {
   float gotoSpeed;           /**< m/s, go-to duration = distance / speed (at least 1 s), > 0 */
   float landDurationS;       /**< s, HL landing duration (PB_CFG_TIMING land_s), > 0 */
   float runLimitS;           /**< s, longest time in RUN (PB_CFG_TIMING run_limit_s), > 0 */
+  int32_t groundLink;        /**< pbFsmGroundLink_t (PB_CFG_POSITIONING ground_link) */
+  int32_t positionError;     /**< failsafe code of a LOST position: PB_APP_ERR_MOCAP or _POSITION */
 } pbFsmLimits_t;
 
 /** What the app measured for one step. */
 typedef struct {
   uint32_t nowMs;            /**< ms, the firmware tick (wraps at 2^32) */
   float x, y, z;             /**< m, state estimate */
-  float mocapAgeS;           /**< s, age of the last external pose; < 0: never */
+  int32_t position;          /**< pbPosVerdict_t of this step (position_source.c) */
+  bool positionReady;        /**< pbPosTakeoffOk(): good enough to take off */
+  bool peerSilent;           /**< a peer has been silent longer than the app tolerates (RUN) */
   float heartbeatAgeS;       /**< s, age of the last ground heartbeat */
   float eNorm;               /**< m, |e| of this step's law evaluation (RUN only; NaN otherwise) */
   float vbat;                /**< V, pmGetBatteryVoltage() */

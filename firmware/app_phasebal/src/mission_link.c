@@ -8,6 +8,7 @@
 
 #include "mission_fsm.h"
 #include "pb_status.h"
+#include "position_source.h"
 
 /* One definition of every code that crosses the air (protocol/phasebal.xml):
  * the app's enums are tied to the generated ones here, value by value, so a
@@ -68,6 +69,7 @@ PB_TIE(PB_APP_ERR_START_ARENA, PB_APP_CHECK_START_ARENA);
 PB_TIE(PB_APP_ERR_START_TUBE, PB_APP_CHECK_START_TUBE);
 PB_TIE(PB_APP_ERR_LIMITS, PB_APP_CHECK_LIMITS);
 PB_TIE(PB_APP_ERR_LAG, PB_APP_CHECK_LAG);
+PB_TIE(PB_APP_ERR_POSITIONING, PB_APP_CHECK_POSITIONING);
 PB_TIE(PB_APP_ERR_MOCAP, PB_FAILSAFE_MOCAP);
 PB_TIE(PB_APP_ERR_HEARTBEAT, PB_FAILSAFE_HEARTBEAT);
 PB_TIE(PB_APP_ERR_TUBE, PB_FAILSAFE_TUBE);
@@ -80,6 +82,16 @@ PB_TIE(PB_APP_ERR_HL, PB_FAILSAFE_HL);
 PB_TIE(PB_APP_ERR_RUN_TIME, PB_FAILSAFE_RUN_TIME);
 PB_TIE(PB_APP_ERR_SETPOINT, PB_FAILSAFE_SETPOINT);
 PB_TIE(PB_APP_ERR_CANNOT_FLY, PB_FAILSAFE_CANNOT_FLY);
+PB_TIE(PB_APP_ERR_POSITION, PB_FAILSAFE_POSITION);
+PB_TIE(PB_APP_ERR_ALONE, PB_FAILSAFE_ALONE);
+PB_TIE(PB_APP_ERR_GROUND_LOST, PB_APP_NOTE_GROUND_LOST);
+PB_TIE(PB_POS_SYSTEM_MOCAP, PB_POSITIONING_MOCAP);
+PB_TIE(PB_POS_SYSTEM_LIGHTHOUSE, PB_POSITIONING_LIGHTHOUSE);
+PB_TIE(PB_POS_SYSTEM_LOCO, PB_POSITIONING_LOCO);
+PB_TIE(PB_FSM_GROUND_LINK_REQUIRED, PB_GROUND_LINK_REQUIRED);
+PB_TIE(PB_FSM_GROUND_LINK_OPTIONAL, PB_GROUND_LINK_OPTIONAL);
+PB_TIE(PB_POS_LOST, PB_WIRE_POSITION_VERDICT_MAX);
+PB_TIE(PB_LH_MAX_BASE_STATIONS, PB_WIRE_MAX_BASE_STATIONS);
 PB_TIE(PB_APP_ERR_PEER_SILENT, PB_APP_NOTE_PEER_SILENT);
 PB_TIE(PB_APP_ERR_VERSION, PB_APP_NOTE_VERSION);
 #undef PB_TIE
@@ -153,6 +165,7 @@ void pbLinkHandleGround(pbMissionLink_t* link, const uint8_t* data, size_t len, 
     case MAVLINK_MSG_ID_PB_CFG_SAFETY:
     case MAVLINK_MSG_ID_PB_CFG_START:
     case MAVLINK_MSG_ID_PB_CFG_TIMING:
+    case MAVLINK_MSG_ID_PB_CFG_POSITIONING:
       (void)pbWireConfigAddPart(&link->assembly, &msg);
       break;
     case MAVLINK_MSG_ID_PB_CFG_COMMIT: {
@@ -227,6 +240,7 @@ size_t pbLinkEncodeStatus(pbMissionLink_t* link, const pbLinkStatus_t* s, uint8_
   st.beacon_loss = s->beaconLoss;
   st.last_error = s->lastError;
   st.flags = s->flags;
+  st.position = s->position;
   size_t len = 0;
   const int32_t reason = pbWireEncodeStatus(&link->appTx, &st, buf, PB_LINK_MAX_FRAME, &len);
   return finish(reason, len);

@@ -57,6 +57,7 @@ typedef struct {
   uint16_t missionId;
   uint16_t batteryMv;
   uint8_t state, freshPeers, beaconLoss, lastError, flags;
+  uint8_t position;        /**< verdict | why << 2 (PB_STATUS position) */
 } pbLinkStatus_t;
 
 typedef struct {

@@ -146,10 +146,6 @@ def fly(
     """Fly MISSION with real (or virtual) Crazyflies: check, take off, maneuver, land, report."""
     try:
         m = _with_swarm_arena(load_mission(mission), swarm)
-        from .positioning import not_flown_yet
-
-        if (why := not_flown_yet(m)) is not None:
-            raise PreflightError(why)
         drones = resolve_drones(m, swarm)
         spec = resolve_mocap(m, mocap)
         from .config import flight_plan

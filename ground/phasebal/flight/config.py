@@ -54,6 +54,16 @@ class FlightPlan:
     heartbeat_timeout_s: float
     tube_margin: float
     battery_min_v: float
+    positioning: str = "mocap"
+    ground_link: str = "required"
+    std_max_m: float = 0.1
+    health_timeout_s: float = 0.5
+    min_base_stations: int = 2
+
+    @property
+    def onboard_positioning(self) -> bool:
+        """True for Lighthouse and Loco: the drones position themselves, no poses stream."""
+        return self.positioning != "mocap"
 
     @property
     def run_limit_s(self) -> float:
@@ -115,6 +125,7 @@ def flight_plan(mission: Mission) -> FlightPlan:
     """
     check_app_rate(mission)
     f, s = mission.values["flight"], mission.values["safety"]
+    p = mission.values["positioning"]
     maneuver = f["maneuver_s"] if f["maneuver_s"] is not None else mission.sim.duration_s
     return FlightPlan(
         height=f["height_m"],
@@ -134,6 +145,12 @@ def flight_plan(mission: Mission) -> FlightPlan:
         heartbeat_timeout_s=s["heartbeat_timeout_s"],
         tube_margin=s["tube_margin_m"],
         battery_min_v=s["battery_min_v"],
+        positioning=p["system"],
+        ground_link=s["ground_link"],
+        # Keys of the onboard systems only (absent with MoCap): their defaults then.
+        std_max_m=p.get("std_max_m", 0.1),
+        health_timeout_s=p.get("health_timeout_s", 0.5),
+        min_base_stations=p.get("min_base_stations", 2),
     )
 
 
@@ -175,6 +192,11 @@ def mission_configs(mission: Mission, mission_id: int) -> list[MissionConfig]:
             land_s=plan.land_s,
             goto_speed=plan.goto_speed,
             run_limit_s=plan.run_limit_s,
+            positioning=plan.positioning,  # type: ignore[arg-type]
+            ground_link=plan.ground_link,  # type: ignore[arg-type]
+            std_max_m=plan.std_max_m,
+            health_timeout_s=plan.health_timeout_s,
+            min_base_stations=plan.min_base_stations,
         )
         for k, agent in enumerate(mission.agents)
     ]
@@ -212,6 +234,11 @@ def app_settings(mission: Mission, mission_id: int = 1, **overrides: Any) -> App
         land_s=plan.land_s,
         goto_speed=plan.goto_speed,
         run_limit_s=plan.run_limit_s,
+        positioning=plan.positioning,
+        ground_link=plan.ground_link,
+        std_max_m=plan.std_max_m,
+        health_timeout_s=plan.health_timeout_s,
+        min_base_stations=plan.min_base_stations,
         mission_id=mission_id,
     )
     values.update(overrides)

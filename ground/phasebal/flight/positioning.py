@@ -240,20 +240,6 @@ def check_positioning(mission: Any, readings: Sequence[PositioningReading],
     return out
 
 
-def not_flown_yet(mission: Any) -> str | None:
-    """Why this build cannot fly ``mission``'s positioning system, or None.
-
-    The drones' onboard failsafe still watches the MoCap pose age, so a
-    Lighthouse or Loco mission is refused before anything connects.
-    """
-    system = mission.values["positioning"]["system"]
-    if system == "mocap":
-        return None
-    return (f'positioning.system = "{system}": this build of the app still lands without '
-            "MoCap poses (its failsafe watches the pose age), so it flies MoCap missions only; "
-            'remove [positioning] or set system = "mocap"')
-
-
 def describe(problems: Sequence[PositioningProblem]) -> str:
     """One line per problem, for the refusal."""
     return "\n".join(p.line() for p in problems)

@@ -2,7 +2,7 @@
 
 ``decode``/``check`` parse one MAVLink v1 frame with the same reason codes as
 the drone's C decoder (``pbWireDecode``); ``encode``/``Sender`` build frames;
-``config_packets`` splits a :class:`MissionConfig` into the six configuration
+``config_packets`` splits a :class:`MissionConfig` into the seven configuration
 parts plus the CRC-32 commit. Message classes come from the generated module
 :mod:`phasebal.protocol.generated.phasebal` (``python protocol/generate.py``).
 """
@@ -20,9 +20,11 @@ from .wire import (
     AgentFlag,
     Command,
     CurveKind,
+    GroundLink,
     HeadingMode,
     MissionConfig,
     Packet,
+    Positioning,
     Reason,
     Result,
     Role,
@@ -53,9 +55,11 @@ __all__ = [
     "AgentFlag",
     "Command",
     "CurveKind",
+    "GroundLink",
     "HeadingMode",
     "MissionConfig",
     "Packet",
+    "Positioning",
     "Reason",
     "Result",
     "Role",

@@ -49,6 +49,15 @@ HL_DURATION_RANGE_S: tuple[float, float] = (_f32(0.5), _f32(10.0))
 GOTO_SPEED_RANGE: tuple[float, float] = (_f32(0.1), _f32(2.0))
 #: PB_CFG_TIMING run_limit_s range as float32 (pb_wire.h PB_WIRE_RUN_LIMIT_*), s.
 RUN_LIMIT_RANGE_S: tuple[float, float] = (_f32(1.0), _f32(3600.0))
+#: PB_CFG_POSITIONING ranges (pb_wire.h PB_WIRE_POSITION_STD_MAX_MM, _HEALTH_TIMEOUT_MAX_MS,
+#: _MAX_BASE_STATIONS): std. dev. bound (mm), health timeout (ms), base stations.
+POSITION_STD_MAX_MM = 10000
+HEALTH_TIMEOUT_MAX_MS = 60000
+MAX_BASE_STATIONS = 16
+#: PB_STATUS position byte: verdict in bits 0-1 (at most 2), why bits from bit 2.
+POSITION_VERDICT_MASK = 0x03
+POSITION_VERDICT_MAX = 2
+POSITION_WHY_SHIFT = 2
 
 
 def _entries(enum_name: str, prefix: str) -> dict[str, int]:
@@ -78,6 +87,8 @@ Role = _int_enum("Role", "PB_ROLE", "PB_ROLE_")
 CurveKind = _int_enum("CurveKind", "PB_CURVE_KIND", "PB_CURVE_KIND_")
 HeadingMode = _int_enum("HeadingMode", "PB_HEADING_MODE", "PB_HEADING_MODE_")
 AgentFlag = _int_flag("AgentFlag", "PB_AGENT_FLAG", "PB_AGENT_FLAG_")
+Positioning = _int_enum("Positioning", "PB_POSITIONING", "PB_POSITIONING_")
+GroundLink = _int_enum("GroundLink", "PB_GROUND_LINK", "PB_GROUND_LINK_")
 AGENT_FLAG_MASK = int(sum(AgentFlag))
 
 #: Message classes by message name, e.g. ``MESSAGES["PB_BEACON"]``.
@@ -93,6 +104,7 @@ CONFIG_PARTS = (
     "PB_CFG_SAFETY",
     "PB_CFG_START",
     "PB_CFG_TIMING",
+    "PB_CFG_POSITIONING",
 )
 
 
@@ -217,6 +229,16 @@ def _check_fields(name: str, f: Mapping[str, Any], system_id: int) -> tuple[int,
             (f["fresh_peers"] <= MAX_AGENTS, "fresh_peers"),
             (f["beacon_loss"] <= 100, "beacon_loss"),
             (f["flags"] & ~AGENT_FLAG_MASK == 0, "flags"),
+            (f["position"] & POSITION_VERDICT_MASK <= POSITION_VERDICT_MAX, "position"),
+        )
+    if name == "PB_CFG_POSITIONING":
+        return first(
+            (f["std_max_mm"] <= POSITION_STD_MAX_MM, "std_max_mm"),
+            (1 <= f["health_timeout_ms"] <= HEALTH_TIMEOUT_MAX_MS, "health_timeout_ms"),
+            (f["mission_id"] != 0, "mission_id"),
+            (f["system"] < len(Positioning), "system"),
+            (f["ground_link"] < len(GroundLink), "ground_link"),
+            (f["min_base_stations"] <= MAX_BASE_STATIONS, "min_base_stations"),
         )
     floats = {
         "PB_CFG_CURVE": ("a", "b", "center_x", "center_y", "rotation"),
@@ -399,7 +421,11 @@ class MissionConfig:
     ``land_s`` (s, 0.5..10) are the high-level take-off and landing durations,
     ``goto_speed`` (m/s, 0.1..2.0) the go-to-start speed, ``run_limit_s`` (s,
     1..3600) the longest time in RUN, after which the drone lands by itself
-    (PB_CFG_TIMING).
+    (PB_CFG_TIMING). ``positioning`` ("mocap", "lighthouse", "loco"),
+    ``ground_link`` ("required", "optional"), ``std_max_m`` (m, rounded to mm),
+    ``health_timeout_s`` (s, to ms) and ``min_base_stations`` are the
+    positioning part (PB_CFG_POSITIONING); with MoCap the std. dev. bound and
+    the base stations are sent as 0.
     """
 
     mission_id: int
@@ -418,10 +444,15 @@ class MissionConfig:
     land_s: float = 2.5
     goto_speed: float = 0.5
     run_limit_s: float = 600.0
+    positioning: Literal["mocap", "lighthouse", "loco"] = "mocap"
+    ground_link: Literal["required", "optional"] = "required"
+    std_max_m: float = 0.1
+    health_timeout_s: float = 0.5
+    min_base_stations: int = 2
 
 
 def config_parts(cfg: MissionConfig) -> list[tuple[str, dict[str, Any]]]:
-    """The six configuration messages of ``cfg`` (name, fields), in part order."""
+    """The seven configuration messages of ``cfg`` (name, fields), in part order."""
     law, curve = cfg.law, cfg.law.curve
     if cfg.heading_mode.upper() not in HeadingMode.__members__:
         raise WireError(Reason.RANGE, "heading_mode", f"{cfg.heading_mode!r} is not one of "
@@ -431,6 +462,7 @@ def config_parts(cfg: MissionConfig) -> list[tuple[str, dict[str, Any]]]:
                         "limit in effect: resolve the default with core.with_effective_u_max")
     mm = lambda x: int(round(x * 1000.0))  # noqa: E731
     mid = cfg.mission_id
+    onboard = cfg.positioning != "mocap"
     return [
         (
             "PB_CFG_CURVE",
@@ -499,6 +531,17 @@ def config_parts(cfg: MissionConfig) -> list[tuple[str, dict[str, Any]]]:
                 mission_id=mid,
             ),
         ),
+        (
+            "PB_CFG_POSITIONING",
+            dict(
+                std_max_mm=mm(cfg.std_max_m) if onboard else 0,
+                health_timeout_ms=mm(cfg.health_timeout_s),
+                mission_id=mid,
+                system=int(Positioning[cfg.positioning.upper()]),
+                ground_link=int(GroundLink[cfg.ground_link.upper()]),
+                min_base_stations=cfg.min_base_stations if cfg.positioning == "lighthouse" else 0,
+            ),
+        ),
     ]
 
 
@@ -514,7 +557,7 @@ def config_crc(parts: Sequence[tuple[str, Mapping[str, Any]]]) -> int:
 
 
 def config_packets(cfg: MissionConfig, sender: Sender) -> list[bytes]:
-    """The frames that upload ``cfg``: six parts, then the commit with their CRC-32."""
+    """The frames that upload ``cfg``: seven parts, then the commit with their CRC-32."""
     parts = config_parts(cfg)
     frames = [sender.encode(name, **f) for name, f in parts]
     frames.append(

@@ -109,13 +109,13 @@ class VirtualSwarm:
         law, starts, names = swarm_layout(mission, count)
         if seed is None:
             seed = int(getattr(getattr(mission, "sim", None), "seed", 0) or 0)
+        values = getattr(mission, "values", {}) or {}
+        system = values.get("positioning", {}).get("system", "mocap")
         if settings is None:
-            values = getattr(mission, "values", {}) or {}
-            settings = AppSettings(heading_mode=values.get("law", {}).get("heading_mode", "yaw"))
+            settings = AppSettings(heading_mode=values.get("law", {}).get("heading_mode", "yaw"),
+                                   positioning=system)
         if positioning is None:
-            values = getattr(mission, "values", {}) or {}
-            positioning = PositioningSettings(
-                values.get("positioning", {}).get("system", "mocap"))
+            positioning = PositioningSettings(settings.positioning)
         self.mocap_mode = mocap
         self.sim = SwarmSim(law, starts, names=names, settings=settings, mocap=mocap_settings,
                             p2p=p2p, model=model, seed=seed, mocap_mode=mocap,

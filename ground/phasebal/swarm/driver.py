@@ -75,6 +75,9 @@ class AppSettings:
     battery in V. ``takeoff_s``, ``land_s`` (s) and ``goto_speed`` (m/s) are the
     high-level commander timing the app flies, ``run_limit_s`` (s) the longest
     time in RUN before the drone lands by itself (PB_CFG_TIMING).
+    ``positioning`` ("mocap", "lighthouse", "loco"), ``ground_link``
+    ("required", "optional"), ``std_max_m`` (m), ``health_timeout_s`` (s) and
+    ``min_base_stations`` are the mission's positioning part (PB_CFG_POSITIONING).
     """
 
     height: float = 0.6
@@ -90,6 +93,11 @@ class AppSettings:
     land_s: float = 2.5
     goto_speed: float = 0.5
     run_limit_s: float = 600.0
+    positioning: str = "mocap"
+    ground_link: str = "required"
+    std_max_m: float = 0.1
+    health_timeout_s: float = 0.5
+    min_base_stations: int = 2
     mission_id: int = 1
 
 
@@ -252,7 +260,12 @@ class SwarmSim:
             d.place(px, py, 0.0, float(self.rng.uniform(-math.pi, math.pi)))
             self.drones.append(d)
         self.boot = [d.tick for d in self.drones]
-        self.positioning = positioning or PositioningSettings()
+        if positioning is None:
+            positioning = PositioningSettings(self.settings.positioning)
+        elif positioning.system != self.settings.positioning:
+            raise ValueError(f"the room is {positioning.system!r} but the drones are configured "
+                             f"for {self.settings.positioning!r} (AppSettings.positioning)")
+        self.positioning = positioning
         if self.positioning.onboard and not (self.positioning.base_stations
                                              or self.positioning.anchors):
             # A system without a room: base stations / anchors around the arena.
@@ -306,6 +319,11 @@ class SwarmSim:
             land_s=s.land_s,
             goto_speed=s.goto_speed,
             run_limit_s=s.run_limit_s,
+            positioning=s.positioning,  # type: ignore[arg-type]
+            ground_link=s.ground_link,  # type: ignore[arg-type]
+            std_max_m=s.std_max_m,
+            health_timeout_s=s.health_timeout_s,
+            min_base_stations=s.min_base_stations,
         )
 
     def send(self, k: int, frame: bytes) -> None:
@@ -474,6 +492,26 @@ class SwarmSim:
             self.advance(20)
         return predicate(self.states())
 
+    def positions(self) -> list[tuple[int, int, float]]:
+        """Each drone's position source now: (verdict 0 OK / 1 HOLD / 2 LOST, why bits, std m).
+
+        From the app's logs ``phasebal.pos`` (verdict | why << 2) and
+        ``phasebal.posStd`` (NaN with MoCap); position_source.h names the bits.
+        """
+        out = []
+        for d in self.drones:
+            pos = int(d.log_get("phasebal.pos"))
+            out.append((pos & 0x03, pos >> 2, float(d.log_get("phasebal.posStd"))))
+        return out
+
+    def wait_positioning(self, timeout_s: float) -> bool:
+        """Advance until every configured drone's position is OK and healthy (the ground's
+        preflight waits the same way); True at once with MoCap (its poses come later)."""
+        if not self.positioning.onboard:
+            return True
+        return self.wait_for(lambda _: all(v == 0 and why == 0 for v, why, _s in self.positions()),
+                             timeout_s)
+
     def last_error(self, k: int) -> int:
         """Onboard last error code of agent k (log phasebal.lastErr)."""
         return int(self.drones[k].log_get("phasebal.lastErr"))
@@ -499,6 +537,8 @@ class SwarmSim:
                 f"events {self.events[-self.n :]}"
             )
         s = self.settings
+        if not self.wait_positioning(5.0):
+            raise RuntimeError(f"the drones' positioning is not ready: {self.positions()}")
         self.command(Command.TAKEOFF)
         self.wait_for(lambda st: all(x == "HOVER" for x in st), max(8.0, s.takeoff_s + 6.0))
         self.command(Command.GO_TO_START)

@@ -98,8 +98,9 @@ def default_room(system: str, arena_min: Sequence[float], arena_max: Sequence[fl
 
     Lighthouse: two base stations 0.5 m outside two opposite top corners, at
     2.5 m or the arena's top (whichever is higher), all geometry and
-    calibration stored. Loco: eight anchors at the corners of the box (the
-    TDoA layout Bitcraze recommends), the floor ones at z = 0.1 m.
+    calibration stored. Loco: eight anchors at the corners of the box, on the
+    floor (z = 0.1 m) and at the top (2 m or the arena's top), ids alternating
+    floor and top around the room.
     """
     lo, hi = list(map(float, arena_min)), list(map(float, arena_max))
     if system == "lighthouse":
@@ -108,8 +109,11 @@ def default_room(system: str, arena_min: Sequence[float], arena_max: Sequence[fl
             BaseStation(lo[0] - 0.5, lo[1] - 0.5, top), BaseStation(hi[0] + 0.5, hi[1] + 0.5, top)))
     if system == "loco":
         floor, top = max(lo[2], 0.1), max(hi[2], 2.0)
-        corners = tuple(Anchor(x, y, z) for z in (floor, top) for x, y in (
-            (lo[0], lo[1]), (hi[0], lo[1]), (hi[0], hi[1]), (lo[0], hi[1])))
+        # Ids alternate floor and ceiling around the room, so that each TDoA 2 pair
+        # (consecutive ids) also measures height.
+        corners = tuple(Anchor(x, y, floor if k % 2 == 0 else top) for k, (x, y) in enumerate((
+            (lo[0], lo[1]), (lo[0], lo[1]), (hi[0], lo[1]), (hi[0], lo[1]),
+            (hi[0], hi[1]), (hi[0], hi[1]), (lo[0], hi[1]), (lo[0], hi[1]))))
         return PositioningSettings("loco", anchors=corners, loco_mode=loco_mode)
     return PositioningSettings(system)
 

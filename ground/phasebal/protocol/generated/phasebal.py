@@ -361,10 +361,10 @@ enums: Dict[str, Enum] = {}
 # PB_PROTOCOL
 enums["PB_PROTOCOL"] = Enum()
 enums["PB_PROTOCOL"].bitmask = False
-PB_PROTOCOL_VERSION = 3
-enums["PB_PROTOCOL"][3] = EnumEntry("PB_PROTOCOL_VERSION", """Version of this definition; drone and ground must agree. v2 added PB_CFG_TIMING; v3 the run limit, the beacon's sender rule, the app's error codes and the app's state names.""")
-PB_PROTOCOL_ENUM_END = 4
-enums["PB_PROTOCOL"][4] = EnumEntry("PB_PROTOCOL_ENUM_END", """""")
+PB_PROTOCOL_VERSION = 4
+enums["PB_PROTOCOL"][4] = EnumEntry("PB_PROTOCOL_VERSION", """Version of this definition; drone and ground must agree. v2 added PB_CFG_TIMING; v3 the run limit, the beacon's sender rule, the app's error codes and the app's state names; v4 the positioning part (Lighthouse, Loco) and the ground-link policy, the position byte of PB_STATUS.""")
+PB_PROTOCOL_ENUM_END = 5
+enums["PB_PROTOCOL"][5] = EnumEntry("PB_PROTOCOL_ENUM_END", """""")
 
 # PB_ROLE
 enums["PB_ROLE"] = Enum()
@@ -411,8 +411,10 @@ PB_AGENT_FLAG_MOCAP_FRESH = 4
 enums["PB_AGENT_FLAG"][4] = EnumEntry("PB_AGENT_FLAG_MOCAP_FRESH", """Last MoCap pose younger than the MoCap timeout.""")
 PB_AGENT_FLAG_BATTERY_LOW = 8
 enums["PB_AGENT_FLAG"][8] = EnumEntry("PB_AGENT_FLAG_BATTERY_LOW", """Battery below the mission threshold.""")
-PB_AGENT_FLAG_ENUM_END = 9
-enums["PB_AGENT_FLAG"][9] = EnumEntry("PB_AGENT_FLAG_ENUM_END", """""")
+PB_AGENT_FLAG_POSITION_OK = 16
+enums["PB_AGENT_FLAG"][16] = EnumEntry("PB_AGENT_FLAG_POSITION_OK", """The position source's verdict is OK (any positioning system; since v4).""")
+PB_AGENT_FLAG_ENUM_END = 17
+enums["PB_AGENT_FLAG"][17] = EnumEntry("PB_AGENT_FLAG_ENUM_END", """""")
 
 # PB_CMD
 enums["PB_CMD"] = Enum()
@@ -533,8 +535,10 @@ PB_APP_CHECK_LIMITS = 71
 enums["PB_APP_CHECK"][71] = EnumEntry("PB_APP_CHECK_LIMITS", """A timeout, margin, battery or time limit not finite or not positive.""")
 PB_APP_CHECK_LAG = 72
 enums["PB_APP_CHECK"][72] = EnumEntry("PB_APP_CHECK_LAG", """phasebal.velLag or phasebal.yawLag outside [0, 1] s (a stored value from before the check): write a valid value.""")
-PB_APP_CHECK_ENUM_END = 73
-enums["PB_APP_CHECK"][73] = EnumEntry("PB_APP_CHECK_ENUM_END", """""")
+PB_APP_CHECK_POSITIONING = 73
+enums["PB_APP_CHECK"][73] = EnumEntry("PB_APP_CHECK_POSITIONING", """positioning.*: system or ground link unknown, std_max_m not in (0, 10] m, health_timeout_s not in (0, 60] s, or min_base_stations not 1..16 (Lighthouse).""")
+PB_APP_CHECK_ENUM_END = 74
+enums["PB_APP_CHECK"][74] = EnumEntry("PB_APP_CHECK_ENUM_END", """""")
 
 # PB_FAILSAFE
 enums["PB_FAILSAFE"] = Enum()
@@ -563,8 +567,12 @@ PB_FAILSAFE_SETPOINT = 92
 enums["PB_FAILSAFE"][92] = EnumEntry("PB_FAILSAFE_SETPOINT", """A setpoint was not finite or out of range: it is not sent; lands from the last good one.""")
 PB_FAILSAFE_CANNOT_FLY = 93
 enums["PB_FAILSAFE"][93] = EnumEntry("PB_FAILSAFE_CANNOT_FLY", """The supervisor does not let the drone fly (locked, crashed, not armed): motors stopped by the firmware; refuses take-off.""")
-PB_FAILSAFE_ENUM_END = 94
-enums["PB_FAILSAFE"][94] = EnumEntry("PB_FAILSAFE_ENUM_END", """""")
+PB_FAILSAFE_POSITION = 94
+enums["PB_FAILSAFE"][94] = EnumEntry("PB_FAILSAFE_POSITION", """Lighthouse or Loco position lost: the estimator's position std. dev. above twice positioning.std_max_m, or the system's health bad for twice positioning.health_timeout_s (in RUN first a hover hold): lands. Also refuses take-off while the position is not ready.""")
+PB_FAILSAFE_ALONE = 95
+enums["PB_FAILSAFE"][95] = EnumEntry("PB_FAILSAFE_ALONE", """With safety.ground_link = optional, in RUN without the ground and a peer silent: nobody watches and the swarm is no longer whole: lands.""")
+PB_FAILSAFE_ENUM_END = 96
+enums["PB_FAILSAFE"][96] = EnumEntry("PB_FAILSAFE_ENUM_END", """""")
 
 # PB_APP_NOTE
 enums["PB_APP_NOTE"] = Enum()
@@ -573,8 +581,10 @@ PB_APP_NOTE_PEER_SILENT = 86
 enums["PB_APP_NOTE"][86] = EnumEntry("PB_APP_NOTE_PEER_SILENT", """A peer fell silent: it leaves the coupling sum after law.peer_timeout_s; the drone keeps flying its curve.""")
 PB_APP_NOTE_VERSION = 88
 enums["PB_APP_NOTE"][88] = EnumEntry("PB_APP_NOTE_VERSION", """A message of another protocol version was refused.""")
-PB_APP_NOTE_ENUM_END = 89
-enums["PB_APP_NOTE"][89] = EnumEntry("PB_APP_NOTE_ENUM_END", """""")
+PB_APP_NOTE_GROUND_LOST = 96
+enums["PB_APP_NOTE"][96] = EnumEntry("PB_APP_NOTE_GROUND_LOST", """With safety.ground_link = optional, the ground heartbeat was lost in RUN: the drone flies on while its position, its peers and its run limit allow.""")
+PB_APP_NOTE_ENUM_END = 97
+enums["PB_APP_NOTE"][97] = EnumEntry("PB_APP_NOTE_ENUM_END", """""")
 
 # PB_WIRE_REASON
 enums["PB_WIRE_REASON"] = Enum()
@@ -612,6 +622,28 @@ enums["PB_CURVE_KIND"][1] = EnumEntry("PB_CURVE_KIND_ELLIPSE", """Ellipse with s
 PB_CURVE_KIND_ENUM_END = 2
 enums["PB_CURVE_KIND"][2] = EnumEntry("PB_CURVE_KIND_ENUM_END", """""")
 
+# PB_POSITIONING
+enums["PB_POSITIONING"] = Enum()
+enums["PB_POSITIONING"].bitmask = False
+PB_POSITIONING_MOCAP = 0
+enums["PB_POSITIONING"][0] = EnumEntry("PB_POSITIONING_MOCAP", """External poses from motion capture, streamed by the ground.""")
+PB_POSITIONING_LIGHTHOUSE = 1
+enums["PB_POSITIONING"][1] = EnumEntry("PB_POSITIONING_LIGHTHOUSE", """Lighthouse deck and base stations: estimated onboard.""")
+PB_POSITIONING_LOCO = 2
+enums["PB_POSITIONING"][2] = EnumEntry("PB_POSITIONING_LOCO", """Loco deck and UWB anchors: estimated onboard.""")
+PB_POSITIONING_ENUM_END = 3
+enums["PB_POSITIONING"][3] = EnumEntry("PB_POSITIONING_ENUM_END", """""")
+
+# PB_GROUND_LINK
+enums["PB_GROUND_LINK"] = Enum()
+enums["PB_GROUND_LINK"].bitmask = False
+PB_GROUND_LINK_REQUIRED = 0
+enums["PB_GROUND_LINK"][0] = EnumEntry("PB_GROUND_LINK_REQUIRED", """Land (PB_FAILSAFE_HEARTBEAT).""")
+PB_GROUND_LINK_OPTIONAL = 1
+enums["PB_GROUND_LINK"][1] = EnumEntry("PB_GROUND_LINK_OPTIONAL", """In RUN fly on while position, peers and run limit allow; elsewhere land.""")
+PB_GROUND_LINK_ENUM_END = 2
+enums["PB_GROUND_LINK"][2] = EnumEntry("PB_GROUND_LINK_ENUM_END", """""")
+
 # PB_HEADING_MODE
 enums["PB_HEADING_MODE"] = Enum()
 enums["PB_HEADING_MODE"].bitmask = False
@@ -636,6 +668,7 @@ MAVLINK_MSG_ID_PB_CFG_FLIGHT = 12
 MAVLINK_MSG_ID_PB_CFG_SAFETY = 13
 MAVLINK_MSG_ID_PB_CFG_START = 14
 MAVLINK_MSG_ID_PB_CFG_TIMING = 17
+MAVLINK_MSG_ID_PB_CFG_POSITIONING = 18
 MAVLINK_MSG_ID_PB_CFG_COMMIT = 15
 MAVLINK_MSG_ID_PB_CONFIG_ACK = 16
 
@@ -819,22 +852,22 @@ class MAVLink_pb_status_message(MAVLink_message):
 
     id = MAVLINK_MSG_ID_PB_STATUS
     msgname = "PB_STATUS"
-    fieldnames = ["curve_phase", "u", "e_norm", "mission_id", "battery_mv", "state", "fresh_peers", "beacon_loss", "last_error", "flags"]
-    ordered_fieldnames = ["curve_phase", "u", "e_norm", "mission_id", "battery_mv", "state", "fresh_peers", "beacon_loss", "last_error", "flags"]
-    fieldtypes = ["float", "float", "float", "uint16_t", "uint16_t", "uint8_t", "uint8_t", "uint8_t", "uint8_t", "uint8_t"]
+    fieldnames = ["curve_phase", "u", "e_norm", "mission_id", "battery_mv", "state", "fresh_peers", "beacon_loss", "last_error", "flags", "position"]
+    ordered_fieldnames = ["curve_phase", "u", "e_norm", "mission_id", "battery_mv", "state", "fresh_peers", "beacon_loss", "last_error", "flags", "position"]
+    fieldtypes = ["float", "float", "float", "uint16_t", "uint16_t", "uint8_t", "uint8_t", "uint8_t", "uint8_t", "uint8_t", "uint8_t"]
     fielddisplays_by_name: Dict[str, str] = {"flags": "bitmask"}
     fieldenums_by_name: Dict[str, str] = {"state": "PB_STATE", "flags": "PB_AGENT_FLAG"}
     fieldunits_by_name: Dict[str, str] = {"curve_phase": "rad", "u": "rad/s", "e_norm": "m", "battery_mv": "mV", "beacon_loss": "%"}
-    native_format = bytearray(b"<fffHHBBBBB")
-    orders = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9]
-    lengths = [1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
-    array_lengths = [0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
-    crc_extra = 219
-    unpacker = struct.Struct("<fffHHBBBBB")
+    native_format = bytearray(b"<fffHHBBBBBB")
+    orders = [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
+    lengths = [1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1]
+    array_lengths = [0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0]
+    crc_extra = 136
+    unpacker = struct.Struct("<fffHHBBBBBB")
     instance_field = None
     instance_offset = -1
 
-    def __init__(self, curve_phase: float, u: float, e_norm: float, mission_id: int, battery_mv: int, state: int, fresh_peers: int, beacon_loss: int, last_error: int, flags: int):
+    def __init__(self, curve_phase: float, u: float, e_norm: float, mission_id: int, battery_mv: int, state: int, fresh_peers: int, beacon_loss: int, last_error: int, flags: int, position: int):
         MAVLink_message.__init__(self, MAVLink_pb_status_message.id, MAVLink_pb_status_message.msgname)
         self._fieldnames = MAVLink_pb_status_message.fieldnames
         self._instance_field = MAVLink_pb_status_message.instance_field
@@ -849,9 +882,10 @@ class MAVLink_pb_status_message(MAVLink_message):
         self.beacon_loss = beacon_loss
         self.last_error = last_error
         self.flags = flags
+        self.position = position
 
     def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
-        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.curve_phase, self.u, self.e_norm, self.mission_id, self.battery_mv, self.state, self.fresh_peers, self.beacon_loss, self.last_error, self.flags), force_mavlink1=force_mavlink1)
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.curve_phase, self.u, self.e_norm, self.mission_id, self.battery_mv, self.state, self.fresh_peers, self.beacon_loss, self.last_error, self.flags, self.position), force_mavlink1=force_mavlink1)
 
 
 # Define name on the class for backwards compatibility (it is now msgname).
@@ -861,7 +895,7 @@ setattr(MAVLink_pb_status_message, "name", mavlink_msg_deprecated_name_property(
 
 class MAVLink_pb_cfg_curve_message(MAVLink_message):
     """
-    Mission configuration part 1/6: curve geometry.
+    Mission configuration part 1/7: curve geometry.
     """
 
     id = MAVLINK_MSG_ID_PB_CFG_CURVE
@@ -904,7 +938,7 @@ setattr(MAVLink_pb_cfg_curve_message, "name", mavlink_msg_deprecated_name_proper
 
 class MAVLink_pb_cfg_law_message(MAVLink_message):
     """
-    Mission configuration part 2/6: law gains.
+    Mission configuration part 2/7: law gains.
     """
 
     id = MAVLINK_MSG_ID_PB_CFG_LAW
@@ -947,7 +981,7 @@ setattr(MAVLink_pb_cfg_law_message, "name", mavlink_msg_deprecated_name_property
 
 class MAVLink_pb_cfg_flight_message(MAVLink_message):
     """
-    Mission configuration part 3/6: rates, swarm and modes.
+    Mission configuration part 3/7: rates, swarm and modes.
     """
 
     id = MAVLINK_MSG_ID_PB_CFG_FLIGHT
@@ -995,7 +1029,7 @@ setattr(MAVLink_pb_cfg_flight_message, "name", mavlink_msg_deprecated_name_prope
 
 class MAVLink_pb_cfg_safety_message(MAVLink_message):
     """
-    Mission configuration part 4/6: safety limits (integers: mm, ms,
+    Mission configuration part 4/7: safety limits (integers: mm, ms,
     mV).
     """
 
@@ -1044,7 +1078,7 @@ setattr(MAVLink_pb_cfg_safety_message, "name", mavlink_msg_deprecated_name_prope
 
 class MAVLink_pb_cfg_start_message(MAVLink_message):
     """
-    Mission configuration part 5/6: this agent's start pose.
+    Mission configuration part 5/7: this agent's start pose.
     """
 
     id = MAVLINK_MSG_ID_PB_CFG_START
@@ -1085,7 +1119,7 @@ setattr(MAVLink_pb_cfg_start_message, "name", mavlink_msg_deprecated_name_proper
 
 class MAVLink_pb_cfg_timing_message(MAVLink_message):
     """
-    Mission configuration part 6/6 (since v2; run_limit_s since v3):
+    Mission configuration part 6/7 (since v2; run_limit_s since v3):
     high-level commander durations and speed, and the longest time in
     RUN.
     """
@@ -1125,6 +1159,50 @@ class MAVLink_pb_cfg_timing_message(MAVLink_message):
 # Define name on the class for backwards compatibility (it is now msgname).
 # Done with setattr to hide the class variable from mypy.
 setattr(MAVLink_pb_cfg_timing_message, "name", mavlink_msg_deprecated_name_property())
+
+
+class MAVLink_pb_cfg_positioning_message(MAVLink_message):
+    """
+    Mission configuration part 7/7 (since v4): positioning system, its
+    failsafe bounds and the ground-link policy.
+    """
+
+    id = MAVLINK_MSG_ID_PB_CFG_POSITIONING
+    msgname = "PB_CFG_POSITIONING"
+    fieldnames = ["std_max_mm", "health_timeout_ms", "mission_id", "system", "ground_link", "min_base_stations"]
+    ordered_fieldnames = ["std_max_mm", "health_timeout_ms", "mission_id", "system", "ground_link", "min_base_stations"]
+    fieldtypes = ["uint16_t", "uint16_t", "uint16_t", "uint8_t", "uint8_t", "uint8_t"]
+    fielddisplays_by_name: Dict[str, str] = {}
+    fieldenums_by_name: Dict[str, str] = {"system": "PB_POSITIONING", "ground_link": "PB_GROUND_LINK"}
+    fieldunits_by_name: Dict[str, str] = {"std_max_mm": "mm", "health_timeout_ms": "ms"}
+    native_format = bytearray(b"<HHHBBB")
+    orders = [0, 1, 2, 3, 4, 5]
+    lengths = [1, 1, 1, 1, 1, 1]
+    array_lengths = [0, 0, 0, 0, 0, 0]
+    crc_extra = 246
+    unpacker = struct.Struct("<HHHBBB")
+    instance_field = None
+    instance_offset = -1
+
+    def __init__(self, std_max_mm: int, health_timeout_ms: int, mission_id: int, system: int, ground_link: int, min_base_stations: int):
+        MAVLink_message.__init__(self, MAVLink_pb_cfg_positioning_message.id, MAVLink_pb_cfg_positioning_message.msgname)
+        self._fieldnames = MAVLink_pb_cfg_positioning_message.fieldnames
+        self._instance_field = MAVLink_pb_cfg_positioning_message.instance_field
+        self._instance_offset = MAVLink_pb_cfg_positioning_message.instance_offset
+        self.std_max_mm = std_max_mm
+        self.health_timeout_ms = health_timeout_ms
+        self.mission_id = mission_id
+        self.system = system
+        self.ground_link = ground_link
+        self.min_base_stations = min_base_stations
+
+    def pack(self, mav: "MAVLink", force_mavlink1: bool = False) -> bytes:
+        return self._pack(mav, self.crc_extra, self.unpacker.pack(self.std_max_mm, self.health_timeout_ms, self.mission_id, self.system, self.ground_link, self.min_base_stations), force_mavlink1=force_mavlink1)
+
+
+# Define name on the class for backwards compatibility (it is now msgname).
+# Done with setattr to hide the class variable from mypy.
+setattr(MAVLink_pb_cfg_positioning_message, "name", mavlink_msg_deprecated_name_property())
 
 
 class MAVLink_pb_cfg_commit_message(MAVLink_message):
@@ -1220,6 +1298,7 @@ mavlink_map: Dict[int, Type[MAVLink_message]] = {
     MAVLINK_MSG_ID_PB_CFG_SAFETY: MAVLink_pb_cfg_safety_message,
     MAVLINK_MSG_ID_PB_CFG_START: MAVLink_pb_cfg_start_message,
     MAVLINK_MSG_ID_PB_CFG_TIMING: MAVLink_pb_cfg_timing_message,
+    MAVLINK_MSG_ID_PB_CFG_POSITIONING: MAVLink_pb_cfg_positioning_message,
     MAVLINK_MSG_ID_PB_CFG_COMMIT: MAVLink_pb_cfg_commit_message,
     MAVLINK_MSG_ID_PB_CONFIG_ACK: MAVLink_pb_config_ack_message,
 }
@@ -1732,7 +1811,7 @@ class MAVLink(object):
         """
         self.send(self.pb_command_ack_encode(mission_id, command, result, detail, state, command_seq), force_mavlink1=force_mavlink1)
 
-    def pb_status_encode(self, curve_phase: float, u: float, e_norm: float, mission_id: int, battery_mv: int, state: int, fresh_peers: int, beacon_loss: int, last_error: int, flags: int) -> MAVLink_pb_status_message:
+    def pb_status_encode(self, curve_phase: float, u: float, e_norm: float, mission_id: int, battery_mv: int, state: int, fresh_peers: int, beacon_loss: int, last_error: int, flags: int, position: int) -> MAVLink_pb_status_message:
         """
         Drone to ground telemetry, a few Hz.
 
@@ -1746,11 +1825,12 @@ class MAVLink(object):
         beacon_loss               : Beacons lost over the last second, 0..100. [%] (type:uint8_t)
         last_error                : Last error code: PB_LAW_STATUS, PB_APP_CHECK, PB_FAILSAFE or PB_APP_NOTE; 0 if none. (type:uint8_t)
         flags                     : Condition bits. (type:uint8_t, values:PB_AGENT_FLAG)
+        position                  : Position source (since v4): bits 0-1 the verdict (0 OK, 1 HOLD, 2 LOST), bits 2-7 why it is not OK (position_source.h PB_POS_WHY_* shifted left by 2). (type:uint8_t)
 
         """
-        return MAVLink_pb_status_message(curve_phase, u, e_norm, mission_id, battery_mv, state, fresh_peers, beacon_loss, last_error, flags)
+        return MAVLink_pb_status_message(curve_phase, u, e_norm, mission_id, battery_mv, state, fresh_peers, beacon_loss, last_error, flags, position)
 
-    def pb_status_send(self, curve_phase: float, u: float, e_norm: float, mission_id: int, battery_mv: int, state: int, fresh_peers: int, beacon_loss: int, last_error: int, flags: int, force_mavlink1: bool = False) -> None:
+    def pb_status_send(self, curve_phase: float, u: float, e_norm: float, mission_id: int, battery_mv: int, state: int, fresh_peers: int, beacon_loss: int, last_error: int, flags: int, position: int, force_mavlink1: bool = False) -> None:
         """
         Drone to ground telemetry, a few Hz.
 
@@ -1764,13 +1844,14 @@ class MAVLink(object):
         beacon_loss               : Beacons lost over the last second, 0..100. [%] (type:uint8_t)
         last_error                : Last error code: PB_LAW_STATUS, PB_APP_CHECK, PB_FAILSAFE or PB_APP_NOTE; 0 if none. (type:uint8_t)
         flags                     : Condition bits. (type:uint8_t, values:PB_AGENT_FLAG)
+        position                  : Position source (since v4): bits 0-1 the verdict (0 OK, 1 HOLD, 2 LOST), bits 2-7 why it is not OK (position_source.h PB_POS_WHY_* shifted left by 2). (type:uint8_t)
 
         """
-        self.send(self.pb_status_encode(curve_phase, u, e_norm, mission_id, battery_mv, state, fresh_peers, beacon_loss, last_error, flags), force_mavlink1=force_mavlink1)
+        self.send(self.pb_status_encode(curve_phase, u, e_norm, mission_id, battery_mv, state, fresh_peers, beacon_loss, last_error, flags, position), force_mavlink1=force_mavlink1)
 
     def pb_cfg_curve_encode(self, a: float, b: float, center_x: float, center_y: float, rotation: float, mission_id: int) -> MAVLink_pb_cfg_curve_message:
         """
-        Mission configuration part 1/6: curve geometry.
+        Mission configuration part 1/7: curve geometry.
 
         a                         : Semi-axis along the curve's x axis (circle: radius). [m] (type:float)
         b                         : Semi-axis along the curve's y axis (circle: = a). [m] (type:float)
@@ -1784,7 +1865,7 @@ class MAVLink(object):
 
     def pb_cfg_curve_send(self, a: float, b: float, center_x: float, center_y: float, rotation: float, mission_id: int, force_mavlink1: bool = False) -> None:
         """
-        Mission configuration part 1/6: curve geometry.
+        Mission configuration part 1/7: curve geometry.
 
         a                         : Semi-axis along the curve's x axis (circle: radius). [m] (type:float)
         b                         : Semi-axis along the curve's y axis (circle: = a). [m] (type:float)
@@ -1798,7 +1879,7 @@ class MAVLink(object):
 
     def pb_cfg_law_encode(self, kc: float, k: float, delta: float, speed: float, u_max: float, mission_id: int) -> MAVLink_pb_cfg_law_message:
         """
-        Mission configuration part 2/6: law gains.
+        Mission configuration part 2/7: law gains.
 
         kc                        : Barrier gain Kc. [m] (type:float)
         k                         : Phase coupling gain K (> 0 balances, < 0 synchronises). (type:float)
@@ -1812,7 +1893,7 @@ class MAVLink(object):
 
     def pb_cfg_law_send(self, kc: float, k: float, delta: float, speed: float, u_max: float, mission_id: int, force_mavlink1: bool = False) -> None:
         """
-        Mission configuration part 2/6: law gains.
+        Mission configuration part 2/7: law gains.
 
         kc                        : Barrier gain Kc. [m] (type:float)
         k                         : Phase coupling gain K (> 0 balances, < 0 synchronises). (type:float)
@@ -1826,7 +1907,7 @@ class MAVLink(object):
 
     def pb_cfg_flight_encode(self, height: float, rate_hz: float, peer_timeout_s: float, mission_id: int, curve_kind: int, direction: int, n_agents: int, agent_index: int, harmonics: int, heading_mode: int, sampled_correction: int) -> MAVLink_pb_cfg_flight_message:
         """
-        Mission configuration part 3/6: rates, swarm and modes.
+        Mission configuration part 3/7: rates, swarm and modes.
 
         height                    : Flight height. [m] (type:float)
         rate_hz                   : Control rate. [Hz] (type:float)
@@ -1845,7 +1926,7 @@ class MAVLink(object):
 
     def pb_cfg_flight_send(self, height: float, rate_hz: float, peer_timeout_s: float, mission_id: int, curve_kind: int, direction: int, n_agents: int, agent_index: int, harmonics: int, heading_mode: int, sampled_correction: int, force_mavlink1: bool = False) -> None:
         """
-        Mission configuration part 3/6: rates, swarm and modes.
+        Mission configuration part 3/7: rates, swarm and modes.
 
         height                    : Flight height. [m] (type:float)
         rate_hz                   : Control rate. [Hz] (type:float)
@@ -1864,7 +1945,7 @@ class MAVLink(object):
 
     def pb_cfg_safety_encode(self, arena_min_x: int, arena_min_y: int, arena_min_z: int, arena_max_x: int, arena_max_y: int, arena_max_z: int, mission_id: int, mocap_timeout_ms: int, heartbeat_timeout_ms: int, tube_margin_mm: int, battery_min_mv: int) -> MAVLink_pb_cfg_safety_message:
         """
-        Mission configuration part 4/6: safety limits (integers: mm, ms, mV).
+        Mission configuration part 4/7: safety limits (integers: mm, ms, mV).
 
         arena_min_x               : Arena box minimum, world frame. [mm] (type:int16_t)
         arena_min_y               : Arena box minimum. [mm] (type:int16_t)
@@ -1883,7 +1964,7 @@ class MAVLink(object):
 
     def pb_cfg_safety_send(self, arena_min_x: int, arena_min_y: int, arena_min_z: int, arena_max_x: int, arena_max_y: int, arena_max_z: int, mission_id: int, mocap_timeout_ms: int, heartbeat_timeout_ms: int, tube_margin_mm: int, battery_min_mv: int, force_mavlink1: bool = False) -> None:
         """
-        Mission configuration part 4/6: safety limits (integers: mm, ms, mV).
+        Mission configuration part 4/7: safety limits (integers: mm, ms, mV).
 
         arena_min_x               : Arena box minimum, world frame. [mm] (type:int16_t)
         arena_min_y               : Arena box minimum. [mm] (type:int16_t)
@@ -1902,7 +1983,7 @@ class MAVLink(object):
 
     def pb_cfg_start_encode(self, start_x: float, start_y: float, start_heading: float, mission_id: int) -> MAVLink_pb_cfg_start_message:
         """
-        Mission configuration part 5/6: this agent's start pose.
+        Mission configuration part 5/7: this agent's start pose.
 
         start_x                   : Start position, world frame. [m] (type:float)
         start_y                   : Start position, world frame. [m] (type:float)
@@ -1914,7 +1995,7 @@ class MAVLink(object):
 
     def pb_cfg_start_send(self, start_x: float, start_y: float, start_heading: float, mission_id: int, force_mavlink1: bool = False) -> None:
         """
-        Mission configuration part 5/6: this agent's start pose.
+        Mission configuration part 5/7: this agent's start pose.
 
         start_x                   : Start position, world frame. [m] (type:float)
         start_y                   : Start position, world frame. [m] (type:float)
@@ -1926,7 +2007,7 @@ class MAVLink(object):
 
     def pb_cfg_timing_encode(self, takeoff_s: float, land_s: float, goto_speed: float, run_limit_s: float, mission_id: int) -> MAVLink_pb_cfg_timing_message:
         """
-        Mission configuration part 6/6 (since v2; run_limit_s since v3): high-
+        Mission configuration part 6/7 (since v2; run_limit_s since v3): high-
         level commander durations and speed, and the longest time in
         RUN.
 
@@ -1941,7 +2022,7 @@ class MAVLink(object):
 
     def pb_cfg_timing_send(self, takeoff_s: float, land_s: float, goto_speed: float, run_limit_s: float, mission_id: int, force_mavlink1: bool = False) -> None:
         """
-        Mission configuration part 6/6 (since v2; run_limit_s since v3): high-
+        Mission configuration part 6/7 (since v2; run_limit_s since v3): high-
         level commander durations and speed, and the longest time in
         RUN.
 
@@ -1954,12 +2035,42 @@ class MAVLink(object):
         """
         self.send(self.pb_cfg_timing_encode(takeoff_s, land_s, goto_speed, run_limit_s, mission_id), force_mavlink1=force_mavlink1)
 
+    def pb_cfg_positioning_encode(self, std_max_mm: int, health_timeout_ms: int, mission_id: int, system: int, ground_link: int, min_base_stations: int) -> MAVLink_pb_cfg_positioning_message:
+        """
+        Mission configuration part 7/7 (since v4): positioning system, its
+        failsafe bounds and the ground-link policy.
+
+        std_max_mm                : Lighthouse/Loco: estimator position std. dev. for a hover hold (twice: landing), 1..10000; 0 with MoCap. [mm] (type:uint16_t)
+        health_timeout_ms         : Lighthouse/Loco: the system's health may be bad this long before a hover hold (twice: landing), 1..60000; with MoCap the MoCap timeout applies. [ms] (type:uint16_t)
+        mission_id                : Mission this part belongs to (nonzero). (type:uint16_t)
+        system                    : Positioning system. (type:uint8_t, values:PB_POSITIONING)
+        ground_link               : Ground-link policy. (type:uint8_t, values:PB_GROUND_LINK)
+        min_base_stations         : Lighthouse: active base stations needed, 1..16; 0 otherwise. (type:uint8_t)
+
+        """
+        return MAVLink_pb_cfg_positioning_message(std_max_mm, health_timeout_ms, mission_id, system, ground_link, min_base_stations)
+
+    def pb_cfg_positioning_send(self, std_max_mm: int, health_timeout_ms: int, mission_id: int, system: int, ground_link: int, min_base_stations: int, force_mavlink1: bool = False) -> None:
+        """
+        Mission configuration part 7/7 (since v4): positioning system, its
+        failsafe bounds and the ground-link policy.
+
+        std_max_mm                : Lighthouse/Loco: estimator position std. dev. for a hover hold (twice: landing), 1..10000; 0 with MoCap. [mm] (type:uint16_t)
+        health_timeout_ms         : Lighthouse/Loco: the system's health may be bad this long before a hover hold (twice: landing), 1..60000; with MoCap the MoCap timeout applies. [ms] (type:uint16_t)
+        mission_id                : Mission this part belongs to (nonzero). (type:uint16_t)
+        system                    : Positioning system. (type:uint8_t, values:PB_POSITIONING)
+        ground_link               : Ground-link policy. (type:uint8_t, values:PB_GROUND_LINK)
+        min_base_stations         : Lighthouse: active base stations needed, 1..16; 0 otherwise. (type:uint8_t)
+
+        """
+        self.send(self.pb_cfg_positioning_encode(std_max_mm, health_timeout_ms, mission_id, system, ground_link, min_base_stations), force_mavlink1=force_mavlink1)
+
     def pb_cfg_commit_encode(self, config_crc: int, mission_id: int) -> MAVLink_pb_cfg_commit_message:
         """
         Use the configuration: every part of mission_id must have arrived and
         their CRC-32 must match. Answered by PB_CONFIG_ACK.
 
-        config_crc                : CRC-32 (zlib) of the six part payloads in part order. (type:uint32_t)
+        config_crc                : CRC-32 (zlib) of the seven part payloads in part order. (type:uint32_t)
         mission_id                : Mission to commit (nonzero). (type:uint16_t)
 
         """
@@ -1970,7 +2081,7 @@ class MAVLink(object):
         Use the configuration: every part of mission_id must have arrived and
         their CRC-32 must match. Answered by PB_CONFIG_ACK.
 
-        config_crc                : CRC-32 (zlib) of the six part payloads in part order. (type:uint32_t)
+        config_crc                : CRC-32 (zlib) of the seven part payloads in part order. (type:uint32_t)
         mission_id                : Mission to commit (nonzero). (type:uint16_t)
 
         """

@@ -7,7 +7,7 @@
 
 
 typedef struct __mavlink_pb_cfg_commit_t {
- uint32_t config_crc; /*<  CRC-32 (zlib) of the six part payloads in part order.*/
+ uint32_t config_crc; /*<  CRC-32 (zlib) of the seven part payloads in part order.*/
  uint16_t mission_id; /*<  Mission to commit (nonzero).*/
 } mavlink_pb_cfg_commit_t;
 
@@ -46,7 +46,7 @@ typedef struct __mavlink_pb_cfg_commit_t {
  * @param component_id ID of this component (e.g. 200 for IMU)
  * @param msg The MAVLink message to compress the data into
  *
- * @param config_crc  CRC-32 (zlib) of the six part payloads in part order.
+ * @param config_crc  CRC-32 (zlib) of the seven part payloads in part order.
  * @param mission_id  Mission to commit (nonzero).
  * @return length of the message in bytes (excluding serial stream start sign)
  */
@@ -78,7 +78,7 @@ static inline uint16_t mavlink_msg_pb_cfg_commit_pack(uint8_t system_id, uint8_t
  * @param status MAVLink status structure
  * @param msg The MAVLink message to compress the data into
  *
- * @param config_crc  CRC-32 (zlib) of the six part payloads in part order.
+ * @param config_crc  CRC-32 (zlib) of the seven part payloads in part order.
  * @param mission_id  Mission to commit (nonzero).
  * @return length of the message in bytes (excluding serial stream start sign)
  */
@@ -113,7 +113,7 @@ static inline uint16_t mavlink_msg_pb_cfg_commit_pack_status(uint8_t system_id, 
  * @param component_id ID of this component (e.g. 200 for IMU)
  * @param chan The MAVLink channel this message will be sent over
  * @param msg The MAVLink message to compress the data into
- * @param config_crc  CRC-32 (zlib) of the six part payloads in part order.
+ * @param config_crc  CRC-32 (zlib) of the seven part payloads in part order.
  * @param mission_id  Mission to commit (nonzero).
  * @return length of the message in bytes (excluding serial stream start sign)
  */
@@ -184,7 +184,7 @@ static inline uint16_t mavlink_msg_pb_cfg_commit_encode_status(uint8_t system_id
  * @brief Send a pb_cfg_commit message
  * @param chan MAVLink channel to send the message
  *
- * @param config_crc  CRC-32 (zlib) of the six part payloads in part order.
+ * @param config_crc  CRC-32 (zlib) of the seven part payloads in part order.
  * @param mission_id  Mission to commit (nonzero).
  */
 #ifdef MAVLINK_USE_CONVENIENCE_FUNCTIONS
@@ -254,7 +254,7 @@ static inline void mavlink_msg_pb_cfg_commit_send_buf(mavlink_message_t *msgbuf,
 /**
  * @brief Get field config_crc from pb_cfg_commit message
  *
- * @return  CRC-32 (zlib) of the six part payloads in part order.
+ * @return  CRC-32 (zlib) of the seven part payloads in part order.
  */
 static inline uint32_t mavlink_msg_pb_cfg_commit_get_config_crc(const mavlink_message_t* msg)
 {

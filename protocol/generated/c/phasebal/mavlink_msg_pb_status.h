@@ -17,15 +17,16 @@ typedef struct __mavlink_pb_status_t {
  uint8_t beacon_loss; /*< [%] Beacons lost over the last second, 0..100.*/
  uint8_t last_error; /*<  Last error code: PB_LAW_STATUS, PB_APP_CHECK, PB_FAILSAFE or PB_APP_NOTE; 0 if none.*/
  uint8_t flags; /*<  Condition bits.*/
+ uint8_t position; /*<  Position source (since v4): bits 0-1 the verdict (0 OK, 1 HOLD, 2 LOST), bits 2-7 why it is not OK (position_source.h PB_POS_WHY_* shifted left by 2).*/
 } mavlink_pb_status_t;
 
-#define MAVLINK_MSG_ID_PB_STATUS_LEN 21
-#define MAVLINK_MSG_ID_PB_STATUS_MIN_LEN 21
-#define MAVLINK_MSG_ID_4_LEN 21
-#define MAVLINK_MSG_ID_4_MIN_LEN 21
+#define MAVLINK_MSG_ID_PB_STATUS_LEN 22
+#define MAVLINK_MSG_ID_PB_STATUS_MIN_LEN 22
+#define MAVLINK_MSG_ID_4_LEN 22
+#define MAVLINK_MSG_ID_4_MIN_LEN 22
 
-#define MAVLINK_MSG_ID_PB_STATUS_CRC 219
-#define MAVLINK_MSG_ID_4_CRC 219
+#define MAVLINK_MSG_ID_PB_STATUS_CRC 136
+#define MAVLINK_MSG_ID_4_CRC 136
 
 
 
@@ -33,7 +34,7 @@ typedef struct __mavlink_pb_status_t {
 #define MAVLINK_MESSAGE_INFO_PB_STATUS { \
     4, \
     "PB_STATUS", \
-    10, \
+    11, \
     {  { "curve_phase", NULL, MAVLINK_TYPE_FLOAT, 0, 0, offsetof(mavlink_pb_status_t, curve_phase) }, \
          { "u", NULL, MAVLINK_TYPE_FLOAT, 0, 4, offsetof(mavlink_pb_status_t, u) }, \
          { "e_norm", NULL, MAVLINK_TYPE_FLOAT, 0, 8, offsetof(mavlink_pb_status_t, e_norm) }, \
@@ -44,12 +45,13 @@ typedef struct __mavlink_pb_status_t {
          { "beacon_loss", NULL, MAVLINK_TYPE_UINT8_T, 0, 18, offsetof(mavlink_pb_status_t, beacon_loss) }, \
          { "last_error", NULL, MAVLINK_TYPE_UINT8_T, 0, 19, offsetof(mavlink_pb_status_t, last_error) }, \
          { "flags", NULL, MAVLINK_TYPE_UINT8_T, 0, 20, offsetof(mavlink_pb_status_t, flags) }, \
+         { "position", NULL, MAVLINK_TYPE_UINT8_T, 0, 21, offsetof(mavlink_pb_status_t, position) }, \
          } \
 }
 #else
 #define MAVLINK_MESSAGE_INFO_PB_STATUS { \
     "PB_STATUS", \
-    10, \
+    11, \
     {  { "curve_phase", NULL, MAVLINK_TYPE_FLOAT, 0, 0, offsetof(mavlink_pb_status_t, curve_phase) }, \
          { "u", NULL, MAVLINK_TYPE_FLOAT, 0, 4, offsetof(mavlink_pb_status_t, u) }, \
          { "e_norm", NULL, MAVLINK_TYPE_FLOAT, 0, 8, offsetof(mavlink_pb_status_t, e_norm) }, \
@@ -60,6 +62,7 @@ typedef struct __mavlink_pb_status_t {
          { "beacon_loss", NULL, MAVLINK_TYPE_UINT8_T, 0, 18, offsetof(mavlink_pb_status_t, beacon_loss) }, \
          { "last_error", NULL, MAVLINK_TYPE_UINT8_T, 0, 19, offsetof(mavlink_pb_status_t, last_error) }, \
          { "flags", NULL, MAVLINK_TYPE_UINT8_T, 0, 20, offsetof(mavlink_pb_status_t, flags) }, \
+         { "position", NULL, MAVLINK_TYPE_UINT8_T, 0, 21, offsetof(mavlink_pb_status_t, position) }, \
          } \
 }
 #endif
@@ -80,10 +83,11 @@ typedef struct __mavlink_pb_status_t {
  * @param beacon_loss [%] Beacons lost over the last second, 0..100.
  * @param last_error  Last error code: PB_LAW_STATUS, PB_APP_CHECK, PB_FAILSAFE or PB_APP_NOTE; 0 if none.
  * @param flags  Condition bits.
+ * @param position  Position source (since v4): bits 0-1 the verdict (0 OK, 1 HOLD, 2 LOST), bits 2-7 why it is not OK (position_source.h PB_POS_WHY_* shifted left by 2).
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_pb_status_pack(uint8_t system_id, uint8_t component_id, mavlink_message_t* msg,
-                               float curve_phase, float u, float e_norm, uint16_t mission_id, uint16_t battery_mv, uint8_t state, uint8_t fresh_peers, uint8_t beacon_loss, uint8_t last_error, uint8_t flags)
+                               float curve_phase, float u, float e_norm, uint16_t mission_id, uint16_t battery_mv, uint8_t state, uint8_t fresh_peers, uint8_t beacon_loss, uint8_t last_error, uint8_t flags, uint8_t position)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_PB_STATUS_LEN];
@@ -97,6 +101,7 @@ static inline uint16_t mavlink_msg_pb_status_pack(uint8_t system_id, uint8_t com
     _mav_put_uint8_t(buf, 18, beacon_loss);
     _mav_put_uint8_t(buf, 19, last_error);
     _mav_put_uint8_t(buf, 20, flags);
+    _mav_put_uint8_t(buf, 21, position);
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_PB_STATUS_LEN);
 #else
@@ -111,6 +116,7 @@ static inline uint16_t mavlink_msg_pb_status_pack(uint8_t system_id, uint8_t com
     packet.beacon_loss = beacon_loss;
     packet.last_error = last_error;
     packet.flags = flags;
+    packet.position = position;
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), &packet, MAVLINK_MSG_ID_PB_STATUS_LEN);
 #endif
@@ -136,10 +142,11 @@ static inline uint16_t mavlink_msg_pb_status_pack(uint8_t system_id, uint8_t com
  * @param beacon_loss [%] Beacons lost over the last second, 0..100.
  * @param last_error  Last error code: PB_LAW_STATUS, PB_APP_CHECK, PB_FAILSAFE or PB_APP_NOTE; 0 if none.
  * @param flags  Condition bits.
+ * @param position  Position source (since v4): bits 0-1 the verdict (0 OK, 1 HOLD, 2 LOST), bits 2-7 why it is not OK (position_source.h PB_POS_WHY_* shifted left by 2).
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_pb_status_pack_status(uint8_t system_id, uint8_t component_id, mavlink_status_t *_status, mavlink_message_t* msg,
-                               float curve_phase, float u, float e_norm, uint16_t mission_id, uint16_t battery_mv, uint8_t state, uint8_t fresh_peers, uint8_t beacon_loss, uint8_t last_error, uint8_t flags)
+                               float curve_phase, float u, float e_norm, uint16_t mission_id, uint16_t battery_mv, uint8_t state, uint8_t fresh_peers, uint8_t beacon_loss, uint8_t last_error, uint8_t flags, uint8_t position)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_PB_STATUS_LEN];
@@ -153,6 +160,7 @@ static inline uint16_t mavlink_msg_pb_status_pack_status(uint8_t system_id, uint
     _mav_put_uint8_t(buf, 18, beacon_loss);
     _mav_put_uint8_t(buf, 19, last_error);
     _mav_put_uint8_t(buf, 20, flags);
+    _mav_put_uint8_t(buf, 21, position);
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_PB_STATUS_LEN);
 #else
@@ -167,6 +175,7 @@ static inline uint16_t mavlink_msg_pb_status_pack_status(uint8_t system_id, uint
     packet.beacon_loss = beacon_loss;
     packet.last_error = last_error;
     packet.flags = flags;
+    packet.position = position;
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), &packet, MAVLINK_MSG_ID_PB_STATUS_LEN);
 #endif
@@ -195,11 +204,12 @@ static inline uint16_t mavlink_msg_pb_status_pack_status(uint8_t system_id, uint
  * @param beacon_loss [%] Beacons lost over the last second, 0..100.
  * @param last_error  Last error code: PB_LAW_STATUS, PB_APP_CHECK, PB_FAILSAFE or PB_APP_NOTE; 0 if none.
  * @param flags  Condition bits.
+ * @param position  Position source (since v4): bits 0-1 the verdict (0 OK, 1 HOLD, 2 LOST), bits 2-7 why it is not OK (position_source.h PB_POS_WHY_* shifted left by 2).
  * @return length of the message in bytes (excluding serial stream start sign)
  */
 static inline uint16_t mavlink_msg_pb_status_pack_chan(uint8_t system_id, uint8_t component_id, uint8_t chan,
                                mavlink_message_t* msg,
-                                   float curve_phase,float u,float e_norm,uint16_t mission_id,uint16_t battery_mv,uint8_t state,uint8_t fresh_peers,uint8_t beacon_loss,uint8_t last_error,uint8_t flags)
+                                   float curve_phase,float u,float e_norm,uint16_t mission_id,uint16_t battery_mv,uint8_t state,uint8_t fresh_peers,uint8_t beacon_loss,uint8_t last_error,uint8_t flags,uint8_t position)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_PB_STATUS_LEN];
@@ -213,6 +223,7 @@ static inline uint16_t mavlink_msg_pb_status_pack_chan(uint8_t system_id, uint8_
     _mav_put_uint8_t(buf, 18, beacon_loss);
     _mav_put_uint8_t(buf, 19, last_error);
     _mav_put_uint8_t(buf, 20, flags);
+    _mav_put_uint8_t(buf, 21, position);
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), buf, MAVLINK_MSG_ID_PB_STATUS_LEN);
 #else
@@ -227,6 +238,7 @@ static inline uint16_t mavlink_msg_pb_status_pack_chan(uint8_t system_id, uint8_
     packet.beacon_loss = beacon_loss;
     packet.last_error = last_error;
     packet.flags = flags;
+    packet.position = position;
 
         memcpy(_MAV_PAYLOAD_NON_CONST(msg), &packet, MAVLINK_MSG_ID_PB_STATUS_LEN);
 #endif
@@ -245,7 +257,7 @@ static inline uint16_t mavlink_msg_pb_status_pack_chan(uint8_t system_id, uint8_
  */
 static inline uint16_t mavlink_msg_pb_status_encode(uint8_t system_id, uint8_t component_id, mavlink_message_t* msg, const mavlink_pb_status_t* pb_status)
 {
-    return mavlink_msg_pb_status_pack(system_id, component_id, msg, pb_status->curve_phase, pb_status->u, pb_status->e_norm, pb_status->mission_id, pb_status->battery_mv, pb_status->state, pb_status->fresh_peers, pb_status->beacon_loss, pb_status->last_error, pb_status->flags);
+    return mavlink_msg_pb_status_pack(system_id, component_id, msg, pb_status->curve_phase, pb_status->u, pb_status->e_norm, pb_status->mission_id, pb_status->battery_mv, pb_status->state, pb_status->fresh_peers, pb_status->beacon_loss, pb_status->last_error, pb_status->flags, pb_status->position);
 }
 
 /**
@@ -259,7 +271,7 @@ static inline uint16_t mavlink_msg_pb_status_encode(uint8_t system_id, uint8_t c
  */
 static inline uint16_t mavlink_msg_pb_status_encode_chan(uint8_t system_id, uint8_t component_id, uint8_t chan, mavlink_message_t* msg, const mavlink_pb_status_t* pb_status)
 {
-    return mavlink_msg_pb_status_pack_chan(system_id, component_id, chan, msg, pb_status->curve_phase, pb_status->u, pb_status->e_norm, pb_status->mission_id, pb_status->battery_mv, pb_status->state, pb_status->fresh_peers, pb_status->beacon_loss, pb_status->last_error, pb_status->flags);
+    return mavlink_msg_pb_status_pack_chan(system_id, component_id, chan, msg, pb_status->curve_phase, pb_status->u, pb_status->e_norm, pb_status->mission_id, pb_status->battery_mv, pb_status->state, pb_status->fresh_peers, pb_status->beacon_loss, pb_status->last_error, pb_status->flags, pb_status->position);
 }
 
 /**
@@ -273,7 +285,7 @@ static inline uint16_t mavlink_msg_pb_status_encode_chan(uint8_t system_id, uint
  */
 static inline uint16_t mavlink_msg_pb_status_encode_status(uint8_t system_id, uint8_t component_id, mavlink_status_t* _status, mavlink_message_t* msg, const mavlink_pb_status_t* pb_status)
 {
-    return mavlink_msg_pb_status_pack_status(system_id, component_id, _status, msg,  pb_status->curve_phase, pb_status->u, pb_status->e_norm, pb_status->mission_id, pb_status->battery_mv, pb_status->state, pb_status->fresh_peers, pb_status->beacon_loss, pb_status->last_error, pb_status->flags);
+    return mavlink_msg_pb_status_pack_status(system_id, component_id, _status, msg,  pb_status->curve_phase, pb_status->u, pb_status->e_norm, pb_status->mission_id, pb_status->battery_mv, pb_status->state, pb_status->fresh_peers, pb_status->beacon_loss, pb_status->last_error, pb_status->flags, pb_status->position);
 }
 
 /**
@@ -290,10 +302,11 @@ static inline uint16_t mavlink_msg_pb_status_encode_status(uint8_t system_id, ui
  * @param beacon_loss [%] Beacons lost over the last second, 0..100.
  * @param last_error  Last error code: PB_LAW_STATUS, PB_APP_CHECK, PB_FAILSAFE or PB_APP_NOTE; 0 if none.
  * @param flags  Condition bits.
+ * @param position  Position source (since v4): bits 0-1 the verdict (0 OK, 1 HOLD, 2 LOST), bits 2-7 why it is not OK (position_source.h PB_POS_WHY_* shifted left by 2).
  */
 #ifdef MAVLINK_USE_CONVENIENCE_FUNCTIONS
 
-static inline void mavlink_msg_pb_status_send(mavlink_channel_t chan, float curve_phase, float u, float e_norm, uint16_t mission_id, uint16_t battery_mv, uint8_t state, uint8_t fresh_peers, uint8_t beacon_loss, uint8_t last_error, uint8_t flags)
+static inline void mavlink_msg_pb_status_send(mavlink_channel_t chan, float curve_phase, float u, float e_norm, uint16_t mission_id, uint16_t battery_mv, uint8_t state, uint8_t fresh_peers, uint8_t beacon_loss, uint8_t last_error, uint8_t flags, uint8_t position)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char buf[MAVLINK_MSG_ID_PB_STATUS_LEN];
@@ -307,6 +320,7 @@ static inline void mavlink_msg_pb_status_send(mavlink_channel_t chan, float curv
     _mav_put_uint8_t(buf, 18, beacon_loss);
     _mav_put_uint8_t(buf, 19, last_error);
     _mav_put_uint8_t(buf, 20, flags);
+    _mav_put_uint8_t(buf, 21, position);
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_PB_STATUS, buf, MAVLINK_MSG_ID_PB_STATUS_MIN_LEN, MAVLINK_MSG_ID_PB_STATUS_LEN, MAVLINK_MSG_ID_PB_STATUS_CRC);
 #else
@@ -321,6 +335,7 @@ static inline void mavlink_msg_pb_status_send(mavlink_channel_t chan, float curv
     packet.beacon_loss = beacon_loss;
     packet.last_error = last_error;
     packet.flags = flags;
+    packet.position = position;
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_PB_STATUS, (const char *)&packet, MAVLINK_MSG_ID_PB_STATUS_MIN_LEN, MAVLINK_MSG_ID_PB_STATUS_LEN, MAVLINK_MSG_ID_PB_STATUS_CRC);
 #endif
@@ -334,7 +349,7 @@ static inline void mavlink_msg_pb_status_send(mavlink_channel_t chan, float curv
 static inline void mavlink_msg_pb_status_send_struct(mavlink_channel_t chan, const mavlink_pb_status_t* pb_status)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
-    mavlink_msg_pb_status_send(chan, pb_status->curve_phase, pb_status->u, pb_status->e_norm, pb_status->mission_id, pb_status->battery_mv, pb_status->state, pb_status->fresh_peers, pb_status->beacon_loss, pb_status->last_error, pb_status->flags);
+    mavlink_msg_pb_status_send(chan, pb_status->curve_phase, pb_status->u, pb_status->e_norm, pb_status->mission_id, pb_status->battery_mv, pb_status->state, pb_status->fresh_peers, pb_status->beacon_loss, pb_status->last_error, pb_status->flags, pb_status->position);
 #else
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_PB_STATUS, (const char *)pb_status, MAVLINK_MSG_ID_PB_STATUS_MIN_LEN, MAVLINK_MSG_ID_PB_STATUS_LEN, MAVLINK_MSG_ID_PB_STATUS_CRC);
 #endif
@@ -348,7 +363,7 @@ static inline void mavlink_msg_pb_status_send_struct(mavlink_channel_t chan, con
   is usually the receive buffer for the channel, and allows a reply to an
   incoming message with minimum stack space usage.
  */
-static inline void mavlink_msg_pb_status_send_buf(mavlink_message_t *msgbuf, mavlink_channel_t chan,  float curve_phase, float u, float e_norm, uint16_t mission_id, uint16_t battery_mv, uint8_t state, uint8_t fresh_peers, uint8_t beacon_loss, uint8_t last_error, uint8_t flags)
+static inline void mavlink_msg_pb_status_send_buf(mavlink_message_t *msgbuf, mavlink_channel_t chan,  float curve_phase, float u, float e_norm, uint16_t mission_id, uint16_t battery_mv, uint8_t state, uint8_t fresh_peers, uint8_t beacon_loss, uint8_t last_error, uint8_t flags, uint8_t position)
 {
 #if MAVLINK_NEED_BYTE_SWAP || !MAVLINK_ALIGNED_FIELDS
     char *buf = (char *)msgbuf;
@@ -362,6 +377,7 @@ static inline void mavlink_msg_pb_status_send_buf(mavlink_message_t *msgbuf, mav
     _mav_put_uint8_t(buf, 18, beacon_loss);
     _mav_put_uint8_t(buf, 19, last_error);
     _mav_put_uint8_t(buf, 20, flags);
+    _mav_put_uint8_t(buf, 21, position);
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_PB_STATUS, buf, MAVLINK_MSG_ID_PB_STATUS_MIN_LEN, MAVLINK_MSG_ID_PB_STATUS_LEN, MAVLINK_MSG_ID_PB_STATUS_CRC);
 #else
@@ -376,6 +392,7 @@ static inline void mavlink_msg_pb_status_send_buf(mavlink_message_t *msgbuf, mav
     packet->beacon_loss = beacon_loss;
     packet->last_error = last_error;
     packet->flags = flags;
+    packet->position = position;
 
     _mav_finalize_message_chan_send(chan, MAVLINK_MSG_ID_PB_STATUS, (const char *)packet, MAVLINK_MSG_ID_PB_STATUS_MIN_LEN, MAVLINK_MSG_ID_PB_STATUS_LEN, MAVLINK_MSG_ID_PB_STATUS_CRC);
 #endif
@@ -488,6 +505,16 @@ static inline uint8_t mavlink_msg_pb_status_get_flags(const mavlink_message_t* m
 }
 
 /**
+ * @brief Get field position from pb_status message
+ *
+ * @return  Position source (since v4): bits 0-1 the verdict (0 OK, 1 HOLD, 2 LOST), bits 2-7 why it is not OK (position_source.h PB_POS_WHY_* shifted left by 2).
+ */
+static inline uint8_t mavlink_msg_pb_status_get_position(const mavlink_message_t* msg)
+{
+    return _MAV_RETURN_uint8_t(msg,  21);
+}
+
+/**
  * @brief Decode a pb_status message into a struct
  *
  * @param msg The message to decode
@@ -506,6 +533,7 @@ static inline void mavlink_msg_pb_status_decode(const mavlink_message_t* msg, ma
     pb_status->beacon_loss = mavlink_msg_pb_status_get_beacon_loss(msg);
     pb_status->last_error = mavlink_msg_pb_status_get_last_error(msg);
     pb_status->flags = mavlink_msg_pb_status_get_flags(msg);
+    pb_status->position = mavlink_msg_pb_status_get_position(msg);
 #else
         uint8_t len = msg->len < MAVLINK_MSG_ID_PB_STATUS_LEN? msg->len : MAVLINK_MSG_ID_PB_STATUS_LEN;
         memset(pb_status, 0, MAVLINK_MSG_ID_PB_STATUS_LEN);

@@ -287,7 +287,7 @@ static void mavlink_test_pb_status(uint8_t system_id, uint8_t component_id, mavl
         uint8_t buffer[MAVLINK_MAX_PACKET_LEN];
         uint16_t i;
     mavlink_pb_status_t packet_in = {
-        17.0,45.0,73.0,17859,17963,53,120,187,254,65
+        17.0,45.0,73.0,17859,17963,53,120,187,254,65,132
     };
     mavlink_pb_status_t packet1, packet2;
         memset(&packet1, 0, sizeof(packet1));
@@ -301,6 +301,7 @@ static void mavlink_test_pb_status(uint8_t system_id, uint8_t component_id, mavl
         packet1.beacon_loss = packet_in.beacon_loss;
         packet1.last_error = packet_in.last_error;
         packet1.flags = packet_in.flags;
+        packet1.position = packet_in.position;
         
         
 #ifdef MAVLINK_STATUS_FLAG_OUT_MAVLINK1
@@ -315,12 +316,12 @@ static void mavlink_test_pb_status(uint8_t system_id, uint8_t component_id, mavl
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
 
         memset(&packet2, 0, sizeof(packet2));
-    mavlink_msg_pb_status_pack(system_id, component_id, &msg , packet1.curve_phase , packet1.u , packet1.e_norm , packet1.mission_id , packet1.battery_mv , packet1.state , packet1.fresh_peers , packet1.beacon_loss , packet1.last_error , packet1.flags );
+    mavlink_msg_pb_status_pack(system_id, component_id, &msg , packet1.curve_phase , packet1.u , packet1.e_norm , packet1.mission_id , packet1.battery_mv , packet1.state , packet1.fresh_peers , packet1.beacon_loss , packet1.last_error , packet1.flags , packet1.position );
     mavlink_msg_pb_status_decode(&msg, &packet2);
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
 
         memset(&packet2, 0, sizeof(packet2));
-    mavlink_msg_pb_status_pack_chan(system_id, component_id, MAVLINK_COMM_0, &msg , packet1.curve_phase , packet1.u , packet1.e_norm , packet1.mission_id , packet1.battery_mv , packet1.state , packet1.fresh_peers , packet1.beacon_loss , packet1.last_error , packet1.flags );
+    mavlink_msg_pb_status_pack_chan(system_id, component_id, MAVLINK_COMM_0, &msg , packet1.curve_phase , packet1.u , packet1.e_norm , packet1.mission_id , packet1.battery_mv , packet1.state , packet1.fresh_peers , packet1.beacon_loss , packet1.last_error , packet1.flags , packet1.position );
     mavlink_msg_pb_status_decode(&msg, &packet2);
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
 
@@ -333,7 +334,7 @@ static void mavlink_test_pb_status(uint8_t system_id, uint8_t component_id, mavl
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
         
         memset(&packet2, 0, sizeof(packet2));
-    mavlink_msg_pb_status_send(MAVLINK_COMM_1 , packet1.curve_phase , packet1.u , packet1.e_norm , packet1.mission_id , packet1.battery_mv , packet1.state , packet1.fresh_peers , packet1.beacon_loss , packet1.last_error , packet1.flags );
+    mavlink_msg_pb_status_send(MAVLINK_COMM_1 , packet1.curve_phase , packet1.u , packet1.e_norm , packet1.mission_id , packet1.battery_mv , packet1.state , packet1.fresh_peers , packet1.beacon_loss , packet1.last_error , packet1.flags , packet1.position );
     mavlink_msg_pb_status_decode(last_msg, &packet2);
         MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
 
@@ -734,6 +735,70 @@ static void mavlink_test_pb_cfg_timing(uint8_t system_id, uint8_t component_id, 
 #endif
 }
 
+static void mavlink_test_pb_cfg_positioning(uint8_t system_id, uint8_t component_id, mavlink_message_t *last_msg)
+{
+#ifdef MAVLINK_STATUS_FLAG_OUT_MAVLINK1
+    mavlink_status_t *status = mavlink_get_channel_status(MAVLINK_COMM_0);
+        if ((status->flags & MAVLINK_STATUS_FLAG_OUT_MAVLINK1) && MAVLINK_MSG_ID_PB_CFG_POSITIONING >= 256) {
+            return;
+        }
+#endif
+    mavlink_message_t msg;
+        uint8_t buffer[MAVLINK_MAX_PACKET_LEN];
+        uint16_t i;
+    mavlink_pb_cfg_positioning_t packet_in = {
+        17235,17339,17443,151,218,29
+    };
+    mavlink_pb_cfg_positioning_t packet1, packet2;
+        memset(&packet1, 0, sizeof(packet1));
+        packet1.std_max_mm = packet_in.std_max_mm;
+        packet1.health_timeout_ms = packet_in.health_timeout_ms;
+        packet1.mission_id = packet_in.mission_id;
+        packet1.system = packet_in.system;
+        packet1.ground_link = packet_in.ground_link;
+        packet1.min_base_stations = packet_in.min_base_stations;
+        
+        
+#ifdef MAVLINK_STATUS_FLAG_OUT_MAVLINK1
+        if (status->flags & MAVLINK_STATUS_FLAG_OUT_MAVLINK1) {
+           // cope with extensions
+           memset(MAVLINK_MSG_ID_PB_CFG_POSITIONING_MIN_LEN + (char *)&packet1, 0, sizeof(packet1)-MAVLINK_MSG_ID_PB_CFG_POSITIONING_MIN_LEN);
+        }
+#endif
+        memset(&packet2, 0, sizeof(packet2));
+    mavlink_msg_pb_cfg_positioning_encode(system_id, component_id, &msg, &packet1);
+    mavlink_msg_pb_cfg_positioning_decode(&msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+
+        memset(&packet2, 0, sizeof(packet2));
+    mavlink_msg_pb_cfg_positioning_pack(system_id, component_id, &msg , packet1.std_max_mm , packet1.health_timeout_ms , packet1.mission_id , packet1.system , packet1.ground_link , packet1.min_base_stations );
+    mavlink_msg_pb_cfg_positioning_decode(&msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+
+        memset(&packet2, 0, sizeof(packet2));
+    mavlink_msg_pb_cfg_positioning_pack_chan(system_id, component_id, MAVLINK_COMM_0, &msg , packet1.std_max_mm , packet1.health_timeout_ms , packet1.mission_id , packet1.system , packet1.ground_link , packet1.min_base_stations );
+    mavlink_msg_pb_cfg_positioning_decode(&msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+
+        memset(&packet2, 0, sizeof(packet2));
+        mavlink_msg_to_send_buffer(buffer, &msg);
+        for (i=0; i<mavlink_msg_get_send_buffer_length(&msg); i++) {
+            comm_send_ch(MAVLINK_COMM_0, buffer[i]);
+        }
+    mavlink_msg_pb_cfg_positioning_decode(last_msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+        
+        memset(&packet2, 0, sizeof(packet2));
+    mavlink_msg_pb_cfg_positioning_send(MAVLINK_COMM_1 , packet1.std_max_mm , packet1.health_timeout_ms , packet1.mission_id , packet1.system , packet1.ground_link , packet1.min_base_stations );
+    mavlink_msg_pb_cfg_positioning_decode(last_msg, &packet2);
+        MAVLINK_ASSERT(memcmp(&packet1, &packet2, sizeof(packet1)) == 0);
+
+#ifdef MAVLINK_HAVE_GET_MESSAGE_INFO
+    MAVLINK_ASSERT(mavlink_get_message_info_by_name("PB_CFG_POSITIONING") != NULL);
+    MAVLINK_ASSERT(mavlink_get_message_info_by_id(MAVLINK_MSG_ID_PB_CFG_POSITIONING) != NULL);
+#endif
+}
+
 static void mavlink_test_pb_cfg_commit(uint8_t system_id, uint8_t component_id, mavlink_message_t *last_msg)
 {
 #ifdef MAVLINK_STATUS_FLAG_OUT_MAVLINK1
@@ -869,6 +934,7 @@ static void mavlink_test_phasebal(uint8_t system_id, uint8_t component_id, mavli
     mavlink_test_pb_cfg_safety(system_id, component_id, last_msg);
     mavlink_test_pb_cfg_start(system_id, component_id, last_msg);
     mavlink_test_pb_cfg_timing(system_id, component_id, last_msg);
+    mavlink_test_pb_cfg_positioning(system_id, component_id, last_msg);
     mavlink_test_pb_cfg_commit(system_id, component_id, last_msg);
     mavlink_test_pb_config_ack(system_id, component_id, last_msg);
 }
