@@ -270,17 +270,22 @@ def demo(
     force: Annotated[bool, typer.Option(
         "--force", help="If --out holds another run, clear it first.")] = False,
     maneuver_s: Annotated[float, typer.Option("--maneuver-s", hidden=True, min=1.0)] = 35.0,
+    positioning: Annotated[str, typer.Option(
+        "--positioning", metavar="SYSTEM", help="mocap (simulated MoCap streamed over the "
+        "radio), lighthouse or loco (each virtual drone carries that deck and positions "
+        "itself; nothing streams poses).")] = "mocap",
 ) -> None:
     """The whole system, no hardware: 3 virtual Crazyflies fly the paper's circle through cflib.
 
-    Starts virtual Crazyflies running the app, flies them with simulated
-    MoCap as `phasebal fly` would (take-off, go-to-start, a 35 s maneuver,
-    landing), writes the report into --out (default: a fresh folder in the
+    Starts virtual Crazyflies running the app, flies them as `phasebal fly`
+    would (take-off, go-to-start, a 35 s maneuver, landing) with simulated
+    MoCap or, with --positioning lighthouse / loco, with the drones' own
+    positioning, writes the report into --out (default: a fresh folder in the
     temporary directory) and prints where it is.
     """
     from .demo import demo_command
 
-    demo_command(maneuver_s, out, force)
+    demo_command(maneuver_s, out, force, positioning)
 
 
 def _register_ground_station() -> None:

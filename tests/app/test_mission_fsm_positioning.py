@@ -7,8 +7,12 @@ is checked, a search over input sequences included.
 
 from __future__ import annotations
 
+import ctypes
+
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from phasebal.swarm.backend import library_path
 from test_mission_fsm import (
     ABORT,
     CMD_TAKEOFF,
@@ -17,12 +21,25 @@ from test_mission_fsm import (
     RUN,
     STREAM_HOVER,
     STREAM_LAW,
+    Fsm,
+    Limits,
     Machine,
     limits,
-    lib,  # noqa: F401 - the fixture
 )
 
 OK, HOLD_V, LOST = 0, 1, 2
+
+
+@pytest.fixture(scope="module")
+def lib():
+    lib = ctypes.CDLL(str(library_path()))
+    lib.pbFsmCommand.restype = ctypes.c_int32
+    lib.pbFsmConfigure.argtypes = [ctypes.POINTER(Fsm), ctypes.POINTER(Limits), ctypes.c_uint32]
+    lib.pbFsmCheckLimits.restype = ctypes.c_int32
+    lib.pbPosStep.restype = ctypes.c_int32
+    lib.pbPosConfigure.restype = ctypes.c_int32
+    lib.pbPosTakeoffOk.restype = ctypes.c_bool
+    return lib
 ERR_HEARTBEAT, ERR_RUN_TIME, ERR_POSITION, ERR_ALONE, NOTE_GROUND_LOST = 81, 91, 94, 95, 96
 OPTIONAL = 1
 ONBOARD = dict(positionError=ERR_POSITION)
@@ -53,8 +70,6 @@ def test_that_a_value_that_is_not_a_verdict_lands(lib):
 
 
 def test_that_the_limits_name_a_known_policy_and_position_code(lib):
-    import ctypes
-
     assert lib.pbFsmCheckLimits(ctypes.byref(limits(groundLink=2))) == 71
     assert lib.pbFsmCheckLimits(ctypes.byref(limits(positionError=81))) == 71
     assert lib.pbFsmCheckLimits(ctypes.byref(limits(groundLink=OPTIONAL, **ONBOARD))) == 0

@@ -119,7 +119,6 @@ def test_that_a_lighthouse_dropout_holds_within_the_health_timeout_then_lands():
 def test_that_a_loco_dropout_holds_and_lands_on_the_growing_variance():
     sim = flying("loco")
     try:
-        t0 = sim.t_ms / 1000.0
         sim.positioning_models[0].block_all()
         w = Watch(sim)
         w.run(12.0)

@@ -98,7 +98,7 @@ def test_that_timing_at_the_range_ends_is_accepted_and_sent(key, value):
     assert dict(config_parts(mission_configs(m, 5)[0]))["PB_CFG_TIMING"][key] == value
     from phasebal.protocol import Sender, config_packets
 
-    assert len(config_packets(mission_configs(m, 5)[0], Sender())) == 7  # the encoder agrees
+    assert len(config_packets(mission_configs(m, 5)[0], Sender())) == 8  # 7 parts + commit
 
 
 def test_that_cross_key_rules_name_the_key():

@@ -65,7 +65,8 @@ def print_report(summary: dict[str, Any], run_dir: Path) -> None:
                 soft_wrap=True)
 
 
-def fly_mission(mission: Mission, drones: list[DroneSpec], mocap: MocapSource, mocap_spec: str,
+def fly_mission(mission: Mission, drones: list[DroneSpec], mocap: MocapSource | None,
+                mocap_spec: str | None,
                 run_dir: Path, factory: Any = None, live: bool = True,
                 on_phase: Any = None) -> int:
     """Fly, write the report, print it; returns the exit code (raises PreflightError)."""
@@ -134,7 +135,8 @@ def fly(
         "if any, is used when the mission's [safety] has none.")] = None,
     mocap: Annotated[str | None, typer.Option(
         "--mocap", help="MoCap KIND:ADDRESS, e.g. qtm:192.168.1.10, vicon:HOST, "
-        "mock:cf1(0,0,0,1,0,0,0) (default: the mission's [mocap]).")] = None,
+        "mock:cf1(0,0,0,1,0,0,0) (default: the mission's [mocap]); not with "
+        "positioning.system lighthouse or loco, which stream no poses.")] = None,
     out: Annotated[Path | None, typer.Option(
         "--out", metavar="DIR", help="Run directory (default runs/fly-YYYYmmdd-HHMMSS; "
         "refused if it holds another run).")] = None,
@@ -146,8 +148,14 @@ def fly(
     """Fly MISSION with real (or virtual) Crazyflies: check, take off, maneuver, land, report."""
     try:
         m = _with_swarm_arena(load_mission(mission), swarm)
+        system = m.values["positioning"]["system"]
+        if system != "mocap" and mocap:
+            raise PreflightError(
+                f'--mocap {mocap}: the mission positions with "{system}" (positioning.system), '
+                "which streams no poses: leave --mocap out, or fly the mission with "
+                'positioning.system = "mocap"')
         drones = resolve_drones(m, swarm)
-        spec = resolve_mocap(m, mocap)
+        spec = resolve_mocap(m, mocap) if system == "mocap" else None
         from .config import flight_plan
 
         check_geometry(m, flight_plan(m))
@@ -156,8 +164,10 @@ def fly(
     run_dir = _run_dir(out, "fly", m, force)
     previous = _sigterm_as_interrupt()
     try:
+        source = None
         try:
-            source = open_mocap(spec, expected=[d.body for d in drones])
+            if spec is not None:
+                source = open_mocap(spec, expected=[d.body for d in drones])
         except MocapError as err:
             fail(f"{err} (nothing took off)")
         try:

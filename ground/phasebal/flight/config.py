@@ -192,8 +192,8 @@ def mission_configs(mission: Mission, mission_id: int) -> list[MissionConfig]:
             land_s=plan.land_s,
             goto_speed=plan.goto_speed,
             run_limit_s=plan.run_limit_s,
-            positioning=plan.positioning,  # type: ignore[arg-type]
-            ground_link=plan.ground_link,  # type: ignore[arg-type]
+            positioning=plan.positioning,
+            ground_link=plan.ground_link,
             std_max_m=plan.std_max_m,
             health_timeout_s=plan.health_timeout_s,
             min_base_stations=plan.min_base_stations,

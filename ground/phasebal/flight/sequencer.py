@@ -68,6 +68,9 @@ from .link import (
     error_text,
 )
 from .live import DroneRow, LiveView, render
+from .positioning import PositioningLog, check_positioning
+from .positioning import describe as describe_positioning
+from .positioning_report import POSITIONING_FILE
 from .preflight import (
     DroneSpec,
     PreflightError,
@@ -156,8 +159,9 @@ class Flight:
     every phase change (tests use it to inject faults).
     """
 
-    def __init__(self, mission: Mission, drones: Sequence[DroneSpec], mocap: MocapSource,
-                 mocap_spec: str, factory: Any, run_dir: Path, console: Console | None = None,
+    def __init__(self, mission: Mission, drones: Sequence[DroneSpec], mocap: MocapSource | None,
+                 mocap_spec: str | None, factory: Any, run_dir: Path,
+                 console: Console | None = None,
                  live: bool = True, on_phase: Callable[[str], None] | None = None,
                  connect_timeout_s: float = 20.0):
         self.mission = mission
@@ -197,6 +201,11 @@ class Flight:
         self.crcs: dict[str, int] = {}
         self.budget: dict[str, Any] = {}
         self.firmware: dict[str, dict[str, str]] = {}
+        #: Lighthouse / Loco: the drones position themselves, no MoCap, no poses streamed.
+        self.onboard = self.plan.onboard_positioning
+        self.positioning: PositioningLog | None = None
+        #: Drones lost in RUN with safety.ground_link = "optional": they fly on by themselves.
+        self.flying_on: set[str] = set()
         self._last_draw = 0.0
         self._note = ""
 
@@ -213,6 +222,8 @@ class Flight:
                                highlight=False, markup=False)
 
     def _phase(self, name: str) -> None:
+        if name != "run" and self.flying_on:
+            self.stop_flying_on()
         self.phase = name
         self.timings[name] = round(self.now(), 3)
         self.event(f"phase {name}")
@@ -319,8 +330,15 @@ class Flight:
         self.event(f"failsafe: {error_text(code)} (error {code}), {how}", link.name)
 
     def mark_lost(self, link: DroneLink, silent: float) -> None:
-        """The ground cannot hear ``link``'s drone: stop its heartbeats, start commanding it."""
+        """The ground cannot hear ``link``'s drone: stop its heartbeats, start commanding it.
+
+        With ``safety.ground_link = "optional"`` a drone lost in RUN flies on by
+        itself (docs/POSITIONING.md): it keeps its heartbeats and gets no LAND
+        while the maneuver lasts (:attr:`flying_on`); :meth:`stop_flying_on`
+        hands it to the lost-drone treatment when the maneuver ends.
+        """
         now = self.now()
+        alone = self.flies_on_alone(link)
         with self._lost_lock:
             if link.name in self.lost:
                 return
@@ -337,6 +355,14 @@ class Flight:
                 # that the dict never changes size while the run writer copies it)
                 "_last_land_s": None, "_last_stop_s": None,
             }
+            if alone:
+                self.flying_on.add(link.name)
+                self.lost_info[link.name]["flew_on_alone"] = True
+        if alone:
+            self.event(f"link lost: nothing received for {silent:.1f} s; the drone flies on by "
+                       "itself (safety.ground_link = optional) until its run limit, the others "
+                       "with it; heartbeats go on", link.name)
+            return
         if self.heartbeat is not None:
             self.heartbeat.drop(link.name)
             self.lost_info[link.name]["heartbeats_stopped_at_s"] = round(self.now(), 3)
@@ -351,7 +377,7 @@ class Flight:
         by_name = self.links.by_name() if self.links else {}
         with self._lost_lock:
             lost = [(name, info) for name, info in self.lost_info.items()
-                    if info["back_at_s"] is None]
+                    if info["back_at_s"] is None and name not in self.flying_on]
         for name, info in lost:
             link = by_name.get(name)
             if link is None:
@@ -367,7 +393,7 @@ class Flight:
                         info["first_land_at_s"] = round(now, 3)
                 except Exception:  # noqa: BLE001 - a dead link: keep trying while we live
                     info["send_errors"] += 1
-            if now - info["lost_at_s"] >= stop_after:
+            if now - info["lost_at_s"] >= info.get("stop_after_s", stop_after):
                 last_stop = info["_last_stop_s"]
                 if last_stop is None or now - last_stop >= 1.0:
                     info["_last_stop_s"] = now
@@ -376,8 +402,9 @@ class Flight:
                         info["stop_commands"] += 1
                         if info["first_stop_at_s"] is None:
                             info["first_stop_at_s"] = round(now, 3)
-                            self.event("landing still unconfirmed after "
-                                       f"{stop_after:g} s: emergency stop sent", name)
+                            waited = info.get("stop_after_s", stop_after)
+                            self.event(f"landing still unconfirmed after {waited:g} s: "
+                                       "emergency stop sent", name)
                     except Exception:  # noqa: BLE001 - a dead link: keep trying while we live
                         info["send_errors"] += 1
 
@@ -401,6 +428,9 @@ class Flight:
             if link.silent_for() < 0.5 and report is not None \
                     and report[0] > self.t0 + info["lost_at_s"]:
                 _, state, code = report
+                if name in self.flying_on and state == State.RUN:
+                    self.rejoined(link, info, code)
+                    continue
                 if state in AIRBORNE:
                     continue  # heard again, still coming down: wait for the ground
                 info["back_at_s"] = round(self.now(), 3)
@@ -432,6 +462,8 @@ class Flight:
             silent = link.silent_for()
             if silent > LINK_TIMEOUT_S:
                 self.mark_lost(link, silent)
+                if link.name in self.flying_on:
+                    continue  # optional ground link: it flies on by itself, not a reason
                 reasons.append(f"{link.name}: link lost")
                 continue
             code = self.last_error(link)
@@ -448,6 +480,45 @@ class Flight:
             reasons.append(problem)
         return "; ".join(reasons) if reasons else None
 
+    def flies_on_alone(self, link: DroneLink) -> bool:
+        """True if this drone flies on without the ground: optional link, in RUN's phase."""
+        return (self.plan.ground_link == "optional" and self.phase == "run"
+                and self.drone_state(link) == State.RUN)
+
+    def rejoined(self, link: DroneLink, info: dict[str, Any], code: int) -> None:
+        """A drone that flew on alone speaks again in RUN: it is part of the flight again."""
+        with self._lost_lock:
+            self.flying_on.discard(link.name)
+            self.lost.pop(link.name, None)
+            info["back_at_s"] = round(self.now(), 3)
+            info["state_read_back"] = State.RUN.name
+            info["last_error_read_back"] = int(code)
+        self.event(f"link back after {info['back_at_s'] - info['lost_at_s']:.1f} s: the drone "
+                   f"flew on alone and is in RUN (last error "
+                   f"{error_text(info['last_error_read_back'])})", link.name)
+
+    def stop_flying_on(self) -> None:
+        """The maneuver is over: drones still lost get the lost-drone treatment.
+
+        Each may still be in RUN until its own run limit, so its emergency stop
+        waits for that limit, its landing and the usual grace.
+        """
+        run_start = self.timings.get("run", self.now())
+        with self._lost_lock:
+            names, self.flying_on = set(self.flying_on), set()
+            for name in names:
+                info = self.lost_info[name]
+                info["stop_after_s"] = round(max(0.0, run_start + self.plan.run_limit_s
+                                                 - info["lost_at_s"])
+                                             + self.plan.land_s + LOST_STOP_GRACE_S, 3)
+        for name in names:
+            if self.heartbeat is not None:
+                self.heartbeat.drop(name)
+                self.lost_info[name]["heartbeats_stopped_at_s"] = round(self.now(), 3)
+            self.event("still lost at the end of the maneuver: LAND sent every "
+                       f"{LOST_LAND_PERIOD_S:g} s; it lands by itself at its run limit "
+                       f"({self.plan.run_limit_s:g} s in RUN) if it cannot hear us", name)
+
     def wait_states(self, targets: set[State], timeout_s: float, what: str) -> None:
         """Wait until every live drone is in ``targets``; raise FlightInterrupted on failure."""
         deadline = time.monotonic() + timeout_s
@@ -455,7 +526,8 @@ class Flight:
             reason = self.check_failures()
             if reason:
                 raise FlightInterrupted(reason)
-            states = {link.name: self.drone_state(link) for link in self.link_list}
+            states = {link.name: self.drone_state(link) for link in self.link_list
+                      if link.name not in self.lost}
             if all(s in targets for s in states.values()):
                 return
             if time.monotonic() > deadline:
@@ -475,7 +547,13 @@ class Flight:
         cannot fly), which a second mission right after the first can meet.
         """
         deadline = time.monotonic() + REARM_WAIT_S
-        pending = list(self.link_list)
+        pending = []
+        for link in self.link_list:
+            if link.name in self.lost:
+                self.event(f"{command.name} not sent: the link is lost (the drone lands by "
+                           "itself at its run limit)", link.name)
+            else:
+                pending.append(link)
         while pending:
             again = []
             for link in pending:
@@ -550,16 +628,12 @@ class Flight:
         plan = self.plan
         check_geometry(self.mission, plan)
         configs = mission_configs(self.mission, self.mission_id)
-        self._phase("mocap")
-        try:
-            self.mocap.open()
-            self.mocap.preflight([d.body for d in self.drones], timeout=3.0)
-        except MissingBodyError as err:
-            raise PreflightError(
-                f"{err} (bodies of this flight: "
-                + ", ".join(f"{d.name} -> {d.body}" for d in self.drones) + ")") from None
-        except MocapError as err:
-            raise PreflightError(f"MoCap {self.mocap_spec}: {err}") from None
+        if self.onboard:
+            self._phase("positioning")
+            self.event(f"positioning {plan.positioning}: each drone estimates its own position, "
+                       "no MoCap, no poses streamed")
+        else:
+            self.open_mocap()
         self._phase("connect")
         try:
             self.links = connect_swarm([(d.name, d.uri, d.body) for d in self.drones],
@@ -584,14 +658,17 @@ class Flight:
             period_ms = max(10, int(round(1000.0 / plan.telemetry_hz / 10.0)) * 10)
             for link in self.link_list:
                 start_logging(link, self.telemetry, period_ms)
+            self.start_positioning_log()
         except LinkError as err:
             raise PreflightError(str(err)) from None
 
         self.print_budget()
-        self.recorder = MocapWriter(self.run_dir / "mocap.csv")
-        self.recorder.start()
-        self.poses = PoseStream(self.mocap, self.link_list, plan.pose_rate_hz, self.recorder)
-        self.poses.start()
+        if not self.onboard:
+            assert self.mocap is not None
+            self.recorder = MocapWriter(self.run_dir / "mocap.csv")
+            self.recorder.start()
+            self.poses = PoseStream(self.mocap, self.link_list, plan.pose_rate_hz, self.recorder)
+            self.poses.start()
 
         self._phase("reset_estimators")
         try:
@@ -602,7 +679,10 @@ class Flight:
                 link.set_param("kalman.resetEstimation", 0)
         except LinkError as err:
             raise PreflightError(str(err)) from None
-        self.wait_converged(timeout_s=10.0)
+        if self.onboard:
+            self.wait_positioning(timeout_s=10.0)
+        else:
+            self.wait_converged(timeout_s=10.0)
 
         self._phase("preflight")
         volts = {}
@@ -612,7 +692,7 @@ class Flight:
             volts[link.name] = float(pose["pm.vbat"])
         for note in check_battery(volts, plan, {d.name: d.voltage_warning for d in self.drones}):
             self.event(f"warning: {note}")
-        check_standing(self.poses.positions(), plan)
+        check_standing(self.poses.positions() if self.poses else self.estimates(), plan)
         self.event("preflight passed: battery " + ", ".join(f"{n} {v:.2f} V"
                                                              for n, v in volts.items()))
 
@@ -626,6 +706,60 @@ class Flight:
         self.event(f"mission {self.mission_id} configured on every drone (CRC-32 verified)")
         self.heartbeat = Heartbeat(self.link_list, self.mission_id, plan.heartbeat_period_s)
         self.heartbeat.start()
+
+    def open_mocap(self) -> None:
+        """Open the MoCap source and check every body is tracked; raises PreflightError."""
+        assert self.mocap is not None
+        self._phase("mocap")
+        try:
+            self.mocap.open()
+            self.mocap.preflight([d.body for d in self.drones], timeout=3.0)
+        except MissingBodyError as err:
+            raise PreflightError(
+                f"{err} (bodies of this flight: "
+                + ", ".join(f"{d.name} -> {d.body}" for d in self.drones) + ")") from None
+        except MocapError as err:
+            raise PreflightError(f"MoCap {self.mocap_spec}: {err}") from None
+
+    def start_positioning_log(self) -> None:
+        """The positioning log block of every drone (health and the estimator's uncertainty)."""
+        log = PositioningLog(self.link_list, self.plan.positioning, period_ms=100)
+        missing = {n: v for n, v in log.missing().items() if v}
+        if missing and self.onboard:
+            raise PreflightError(
+                "positioning: " + "; ".join(f"{n}: the firmware has no log {', '.join(v)}"
+                                            for n, v in missing.items())
+                + " (flash the standard crazyflie-firmware build with app_phasebal)")
+        log.start()
+        self.positioning = log
+
+    def estimates(self) -> dict[str, tuple[float, float, float]]:
+        """Each drone's latest stateEstimate.x/y/z (m), from the telemetry."""
+        out = {}
+        for link in self.link_list:
+            _, pose = self.telemetry.snapshot(link.name)
+            if pose is not None:
+                out[link.name] = (pose["stateEstimate.x"], pose["stateEstimate.y"],
+                                  pose["stateEstimate.z"])
+        return out
+
+    def wait_positioning(self, timeout_s: float) -> None:
+        """Wait until every drone's positioning passes the preflight; raises PreflightError."""
+        assert self.positioning is not None
+        deadline = time.monotonic() + timeout_s
+        time.sleep(0.5)  # past the reset: the estimator's covariance starts large
+        while True:
+            problems = check_positioning(self.mission, self.positioning.readings(),
+                                         self.estimates())
+            if not problems:
+                stds = ", ".join(f"{r.drone} {1000 * r.std_m:.0f} mm"
+                                 for r in self.positioning.readings())
+                self.event(f"positioning ready ({self.plan.positioning}): std. dev. {stds}")
+                return
+            if time.monotonic() > deadline:
+                raise PreflightError(f"positioning not ready after {timeout_s:g} s:\n"
+                                     + describe_positioning(problems))
+            time.sleep(0.2)
 
     def wait_converged(self, timeout_s: float) -> None:
         """Wait until every estimate sits on its MoCap pose; raises PreflightError."""
@@ -676,8 +810,9 @@ class Flight:
         for d in self.drones:
             groups.setdefault(d.radio, []).append(d.name)
         other = {"heartbeats": 1.0 / self.plan.heartbeat_period_s}
+        pose_rate = 0.0 if self.onboard else self.plan.pose_rate_hz  # no poses: onboard
         for radio, names in groups.items():
-            b = airtime_budget(len(names), self.plan.pose_rate_hz, other, radio=self.plan.radio)
+            b = airtime_budget(len(names), pose_rate, other, radio=self.plan.radio)
             self.budget[radio] = {
                 "drones": names, "pose_rate_hz": b.pose_rate_hz, "total_pps": b.total_pps,
                 "capacity_pps": b.capacity_pps, "utilisation": b.utilisation,
@@ -717,7 +852,9 @@ class Flight:
             reason = self.check_failures()
             if reason:
                 raise FlightInterrupted(reason)
-            states = [self.drone_state(link) for link in self.link_list]
+            # A drone whose link is lost flies on alone (optional ground link): not judged here.
+            states = [self.drone_state(link) for link in self.link_list
+                      if link.name not in self.lost]
             if any(s != State.RUN for s in states) and time.monotonic() - start > 1.0:
                 raise FlightInterrupted("a drone left RUN: " + ", ".join(
                     f"{link.name} {s.name if s else '?'}"
@@ -744,6 +881,7 @@ class Flight:
         self.command_all(Command.LAND, {State.LANDING, State.IDLE})
         self.wait_states({State.IDLE}, plan.land_s + 8.0, "landing")
         self._phase("landed")
+        self.await_lost()  # a drone that flew on alone: what it did, once its link is back
         return "completed", ended
 
     def land_all(self) -> None:
@@ -810,6 +948,10 @@ class Flight:
             return
         stop_after = self.plan.heartbeat_timeout_s + self.plan.land_s + LOST_STOP_GRACE_S
         grace = stop_after + 3.0  # the emergency stop goes out before we give up waiting
+        for info in self.lost_info.values():
+            if info.get("stop_after_s") is not None:  # flew on alone: its run limit first
+                grace = max(grace, info["stop_after_s"] + 3.0
+                            - (self.now() - info["lost_at_s"]))
         deadline = time.monotonic() + grace
         while time.monotonic() < deadline:
             self.check_failures()
@@ -843,9 +985,16 @@ class Flight:
         if self.recorder is not None:
             self.recorder.stop()
         try:
-            self.mocap.close()
+            if self.mocap is not None:
+                self.mocap.close()
         except Exception:  # noqa: BLE001 - closing must not hide the flight's own outcome
             pass
+        if self.positioning is not None:
+            self.positioning.stop()
+            try:
+                self.positioning.write(self.run_dir / POSITIONING_FILE, self.t0)
+            except OSError as err:
+                self.event(f"could not write {POSITIONING_FILE}: {err}")
         if self.writer is not None:
             try:
                 self.writer.finish()
@@ -925,6 +1074,8 @@ class Flight:
             },
             "drones": [{"name": d.name, "uri": d.uri, "body": d.body} for d in self.drones],
             "mocap": self.mocap_spec,
+            "positioning": {"system": self.plan.positioning, "ground_link": self.plan.ground_link,
+                            "std_max_m": self.plan.std_max_m if self.onboard else None},
             "plan": {k: getattr(self.plan, k) for k in self.plan.__dataclass_fields__},
             "config_crc": self.crcs,
             "timings_s": dict(self.timings),

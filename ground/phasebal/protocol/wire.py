@@ -444,8 +444,8 @@ class MissionConfig:
     land_s: float = 2.5
     goto_speed: float = 0.5
     run_limit_s: float = 600.0
-    positioning: Literal["mocap", "lighthouse", "loco"] = "mocap"
-    ground_link: Literal["required", "optional"] = "required"
+    positioning: str = "mocap"  # "mocap", "lighthouse" or "loco"
+    ground_link: str = "required"  # "required" or "optional"
     std_max_m: float = 0.1
     health_timeout_s: float = 0.5
     min_base_stations: int = 2

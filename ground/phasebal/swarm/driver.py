@@ -319,8 +319,8 @@ class SwarmSim:
             land_s=s.land_s,
             goto_speed=s.goto_speed,
             run_limit_s=s.run_limit_s,
-            positioning=s.positioning,  # type: ignore[arg-type]
-            ground_link=s.ground_link,  # type: ignore[arg-type]
+            positioning=s.positioning,
+            ground_link=s.ground_link,
             std_max_m=s.std_max_m,
             health_timeout_s=s.health_timeout_s,
             min_base_stations=s.min_base_stations,
