@@ -110,7 +110,7 @@ def test_that_an_optional_ground_link_flies_on_through_a_link_cut_and_shows_the_
     meta = json.loads((tmp_path / "run" / "metadata.json").read_text())
     assert meta["outcome"] == "completed", meta["reason"]
     texts = [e["text"] for e in meta["events"] if e["drone"] == "cf2"]
-    assert any("flies on (safety.ground_link = optional)" in t for t in texts)
+    assert any("flies on by itself (safety.ground_link = optional)" in t for t in texts)
     assert any(t.startswith("link back after") and "RUN" in t for t in texts)
     assert not meta["failsafes"]
     summary = json.loads((tmp_path / "run" / "summary.json").read_text())
