@@ -9,14 +9,20 @@ from __future__ import annotations
 import json
 import threading
 
-from conftest import landed, mission_text, swarm_yaml, virtual_swarm, write_mission
+from conftest import (
+    CuttableFactory,
+    landed,
+    mission_text,
+    swarm_yaml,
+    virtual_swarm,
+    write_mission,
+)
 from phasebal.cli import app
 from phasebal.demo import run_demo
 from phasebal.flight.cli import fly_mission
 from phasebal.flight.preflight import DroneSpec
 from phasebal.mission import parse_mission
 from phasebal.swarm import BaseStation, PositioningSettings
-from test_fly_sitl import CuttableFactory
 from typer.testing import CliRunner
 
 #: rad: the gap error after the maneuver (test_fly_sitl.py's bound for MoCap flights).
@@ -97,8 +103,8 @@ def test_that_an_optional_ground_link_flies_on_through_a_link_cut_and_shows_the_
 
         def on_phase(name: str) -> None:
             if name == "run":
-                threading.Timer(3.0, factory.cut.set).start()
-                threading.Timer(7.0, factory.cut.clear).start()
+                threading.Timer(3.0, factory.cut).start()
+                threading.Timer(7.0, factory.restore).start()
 
         drones = [DroneSpec(n, u, n) for n, u in zip(swarm.names, swarm.uris, strict=True)]
         code = fly_mission(mission, drones, None, None, tmp_path / "run", factory=factory,
