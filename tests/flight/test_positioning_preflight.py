@@ -177,3 +177,22 @@ def test_that_twr_is_refused_for_a_swarm_and_counts_anchors_for_one_drone():
 def test_that_mocap_missions_have_no_positioning_preflight(lighthouse):
     m = parse_mission(CIRCLE)
     assert check_positioning(m, lighthouse.readings("lighthouse")) == []
+
+
+def test_that_the_live_view_shows_each_drones_own_positioning(lighthouse):
+    import math
+
+    from phasebal.flight.live import DroneRow, render
+    from phasebal.flight.positioning import describe_reading
+    from rich.console import Console
+
+    lighthouse.models[0].block(1)
+    lighthouse.advance(500)
+    text = [describe_reading(r) for r in lighthouse.readings("lighthouse")]
+    assert text[0].endswith(" mm, 1 BS") and text[1].endswith(" mm, 2 BS")
+    rows = [DroneRow(n, "RUN", 4.0, 0.1, 2.1, 100.0, math.nan, "none", position=t)
+            for n, t in zip(("cf1", "cf2", "cf3"), text, strict=True)]
+    console = Console(width=140, record=True)
+    console.print(render("run", 12.0, rows))
+    out = console.export_text()
+    assert "position" in out and "pose age" not in out and "1 BS" in out

@@ -17,7 +17,9 @@ class DroneRow:
 
     ``battery_v`` V, ``e_over_delta`` |e| / delta (RUN), ``gap_rad`` gap to the
     next drone ahead in phase, ``link_pct`` log packets received / expected,
-    ``pose_age_s`` age of its last MoCap pose sent.
+    ``pose_age_s`` age of its last MoCap pose sent, ``position`` the drone's
+    own positioning (Lighthouse / Loco: the estimator's std. dev. and the
+    system's health, e.g. ``3 mm, 2 BS``; empty with MoCap).
     """
 
     name: str
@@ -28,6 +30,7 @@ class DroneRow:
     link_pct: float
     pose_age_s: float
     last_error: str
+    position: str = ""
 
 
 def _num(value: float, fmt: str) -> str:
@@ -38,8 +41,10 @@ def render(phase: str, elapsed_s: float, rows: list[DroneRow], note: str = "") -
     """The table for one refresh."""
     title = f"phasebal fly - {phase} - {elapsed_s:5.1f} s" + (f" - {note}" if note else "")
     table = Table(title=title, title_justify="left")
-    for col in ("drone", "state", "battery V", "|e|/delta", "gap rad", "link %", "pose age s",
-                "last error"):
+    onboard = any(r.position for r in rows)
+    columns = ["drone", "state", "battery V", "|e|/delta", "gap rad", "link %",
+               "position" if onboard else "pose age s", "last error"]
+    for col in columns:
         table.add_column(col, justify="right" if col not in ("drone", "state", "last error")
                          else "left")
     for r in rows:
@@ -47,7 +52,7 @@ def render(phase: str, elapsed_s: float, rows: list[DroneRow], note: str = "") -
         table.add_row(
             Text(r.name), Text(r.state, style=style), _num(r.battery_v, ".2f"),
             _num(r.e_over_delta, ".2f"), _num(r.gap_rad, ".3f"), _num(r.link_pct, ".0f"),
-            _num(r.pose_age_s, ".2f"), Text(r.last_error),
+            Text(r.position) if onboard else _num(r.pose_age_s, ".2f"), Text(r.last_error),
         )
     return table
 

@@ -240,6 +240,19 @@ def check_positioning(mission: Any, readings: Sequence[PositioningReading],
     return out
 
 
+def describe_reading(r: PositioningReading) -> str:
+    """A short view of one drone's positioning: std. dev. and health (the live view)."""
+    std = r.std_m
+    parts = [f"{1000 * std:.0f} mm" if math.isfinite(std) else "no estimate"]
+    active = r.get("lighthouse.bsActive")
+    if active is not None:
+        parts.append(f"{len(_bits(active))} BS")
+    rate = r.get("tdoaEngine.stEst")
+    if rate is not None:
+        parts.append(f"{rate:.0f} TDoA/s")
+    return ", ".join(parts)
+
+
 def describe(problems: Sequence[PositioningProblem]) -> str:
     """One line per problem, for the refusal."""
     return "\n".join(p.line() for p in problems)

@@ -68,7 +68,7 @@ from .link import (
     error_text,
 )
 from .live import DroneRow, LiveView, render
-from .positioning import PositioningLog, check_positioning
+from .positioning import PositioningLog, check_positioning, describe_reading
 from .positioning import describe as describe_positioning
 from .positioning_report import POSITIONING_FILE
 from .preflight import (
@@ -299,6 +299,8 @@ class Flight:
                 gaps[name] = float(g)
         rates = self.telemetry.rates()
         expected = self.plan.telemetry_hz
+        positions = ({r.drone: describe_reading(r) for r in self.positioning.readings()}
+                     if self.onboard and self.positioning is not None else {})
         rows = []
         for link in self.link_list:
             law, pose = self.telemetry.snapshot(link.name)
@@ -316,6 +318,7 @@ class Flight:
                 link_pct=min(100.0, 100.0 * rates.get(link.name, 0.0) / expected),
                 pose_age_s=(now - seen) if seen else math.nan,
                 last_error=error_text(self.last_error(link)),
+                position=positions.get(link.name, ""),
             ))
         self.live.update(render(self.phase, self.now(), rows, self._note))
 
