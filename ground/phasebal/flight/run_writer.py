@@ -32,7 +32,7 @@ from .telemetry_log import TelemetryLog
 
 #: Columns of status.csv after ``t`` and ``agent`` (PB_STATUS fields).
 STATUS_FIELDS = ("state", "curve_phase", "u", "e_norm", "battery_mv", "fresh_peers",
-                 "beacon_loss", "last_error", "flags")
+                 "beacon_loss", "last_error", "flags", "position")
 STATUS_COLUMNS = ("t", "agent", *STATUS_FIELDS)
 
 
