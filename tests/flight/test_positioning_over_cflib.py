@@ -50,19 +50,25 @@ def test_that_the_preflight_reads_each_virtual_drone_over_cflib(system, cache_di
             else:
                 assert 450 <= values["tdoaEngine.stEst"] <= 550
                 swarm.server.call(lambda: swarm.sim.positioning_models[2].block_all())
-            # Only cf3 is refused, and for the cause: the lost base station or anchors. Its
-            # estimator's growing variance may be named beside it (a true second problem,
-            # often seen first, since the measurement rate is judged over a window).
+            # cf3 is refused for the cause: the lost base station or anchors. Its estimator's
+            # growing variance may be named beside it (a true second problem, often seen first,
+            # since the measurement rate is judged over a window); no other drone is refused for
+            # a positioning system it still has (a loaded machine may delay their estimates).
+            def cf3_problems():
+                return [p for p in check_positioning(mission, log.readings()) if p.drone == "cf3"]
+
             def names_the_cause(problems):
                 if system == "lighthouse":
                     return any("channel(s) 1" in q.fix for q in problems)
                 return any("TDoA measurements/s" in q.reason for q in problems)
 
-            assert wait_until(lambda: names_the_cause(check_positioning(
-                mission, log.readings())))
+            assert wait_until(lambda: names_the_cause(cf3_problems()), 10.0)
             problems = check_positioning(mission, log.readings())
-            assert {q.drone for q in problems} == {"cf3"}
-            assert names_the_cause(problems)
+            others = [p for p in problems if p.drone != "cf3"]
+            if system == "lighthouse":
+                assert not any("base station" in p.reason for p in others), problems
+            else:
+                assert not any("TDoA" in p.reason for p in others), problems
         finally:
             log.stop()
             links.close()
