@@ -1,4 +1,5 @@
-"""One list of the app's sources (src/Kbuild) for every build: Kbuild, arm-check, host CMake."""
+"""One list of the app's sources (src/Kbuild) for every build: Kbuild, arm-check, host CMake;
+the host platform's files are each built and named in the README."""
 
 from __future__ import annotations
 
@@ -41,3 +42,11 @@ def test_that_the_host_build_takes_the_kbuild_list_and_the_core_is_part_of_it():
     assert not re.search(r"\$\{APP_SRC\}/\w+\.c", cmake)
     core = [p.name for p in arm_check.core_sources()]
     assert core and set(core) <= set(kbuild_sources())
+
+
+def test_that_every_host_platform_file_is_built_and_in_the_readme_table():
+    on_disk = sorted(p.name for p in (APP / "host/src").glob("*.c"))
+    built = re.findall(r"/src/(host_\w+\.c)", (APP / "host/CMakeLists.txt").read_text())
+    table = re.findall(r"^\| (host_\w+\.c) \|", (APP / "README.md").read_text(), re.MULTILINE)
+    assert sorted(built) == on_disk, "host/CMakeLists.txt's HOST_SOURCES"
+    assert sorted(table) == on_disk, "README.md's table of host/src files"

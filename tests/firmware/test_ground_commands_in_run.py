@@ -5,7 +5,7 @@ setpoints (cflib hover / MotionCommander / cfclient's joystick, priority CRTP 2)
 and high-level commands (land, go-to, take-off: the planner, priority 1, which
 every app setpoint stops) are rejected; the emergency stop and the app's own abort
 (PB_CMD_ABORT, or the param phasebal.abort) still work. Checked in the host model
-of the firmware's commander (host_platform.c), with the app's own sources flying.
+of the firmware's commander (host_commander.c), with the app's own sources flying.
 """
 
 from __future__ import annotations

@@ -1,7 +1,7 @@
 # Host build of the Crazyflie app: the app's own sources, unchanged, over the
-# host platform layer (host/src/host_platform.c implements the firmware API
-# subset declared in host/include/). One loaded copy of libphasebal_app.so is
-# one simulated Crazyflie (ground/phasebal/swarm loads a private copy per drone).
+# host platform layer (host/src/host_*.c implement the firmware API subset
+# declared in host/include/). One loaded copy of libphasebal_app.so is one
+# simulated Crazyflie (ground/phasebal/swarm loads a private copy per drone).
 set(APP_SRC ${CMAKE_CURRENT_SOURCE_DIR}/../src)
 set(PROTOCOL_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../../../protocol)
 
@@ -17,12 +17,30 @@ foreach(line IN LISTS APP_KBUILD_LINES)
 endforeach()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${APP_SRC}/Kbuild)
 
+# The host platform layer: one file per firmware module it stands for (the
+# table in ../README.md); src/host_state.h holds the state they share and
+# src/host_exports.h the simulation's entry points.
+set(HOST_SOURCES
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/host_param.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/host_log.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/host_freertos.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/host_console.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/host_radiolink.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/host_app_channel.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/host_commander.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/host_high_level.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/host_trajectory.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/host_stabilizer.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/host_estimator.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/host_positioning.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/host_pm.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/host_supervisor.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/host_exports.c
+)
+
 add_library(phasebal_app SHARED
   ${APP_SOURCES}
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/host_platform.c
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/host_positioning.c
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/host_supervisor.c
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/host_trajectory.c
+  ${HOST_SOURCES}
 )
 target_compile_definitions(phasebal_app PRIVATE PB_HOST_PLATFORM)
 target_include_directories(phasebal_app PRIVATE

@@ -97,7 +97,8 @@ def _var_type(entry: RegistryEntry) -> VarType:
 def _check_type(full_name: str, entry: RegistryEntry, firmware_type: VarType) -> None:
     if _var_type(entry) is not firmware_type:
         raise ImportError(f"the host platform's {full_name} is {_var_type(entry).name}, the "
-                          f"firmware's is {firmware_type.name}: make host_platform.c agree")
+                          f"firmware's is {firmware_type.name}: make "
+                          "firmware/app_phasebal/host/src agree")
 
 
 _stale_warned: set[str] = set()

@@ -94,7 +94,7 @@ class ResponseModel:
     estimator_gain: float = 0.5
 
     def as_array(self) -> list[float]:
-        """Values in the order of host_platform.h's PB_MODEL_* fields."""
+        """Values in the order of host_exports.h's PB_MODEL_* fields."""
         return [float(getattr(self, f.name)) for f in fields(self)]
 
 

@@ -3,7 +3,7 @@
  * Declaration-only stand-in for the subset of FreeRTOS (kernel 10.x as
  * vendored by crazyflie-firmware 2026.08, port GCC/ARM_CM4F) and of the
  * firmware's FreeRTOSConfig.h that app_phasebal uses. On the host the
- * definitions are in host/src/host_platform.c; on the drone, the firmware's.
+ * definitions are in host/src/host_freertos.c; on the drone, the firmware's.
  */
 #ifndef PB_HOST_FREERTOS_H
 #define PB_HOST_FREERTOS_H

@@ -55,7 +55,7 @@ struct log_s {
   LOG_ADD_GROUP(LOG_GROUP | LOG_STOP, stop_##NAME, 0x0) \
   };
 #else
-/** Host registry: add one group's table (host_platform.c). */
+/** Host registry: add one group's table (host_log.c). */
 void pbHostRegisterLogGroup(const struct log_s* table, int count);
 #define LOG_GROUP_START(NAME)                 \
   static const struct log_s __logs_##NAME[] = { \

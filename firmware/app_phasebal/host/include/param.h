@@ -7,7 +7,7 @@
  * group is a static array in section ".param.<group>" that the linker
  * script gathers into the TOC. On the host there is no such linker script,
  * so (PB_HOST_PLATFORM) the same macros build the same static array and add
- * a constructor that hands it to the host registry (host_platform.c), which
+ * a constructor that hands it to the host registry (host_param.c), which
  * can then be enumerated like the TOC.
  */
 #ifndef PB_HOST_PARAM_H
@@ -76,7 +76,7 @@ struct param_s {
   PARAM_ADD_GROUP(PARAM_GROUP | PARAM_STOP, stop_##NAME, 0x0) \
   };
 #else
-/** Host registry: add one group's table (host_platform.c). */
+/** Host registry: add one group's table (host_param.c). */
 void pbHostRegisterParamGroup(struct param_s* table, int count);
 #define PARAM_GROUP_START(NAME)          \
   static struct param_s __params_##NAME[] = { \

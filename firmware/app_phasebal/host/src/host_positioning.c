@@ -482,7 +482,7 @@ void hostPosExternalPose(double stdDev) {
   }
   for (int a = 0; a < 3; a++) {
     const double h[3] = {a == 0 ? 1.0 : 0.0, a == 1 ? 1.0 : 0.0, a == 2 ? 1.0 : 0.0};
-    scalarUpdate(h, 0.0, stdDev); /* covariance only: host_platform.c corrects the estimate */
+    scalarUpdate(h, 0.0, stdDev); /* covariance only: host_estimator.c corrects the estimate */
   }
   logVariance();
 }
@@ -510,7 +510,7 @@ void hostPosTick(uint32_t tick, const double truth[3], double est[3]) {
       est[a] = truth[a] + err[a];
     }
   } else {
-    memset(err, 0, sizeof(err)); /* MoCap: host_platform.c's estimator; covariance only here */
+    memset(err, 0, sizeof(err)); /* MoCap: host_estimator.c's estimate; covariance only here */
   }
   for (int a = 0; a < 3; a++) {
     stats[PB_HOST_POS_STAT_ERR_X + a] = err[a];

@@ -7,10 +7,11 @@
  * covariance (logged as kalman.varX/varY/varZ, the firmware's names) and the
  * estimate error it implies. Host-only: double precision is fine here.
  *
- * One loaded copy of the library is one Crazyflie (host_platform.h), so the
- * model's state is static, like the firmware's. host_platform.c calls the
- * hostPos* hooks; Python (phasebal.swarm.positioning) calls the pbHostPos*
- * exports to set up the room (base stations, anchors) and to degrade it.
+ * One loaded copy of the library is one Crazyflie (host_exports.h), so the
+ * model's state is static, like the firmware's. host_estimator.c and
+ * host_exports.c call the hostPos* hooks; Python (phasebal.swarm.positioning)
+ * calls the pbHostPos* exports to set up the room (base stations, anchors)
+ * and to degrade it.
  */
 #ifndef PB_HOST_POSITIONING_H
 #define PB_HOST_POSITIONING_H
@@ -56,7 +57,7 @@ int32_t pbHostPosSetReception(double probability);
 /** Counters and the estimate error (PB_HOST_POS_STAT_*). */
 void pbHostPosStats(double* out);
 
-/* --- hooks (host_platform.c) ----------------------------------------------------------- */
+/* --- hooks (host_estimator.c, host_exports.c) ---------------------------------------- */
 /** True when a deck positions the drone (the estimate is the model's). */
 bool hostPosActive(void);
 /** The drone was placed at a pose: no estimate error, a converged covariance. */

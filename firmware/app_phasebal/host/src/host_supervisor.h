@@ -4,7 +4,8 @@
  * supervisor_state_machine.c of crazyflie-firmware 2026.08): the same states,
  * conditions and transitions, updated at the firmware's 25 Hz from what the
  * host physics measures. The firmware API it implements is in supervisor.h;
- * this header is what host_platform.c feeds it and asks of it.
+ * this header is what host_stabilizer.c feeds it and the other host modules
+ * ask of it.
  */
 #ifndef PB_HOST_SUPERVISOR_INTERNAL_H
 #define PB_HOST_SUPERVISOR_INTERNAL_H

@@ -1,7 +1,8 @@
 /**
- * @file host_platform.h
+ * @file host_exports.h
  * What the host platform exports to the swarm simulation (Python, ctypes),
- * besides the firmware API subset it implements for the app. One loaded copy
+ * besides the firmware API subset it implements for the app (host/include/;
+ * one host_*.c per firmware module, their shared state in host_state.h). One loaded copy
  * of the library is one Crazyflie: firmware-style static state, its own app
  * task (a thread), its own quadrotor response model and estimator.
  *
@@ -11,8 +12,8 @@
  * appchannelReceiveDataPacket wait is over. Exactly one thread runs at a
  * time (strict semaphore hand-over), so a run is deterministic.
  */
-#ifndef PB_HOST_PLATFORM_EXPORTS_H
-#define PB_HOST_PLATFORM_EXPORTS_H
+#ifndef PB_HOST_EXPORTS_H
+#define PB_HOST_EXPORTS_H
 
 #include <stdbool.h>
 #include <stdint.h>
@@ -100,4 +101,4 @@ int32_t pbHostSizeofSetpoint(void);
 uint32_t pbHostBadSetpoints(void);
 uint32_t pbHostHlRefusals(void);
 
-#endif /* PB_HOST_PLATFORM_EXPORTS_H */
+#endif /* PB_HOST_EXPORTS_H */
