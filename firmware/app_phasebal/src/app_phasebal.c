@@ -102,99 +102,140 @@
 #define HEADING_MODE_YAW 0
 #define HEADING_MODE_VIRTUAL 1
 
+/** A beacon packet between the P2P callback and the app task. */
 typedef struct {
   uint8_t size;
   uint8_t data[P2P_MAX_DATA_SIZE];
   uint32_t tick;
 } p2pSlot_t;
 
+/** The beacons heard: the P2P callback (syslink task) writes head, the app task tail. */
+typedef struct {
+  p2pSlot_t slot[P2P_RING];
+  volatile uint32_t head;
+  volatile uint32_t tail;
+  volatile uint32_t overflow;  /* packets dropped on a full ring */
+} beaconRing_t;
+
+/** The firmware logs and params the app reads, looked up once in appMain. */
+typedef struct {
+  logVarId_t x, y, z, yaw;  /* stateEstimate (m, m, m, deg) */
+  logVarId_t poseTick;      /* locSrvZ.tick */
+  /* The position source's logs (position_source.h): estimator variance,
+   * Lighthouse and Loco health. Any one missing reads as "no position". */
+  logVarId_t varX, varY, varZ, bsActive, lhStatus, ranging, locoMode;
+  paramVarId_t controller, estimator;  /* stabilizer.controller, stabilizer.estimator */
+} firmwareIds_t;
+
+/** The age of the last MoCap pose: locSrvZ.tick (uint16) tracked into a 32-bit tick. */
+typedef struct {
+  bool seen;        /* a pose arrived since boot */
+  uint16_t tick16;  /* locSrvZ.tick last read */
+  uint32_t tick;    /* its 32-bit tick */
+  bool fresh;       /* last pose younger than the MoCap timeout */
+} mocapAge_t;
+
+/** The last law step flown (|e|: the last one evaluated): what the phasebal logs,
+ *  the status frame and the beacons report. Reset per flight. */
+typedef struct {
+  float phase;      /* rad, own curve phase at the measured pose (phasebal.psi) */
+  float u;          /* rad/s, turn rate (phasebal.u) */
+  float eNorm;      /* m, |e| (phasebal.e) */
+  float theta;      /* rad, heading the law used (phasebal.theta) */
+  uint32_t tick;    /* ms, tick of that step (phasebal.lawTick) */
+  float zeta;       /* the step's zeta: the beacon extrapolates the phase with it */
+  bool inTube;
+  bool saturated;
+} lawStep_t;
+
+/** RUN's own state, set up when RUN starts. */
+typedef struct {
+  bool active;           /* the per-run state has been set up */
+  bool firstStep;        /* no law step flown yet: no turn-rate derivative */
+  float virtualTheta;    /* rad, the virtual heading */
+  float yawHoldDeg;      /* deg, the yaw held in virtual mode */
+  float uApplied;        /* rad/s, the turn rate last flown */
+  pbLawMemory_t memory;  /* the law's record of the turn rates it commanded this run */
+  pbLawMemory_t trial;   /* this step's candidate memory (here, not on the stack: 136 B) */
+} runState_t;
+
+/** What the phasebal status log and params report, written once per control step. */
+typedef struct {
+  uint8_t state;       /* PB_STATE (phasebal.state) */
+  uint8_t peers;       /* peers heard within the peer timeout (phasebal.npeers) */
+  uint8_t lastErr;     /* phasebal.lastErr */
+  uint8_t loss;        /* %, beacons lost over the last second (phasebal.loss) */
+  uint8_t position;    /* position verdict | why << 2 (phasebal.pos) */
+  float positionStd;   /* m (phasebal.posStd) */
+  uint32_t record;     /* state | lastErr << 8 | npeers << 16 | loss << 24 (phasebal.status) */
+  uint16_t missionId;  /* accepted mission, 0 if none (phasebal.missionId) */
+} statusReport_t;
+
 /* --- state (firmware style: static, one instance) ------------------------- */
-static pbFsm_t fsm;
-static pbLaw_t law;
-static pbMissionLink_t link;
-static pbMissionConfig_t mission;
-static pbPeerTable_t peerTable;
-static pbPeer_t peerList[PB_MAX_AGENTS];
+/* The app's state; its logs and params point into it (see the bottom). Zero at
+ * boot (.bss), as an initialiser would put all of it into flash as .data. */
+static struct {
+  pbFsm_t fsm;
+  pbLaw_t law;
+  pbMissionLink_t link;
+  pbMissionConfig_t mission;
+  bool haveMission;
+  uint32_t periodMs;        /* control period (ms): IDLE_PERIOD_MS until a mission sets one */
+  uint32_t heartbeatTick;   /* tick of the last PB_CMD_HEARTBEAT */
+  uint32_t lastStatusTick;  /* tick of the last status frame */
+  pbPeerTable_t peerTable;
+  pbPeer_t peerList[PB_MAX_AGENTS];
+  pbPos_t position;         /* the position source's verdict */
+  mocapAge_t mocap;
+  beaconRing_t beacons;
+  firmwareIds_t ids;
+  lawStep_t lastStep;
+  runState_t run;
+  statusReport_t report;
+  uint8_t abortRequest;     /* phasebal.abort: 1 = land from any state (the param task writes it) */
+} app;
 
-static p2pSlot_t p2pRing[P2P_RING];
-static volatile uint32_t p2pHead;
-static volatile uint32_t p2pTail;
-static volatile uint32_t p2pOverflow;
+/** A lag param (s) and the checked copy the control step uses. The param
+ *  variable can briefly hold a refused write (the param task writes it before
+ *  it calls the callback): only `kept`, which the callback updates, is flown. */
+typedef struct {
+  float value;       /* s, the param variable */
+  float kept;        /* s, the last value in range */
+  bool ok;           /* false: the stored value is out of range, missions are refused */
+  paramVarId_t id;   /* invalid until appMain looks it up: a write refused before that is
+                      * put back without the client notification */
+  const char* name;  /* the param's name in group phasebal */
+} lagParam_t;
 
-static logVarId_t idX, idY, idZ, idYaw, idPoseTick;
-/* The position source's firmware logs (position_source.h): estimator variance,
- * Lighthouse and Loco health. Any one missing reads as "no position". */
-static logVarId_t idVarX, idVarY, idVarZ, idBsActive, idLhStatus, idRanging, idLocoMode;
-static pbPos_t posSource;
-static paramVarId_t idController, idEstimator;
-
-static uint32_t periodMs = IDLE_PERIOD_MS;
-static bool haveMission;
-static uint32_t heartbeatTick;
-static bool poseSeen;
-static uint16_t lastPoseTick16;
-static uint32_t lastPoseTick;
-static uint32_t lastStatusTick;
-static bool runActive;       /* RUN's per-run state has been set up */
-static float virtualTheta;   /* rad */
-static float yawHoldDeg;     /* deg */
-static float uApplied;       /* rad/s */
-static pbLawMemory_t lawMemory; /* the law's record of the turn rates it commanded this run */
-static pbLawMemory_t lawTrial;  /* this step's candidate memory (static: 136 B) */
-static bool inTube;
-static bool saturated;
-static uint32_t lawTick;     /* tick of the last law step */
-static float lawZeta;        /* zeta of the last law step */
-
-/* --- logs and params (the user-facing API, see the bottom) ----------------- */
-static float logPsi;
-static float logU;
-static float logE;
-static float logTheta;
-static uint8_t logState;
-static uint8_t logPeers;
-static uint8_t logLastErr;
-static uint8_t logLoss;
-static uint8_t logPosition;     /* verdict | why << 2 */
-static float logPositionStd;    /* m */
-static bool mocapFresh;         /* last MoCap pose younger than the MoCap timeout */
-static uint32_t statusRecord;
-static uint16_t logMissionId;
-static uint8_t abortRequest;
-/* s, time constant of the velocity loop the lead term compensates (PID: ~0.2 s).
- * The param variables can briefly hold a refused write (the param task writes
- * them before it calls the callback): the control step uses only the checked
- * copies, which the callbacks update. */
-static float velocityLagS = 0.2f;
-static float velocityLagKept = 0.2f;
-static bool velocityLagOk = true;
-/* s, time constant of the yaw-rate response the yaw-mode lead compensates. */
-static float yawRateLagS = 0.1f;
-static float yawRateLagKept = 0.1f;
-static bool yawRateLagOk = true;
-/* Invalid until appMain looks them up: a write refused before that (the param
- * task may run first) puts the value back without the client notification. */
-static paramVarId_t idVelLag = {0xffffu, 0xffffu};
-static paramVarId_t idYawLag = {0xffffu, 0xffffu};
-/* 1 until the first law step of a RUN: no turn-rate derivative yet. */
-static uint8_t firstLawStep;
+/* The persistent lag params keep their defaults here, apart from `app`: a stored
+ * value replaces them at boot, before appMain runs. */
+static struct {
+  /* time constant of the velocity loop the lead term compensates (PID: ~0.2 s) */
+  lagParam_t velocity;
+  /* time constant of the yaw-rate response the yaw-mode lead compensates */
+  lagParam_t yawRate;
+  bool restoring;  /* a refused write is being put back (its callback comes round again) */
+} lags = {
+    .velocity = {.value = 0.2f, .kept = 0.2f, .ok = true, .id = {0xffffu, 0xffffu}, .name = "velLag"},
+    .yawRate = {.value = 0.1f, .kept = 0.1f, .ok = true, .id = {0xffffu, 0xffffu}, .name = "yawLag"},
+};
 
 /* P2P callback, syslink task: copy and return. */
 static void p2pReceive(P2PPacket* p) {
   if (p == 0 || p->port != BEACON_P2P_PORT || p->size == 0u || p->size > PB_LINK_MAX_FRAME) {
     return;
   }
-  const uint32_t head = p2pHead;
-  if (head - p2pTail >= P2P_RING) {
-    p2pOverflow++;
+  const uint32_t head = app.beacons.head;
+  if (head - app.beacons.tail >= P2P_RING) {
+    app.beacons.overflow++;
     return;
   }
-  p2pSlot_t* slot = &p2pRing[head % P2P_RING];
+  p2pSlot_t* slot = &app.beacons.slot[head % P2P_RING];
   slot->size = p->size;
   memcpy(slot->data, p->data, p->size);
   slot->tick = xTaskGetTickCount();
   __sync_synchronize();
-  p2pHead = head + 1u;
+  app.beacons.head = head + 1u;
 }
 
 /* Param callback (param task): only raise a flag for the app task. */
@@ -221,20 +262,20 @@ static bool lagMs(float v, int* ms) {
  * write answered): keep it if it is in range, else put the previous value
  * back and tell the client (paramSetFloat sends the value-updated
  * notification, so cflib's cache shows what the drone really holds). */
-static void lagChanged(float* var, float* kept, bool* ok, paramVarId_t id, const char* name) {
-  static bool restoring;
-  if (restoring) {
+static void lagChanged(lagParam_t* lag) {
+  if (lags.restoring) {
     return;
   }
-  const float v = *var;
+  const float v = lag->value;
   if (lagInRange(v)) {
-    *kept = v;
-    *ok = true;
+    lag->kept = v;
+    lag->ok = true;
     return;
   }
+  const char* name = lag->name;
   int vMs = 0;
   int keptMs = 0;
-  if (!lagMs(*kept, &keptMs)) {
+  if (!lagMs(lag->kept, &keptMs)) {
     DEBUG_PRINT("phasebal.%s: refused, must be finite in [0, 1] s; keeping the invalid stored "
                 "value (missions stay refused)\n", name);
   } else if (lagMs(v, &vMs)) {
@@ -244,52 +285,52 @@ static void lagChanged(float* var, float* kept, bool* ok, paramVarId_t id, const
     DEBUG_PRINT("phasebal.%s: refused a non-finite or huge value, must be finite in [0, 1] s; "
                 "keeping %d ms\n", name, keptMs);
   }
-  restoring = true;
-  *var = *kept;
-  if (PARAM_VARID_IS_VALID(id)) {
-    paramSetFloat(id, *kept);
+  lags.restoring = true;
+  lag->value = lag->kept;
+  if (PARAM_VARID_IS_VALID(lag->id)) {
+    paramSetFloat(lag->id, lag->kept);
   }
-  restoring = false;
+  lags.restoring = false;
 }
 
 static void velLagChanged(void) {
-  lagChanged(&velocityLagS, &velocityLagKept, &velocityLagOk, idVelLag, "velLag");
+  lagChanged(&lags.velocity);
 }
 
 static void yawLagChanged(void) {
-  lagChanged(&yawRateLagS, &yawRateLagKept, &yawRateLagOk, idYawLag, "yawLag");
+  lagChanged(&lags.yawRate);
 }
 
 /* At boot a persistent value comes from storage without the callback: check
  * it once. An invalid one stays (the drone reports what it holds) and every
  * mission is refused (PB_APP_ERR_LAG) until a valid value is written. */
-static void checkStoredLag(const float* var, float* kept, bool* ok, const char* name) {
-  *kept = *var;
-  *ok = lagInRange(*var);
-  if (!*ok) {
+static void checkStoredLag(lagParam_t* lag) {
+  lag->kept = lag->value;
+  lag->ok = lagInRange(lag->value);
+  if (!lag->ok) {
     int ms = 0;
-    if (lagMs(*var, &ms)) {
+    if (lagMs(lag->value, &ms)) {
       DEBUG_PRINT("phasebal.%s: stored %d ms is outside [0, 1] s: missions are refused until a "
-                  "valid value is written\n", name, ms);
+                  "valid value is written\n", lag->name, ms);
     } else {
       DEBUG_PRINT("phasebal.%s: the stored value is not finite: missions are refused until a "
-                  "valid value is written\n", name);
+                  "valid value is written\n", lag->name);
     }
   }
 }
 
 static void drainBeacons(void) {
-  for (uint32_t n = 0; n < P2P_RING && p2pTail != p2pHead; n++) {
-    const p2pSlot_t* slot = &p2pRing[p2pTail % P2P_RING];
+  for (uint32_t n = 0; n < P2P_RING && app.beacons.tail != app.beacons.head; n++) {
+    const p2pSlot_t* slot = &app.beacons.slot[app.beacons.tail % P2P_RING];
     pbLinkBeacon_t beacon;
-    if (haveMission && pbLinkDecodeBeacon(slot->data, slot->size, &beacon) &&
-        beacon.missionId == mission.missionId) {
+    if (app.haveMission && pbLinkDecodeBeacon(slot->data, slot->size, &beacon) &&
+        beacon.missionId == app.mission.missionId) {
       /* Every beacon aligns the schedule; only phases of running peers count. */
-      (void)pbPeerTableRecord(&peerTable, beacon.sender, beacon.phase, beacon.state == PB_FSM_RUN,
+      (void)pbPeerTableRecord(&app.peerTable, beacon.sender, beacon.phase, beacon.state == PB_FSM_RUN,
                               beacon.seq, slot->tick);
     }
     __sync_synchronize();
-    p2pTail = p2pTail + 1u;
+    app.beacons.tail = app.beacons.tail + 1u;
   }
 }
 
@@ -304,13 +345,13 @@ static uint32_t readLogUint(logVarId_t id) {
 /* MoCap pose age (s, < 0: never): locSrvZ.tick is the uint16 tick of the last
  * external pose, tracked into a 32-bit tick so the age survives the 65 s wrap. */
 static float mocapAge(uint32_t now) {
-  const uint16_t tick16 = (uint16_t)logGetUint(idPoseTick);
-  if (tick16 != lastPoseTick16) {
-    lastPoseTick16 = tick16;
-    lastPoseTick = now - (uint16_t)((uint16_t)now - tick16);
-    poseSeen = true;
+  const uint16_t tick16 = (uint16_t)logGetUint(app.ids.poseTick);
+  if (tick16 != app.mocap.tick16) {
+    app.mocap.tick16 = tick16;
+    app.mocap.tick = now - (uint16_t)((uint16_t)now - tick16);
+    app.mocap.seen = true;
   }
-  return poseSeen ? (float)(now - lastPoseTick) * 0.001f : -1.0f;
+  return app.mocap.seen ? (float)(now - app.mocap.tick) * 0.001f : -1.0f;
 }
 
 /* This step's position verdict (position_source.c) into the state machine's input. */
@@ -319,32 +360,32 @@ static void readPosition(uint32_t now, pbFsmInput_t* in) {
   memset(&pin, 0, sizeof(pin));
   pin.nowMs = now;
   pin.mocapAgeS = mocapAge(now);
-  pin.varX = readLogFloat(idVarX);
-  pin.varY = readLogFloat(idVarY);
-  pin.varZ = readLogFloat(idVarZ);
-  pin.bsActive = (uint16_t)readLogUint(idBsActive);
-  pin.lhStatus = (uint8_t)readLogUint(idLhStatus);
-  pin.rangingState = (uint16_t)readLogUint(idRanging);
-  pin.locoMode = (uint8_t)readLogUint(idLocoMode);
-  mocapFresh = pin.mocapAgeS >= 0.0f && pin.mocapAgeS <= fsm.limits.mocapTimeoutS;
-  in->position = pbPosStep(&posSource, &pin);
-  in->positionReady = pbPosTakeoffOk(&posSource);
-  logPosition = (uint8_t)(posSource.verdict | (uint8_t)(posSource.why << 2));
-  logPositionStd = posSource.stdM;
+  pin.varX = readLogFloat(app.ids.varX);
+  pin.varY = readLogFloat(app.ids.varY);
+  pin.varZ = readLogFloat(app.ids.varZ);
+  pin.bsActive = (uint16_t)readLogUint(app.ids.bsActive);
+  pin.lhStatus = (uint8_t)readLogUint(app.ids.lhStatus);
+  pin.rangingState = (uint16_t)readLogUint(app.ids.ranging);
+  pin.locoMode = (uint8_t)readLogUint(app.ids.locoMode);
+  app.mocap.fresh = pin.mocapAgeS >= 0.0f && pin.mocapAgeS <= app.fsm.limits.mocapTimeoutS;
+  in->position = pbPosStep(&app.position, &pin);
+  in->positionReady = pbPosTakeoffOk(&app.position);
+  app.report.position = (uint8_t)(app.position.verdict | (uint8_t)(app.position.why << 2));
+  app.report.positionStd = app.position.stdM;
 }
 
 static uint8_t agentFlags(const pbFsmInput_t* in) {
   uint8_t flags = 0;
-  if (inTube) {
+  if (app.lastStep.inTube) {
     flags |= PB_AGENT_FLAG_IN_TUBE;
   }
-  if (saturated) {
+  if (app.lastStep.saturated) {
     flags |= PB_AGENT_FLAG_SATURATED;
   }
-  if (mocapFresh) {
+  if (app.mocap.fresh) {
     flags |= PB_AGENT_FLAG_MOCAP_FRESH;
   }
-  if (posSource.verdict == PB_POS_OK) {
+  if (app.position.verdict == PB_POS_OK) {
     flags |= PB_AGENT_FLAG_POSITION_OK;
   }
   if (in->batteryLow) {
@@ -358,18 +399,18 @@ static void sendBeacon(uint8_t flags) {
   pbLinkBeacon_t beacon;
   /* Report the phase at the send instant: the slot comes up to one control
    * period after the law step, and the receiver only knows the age from here. */
-  float phase = logPsi;
-  if (fsm.state == PB_FSM_RUN) {
-    const float since = (float)(xTaskGetTickCount() - lawTick) * 0.001f;
-    phase = pbWrapTwoPi(logPsi + law.omegaNominal * (1.0f + lawZeta) * since);
+  float phase = app.lastStep.phase;
+  if (app.fsm.state == PB_FSM_RUN) {
+    const float since = (float)(xTaskGetTickCount() - app.lastStep.tick) * 0.001f;
+    phase = pbWrapTwoPi(app.lastStep.phase + app.law.omegaNominal * (1.0f + app.lastStep.zeta) * since);
   }
   beacon.phase = phase;
-  beacon.missionId = mission.missionId;
-  beacon.sender = (uint8_t)mission.agentIndex;
-  beacon.state = (uint8_t)fsm.state;
+  beacon.missionId = app.mission.missionId;
+  beacon.sender = (uint8_t)app.mission.agentIndex;
+  beacon.state = (uint8_t)app.fsm.state;
   beacon.flags = flags;
   beacon.seq = 0;
-  const size_t len = pbLinkEncodeBeacon(&link, &beacon, packet.data);
+  const size_t len = pbLinkEncodeBeacon(&app.link, &beacon, packet.data);
   if (len > 0u) {
     packet.port = BEACON_P2P_PORT;
     packet.size = (uint8_t)len;
@@ -403,24 +444,24 @@ static uint32_t controlPeriodMs(float rateHz) {
 /* Nothing of the last flight reaches the next: telemetry, turn rate, phase,
  * flags, heading integrator, a pending abort. */
 static void resetFlight(uint32_t now) {
-  logPsi = 0.0f;
-  logU = 0.0f;
-  logE = 0.0f;
-  logTheta = 0.0f;
-  uApplied = 0.0f;
-  pbLawMemoryReset(&lawMemory);
-  lawZeta = 0.0f;
-  lawTick = now;
-  inTube = false;
-  saturated = false;
-  runActive = false;
-  firstLawStep = 1;
-  abortRequest = 0;
+  app.lastStep.phase = 0.0f;
+  app.lastStep.u = 0.0f;
+  app.lastStep.eNorm = 0.0f;
+  app.lastStep.theta = 0.0f;
+  app.run.uApplied = 0.0f;
+  pbLawMemoryReset(&app.run.memory);
+  app.lastStep.zeta = 0.0f;
+  app.lastStep.tick = now;
+  app.lastStep.inTube = false;
+  app.lastStep.saturated = false;
+  app.run.active = false;
+  app.run.firstStep = true;
+  app.abortRequest = 0;
 }
 
 /* Mission configuration -> law + state machine, every field checked. */
 static int32_t acceptMission(const pbMissionConfig_t* cfg, uint32_t nowMs) {
-  if (pbFsmIsAirborne(&fsm)) {
+  if (pbFsmIsAirborne(&app.fsm)) {
     return -1;
   }
   /* A rate the app cannot run is refused as such, before the law's own limits. */
@@ -440,7 +481,8 @@ static int32_t acceptMission(const pbMissionConfig_t* cfg, uint32_t nowMs) {
   if (cfg->headingMode != HEADING_MODE_YAW && cfg->headingMode != HEADING_MODE_VIRTUAL) {
     return PB_APP_ERR_HEADING_MODE;
   }
-  if (!velocityLagOk || !yawRateLagOk || !lagInRange(velocityLagKept) || !lagInRange(yawRateLagKept)) {
+  if (!lags.velocity.ok || !lags.yawRate.ok || !lagInRange(lags.velocity.kept) ||
+      !lagInRange(lags.yawRate.kept)) {
     return PB_APP_ERR_LAG;
   }
   pbFsmLimits_t limits;
@@ -485,25 +527,25 @@ static int32_t acceptMission(const pbMissionConfig_t* cfg, uint32_t nowMs) {
   if (!(pbLawTubeError(&candidate, &start) < cfg->law.delta)) {
     return PB_APP_ERR_START_TUBE;
   }
-  if (pbFsmConfigure(&fsm, &limits, nowMs) != PB_FSM_RESULT_OK) {
+  if (pbFsmConfigure(&app.fsm, &limits, nowMs) != PB_FSM_RESULT_OK) {
     return -1;
   }
-  (void)pbPosConfigure(&posSource, &posLimits); /* checked above */
-  law = candidate;
-  mission = *cfg;
-  haveMission = true;
-  periodMs = period;
+  (void)pbPosConfigure(&app.position, &posLimits); /* checked above */
+  app.law = candidate;
+  app.mission = *cfg;
+  app.haveMission = true;
+  app.periodMs = period;
   const uint32_t now = xTaskGetTickCount();
-  (void)pbPeerTableInit(&peerTable, cfg->law.nAgents, cfg->agentIndex, now);
-  pbLinkSetAgent(&link, cfg->agentIndex);
-  heartbeatTick = now;
+  (void)pbPeerTableInit(&app.peerTable, cfg->law.nAgents, cfg->agentIndex, now);
+  pbLinkSetAgent(&app.link, cfg->agentIndex);
+  app.heartbeatTick = now;
   resetFlight(now);
   /* velocity_body needs the PID controller; MoCap yaw needs the Kalman estimator. */
-  if (PARAM_VARID_IS_VALID(idController)) {
-    paramSetInt(idController, CONTROLLER_PID);
+  if (PARAM_VARID_IS_VALID(app.ids.controller)) {
+    paramSetInt(app.ids.controller, CONTROLLER_PID);
   }
-  if (PARAM_VARID_IS_VALID(idEstimator)) {
-    paramSetInt(idEstimator, ESTIMATOR_KALMAN);
+  if (PARAM_VARID_IS_VALID(app.ids.estimator)) {
+    paramSetInt(app.ids.estimator, ESTIMATOR_KALMAN);
   }
   DEBUG_PRINT("mission %u accepted: agent %d of %d, %s heading\n", (unsigned)cfg->missionId,
               (int)cfg->agentIndex, (int)cfg->law.nAgents,
@@ -514,11 +556,11 @@ static int32_t acceptMission(const pbMissionConfig_t* cfg, uint32_t nowMs) {
 static void readInputs(uint32_t now, pbFsmInput_t* in) {
   memset(in, 0, sizeof(*in));
   in->nowMs = now;
-  in->x = logGetFloat(idX);
-  in->y = logGetFloat(idY);
-  in->z = logGetFloat(idZ);
+  in->x = logGetFloat(app.ids.x);
+  in->y = logGetFloat(app.ids.y);
+  in->z = logGetFloat(app.ids.z);
   readPosition(now, in);
-  in->heartbeatAgeS = (float)(now - heartbeatTick) * 0.001f;
+  in->heartbeatAgeS = (float)(now - app.heartbeatTick) * 0.001f;
   in->eNorm = NAN; /* set in RUN from this step's law evaluation */
   in->vbat = pmGetBatteryVoltage();
   in->batteryLow = pmIsBatteryLow();
@@ -537,39 +579,40 @@ static void handleGround(uint32_t now, const pbFsmInput_t* in) {
       return;
     }
     pbLinkEvent_t ev;
-    pbLinkHandleGround(&link, rx, len, &ev);
+    pbLinkHandleGround(&app.link, rx, len, &ev);
     switch (ev.kind) {
       case PB_LINK_EVENT_HELLO:
         if (ev.peerVersion != PB_PROTOCOL_VERSION) {
-          pbFsmSetError(&fsm, PB_APP_ERR_VERSION);
+          pbFsmSetError(&app.fsm, PB_APP_ERR_VERSION);
         }
-        sendFrame(tx, pbLinkEncodeHelloReply(&link, ev.peerVersion, tx));
+        sendFrame(tx, pbLinkEncodeHelloReply(&app.link, ev.peerVersion, tx));
         break;
       case PB_LINK_EVENT_COMMAND_REFUSED:
-        pbFsmSetError(&fsm, PB_APP_ERR_VERSION);
-        sendFrame(tx, pbLinkEncodeCommandAck(&link, haveMission ? mission.missionId : 0u, ev.command,
-                                             PB_RESULT_VERSION_MISMATCH, PB_PROTOCOL_VERSION,
-                                             (uint8_t)fsm.state, ev.seq, tx));
+        pbFsmSetError(&app.fsm, PB_APP_ERR_VERSION);
+        sendFrame(tx, pbLinkEncodeCommandAck(&app.link, app.haveMission ? app.mission.missionId : 0u,
+                                             ev.command, PB_RESULT_VERSION_MISMATCH, PB_PROTOCOL_VERSION,
+                                             (uint8_t)app.fsm.state, ev.seq, tx));
         break;
       case PB_LINK_EVENT_FOREIGN:
-        pbFsmSetError(&fsm, PB_APP_ERR_VERSION);
+        pbFsmSetError(&app.fsm, PB_APP_ERR_VERSION);
         break;
       case PB_LINK_EVENT_COMMAND: {
         uint8_t result;
         int32_t detail = 0;
-        if (ev.command != PB_CMD_ABORT && (!haveMission || ev.missionId != mission.missionId)) {
-          result = haveMission ? PB_RESULT_WRONG_MISSION : PB_RESULT_NOT_CONFIGURED;
+        if (ev.command != PB_CMD_ABORT && (!app.haveMission || ev.missionId != app.mission.missionId)) {
+          result = app.haveMission ? PB_RESULT_WRONG_MISSION : PB_RESULT_NOT_CONFIGURED;
         } else {
           /* Only a heartbeat says the ground is alive: a ground that lost this drone
            * stops them and keeps sending LAND, and the drone must then take its
            * heartbeat failsafe even if it hears those LANDs. */
           if (ev.command == PB_CMD_HEARTBEAT) {
-            heartbeatTick = now;
+            app.heartbeatTick = now;
           }
-          result = (uint8_t)pbFsmCommand(&fsm, ev.command, in, &detail);
+          result = (uint8_t)pbFsmCommand(&app.fsm, ev.command, in, &detail);
         }
-        sendFrame(tx, pbLinkEncodeCommandAck(&link, haveMission ? mission.missionId : 0u, ev.command, result,
-                                             (uint8_t)detail, (uint8_t)fsm.state, ev.seq, tx));
+        sendFrame(tx, pbLinkEncodeCommandAck(&app.link, app.haveMission ? app.mission.missionId : 0u,
+                                             ev.command, result, (uint8_t)detail, (uint8_t)app.fsm.state,
+                                             ev.seq, tx));
         break;
       }
       case PB_LINK_EVENT_CONFIG: {
@@ -581,13 +624,13 @@ static void handleGround(uint32_t now, const pbFsmInput_t* in) {
         } else if (status != PB_OK) {
           result = PB_RESULT_CONFIG_INVALID;
           detail = (uint8_t)status;
-          pbFsmSetError(&fsm, status);
+          pbFsmSetError(&app.fsm, status);
         }
-        sendFrame(tx, pbLinkEncodeConfigAck(&link, ev.crc, ev.missionId, result, detail, tx));
+        sendFrame(tx, pbLinkEncodeConfigAck(&app.link, ev.crc, ev.missionId, result, detail, tx));
         break;
       }
       case PB_LINK_EVENT_CONFIG_REFUSED:
-        sendFrame(tx, pbLinkEncodeConfigAck(&link, ev.crc, ev.missionId, ev.result, ev.detail, tx));
+        sendFrame(tx, pbLinkEncodeConfigAck(&app.link, ev.crc, ev.missionId, ev.result, ev.detail, tx));
         break;
       default:
         break;
@@ -601,10 +644,10 @@ static void handleGround(uint32_t now, const pbFsmInput_t* in) {
  * once per landing (the state machine asks once; the planner would refuse a
  * second call while it lands). */
 static void landNow(const pbFsmInput_t* in) {
-  const float duration = (fsm.limits.landDurationS > 0.0f) ? fsm.limits.landDurationS
+  const float duration = (app.fsm.limits.landDurationS > 0.0f) ? app.fsm.limits.landDurationS
                                                            : LAND_DURATION_UNCONFIGURED_S;
   if (crtpCommanderHighLevelLand(0.0f, duration) != 0) {
-    pbFsmActionRefused(&fsm, PB_FSM_ACT_LAND, in);
+    pbFsmActionRefused(&app.fsm, PB_FSM_ACT_LAND, in);
   }
   commanderRelaxPriority();
 }
@@ -614,12 +657,13 @@ static void landNow(const pbFsmInput_t* in) {
  * height inside the arena box. A setpoint outside it, or not finite, is a bug
  * or bad data: it must not fly. */
 static bool setpointSafe(const setpoint_t* sp) {
-  const float vMax = law.config.speed * sqrtf(1.0f + (law.config.uMax * LAG_MAX_S) * (law.config.uMax * LAG_MAX_S));
+  const float uLag = app.law.config.uMax * LAG_MAX_S;
+  const float vMax = app.law.config.speed * sqrtf(1.0f + uLag * uLag);
   const float v2 = sp->velocity.x * sp->velocity.x + sp->velocity.y * sp->velocity.y;
-  const float yawRateMaxDeg = 2.0f * law.config.uMax * RAD_TO_DEG;
+  const float yawRateMaxDeg = 2.0f * app.law.config.uMax * RAD_TO_DEG;
   return pbIsFinite(sp->position.z) && pbIsFinite(sp->velocity.x) && pbIsFinite(sp->velocity.y) &&
          pbIsFinite(sp->attitudeRate.yaw) && pbIsFinite(sp->attitude.yaw) &&
-         sp->position.z >= fsm.limits.arenaMin[2] && sp->position.z <= fsm.limits.arenaMax[2] &&
+         sp->position.z >= app.fsm.limits.arenaMin[2] && sp->position.z <= app.fsm.limits.arenaMax[2] &&
          v2 <= vMax * vMax * (SETPOINT_HEADROOM * SETPOINT_HEADROOM) &&
          fabsf(sp->attitudeRate.yaw) <= yawRateMaxDeg * SETPOINT_HEADROOM &&
          fabsf(sp->attitude.yaw) <= SETPOINT_YAW_MAX_DEG;
@@ -629,7 +673,7 @@ static bool setpointSafe(const setpoint_t* sp) {
 static void sendSetpoint(setpoint_t* sp, const pbFsmInput_t* in) {
   if (!setpointSafe(sp)) {
     DEBUG_PRINT("setpoint not finite or out of range: not sent, landing\n");
-    pbFsmFailsafe(&fsm, PB_APP_ERR_SETPOINT, in);
+    pbFsmFailsafe(&app.fsm, PB_APP_ERR_SETPOINT, in);
     return;
   }
   commanderSetSetpoint(sp, COMMANDER_PRIORITY_EXTRX);
@@ -642,63 +686,64 @@ static void streamHover(const pbFsmInput_t* in) {
   sp.mode.y = modeVelocity;
   sp.mode.z = modeAbs;
   sp.mode.yaw = modeVelocity;
-  sp.position.z = fsm.limits.height;
+  sp.position.z = app.fsm.limits.height;
   sp.velocity_body = false;
   sendSetpoint(&sp, in);
 }
 
 /* RUN starts: the per-run state (heading integrator, held yaw, turn rate). */
 static void startRun(void) {
-  virtualTheta = mission.startHeading;
-  yawHoldDeg = logGetFloat(idYaw);
-  uApplied = 0.0f;
-  pbLawMemoryReset(&lawMemory);
-  firstLawStep = 1;
-  runActive = true;
+  app.run.virtualTheta = app.mission.startHeading;
+  app.run.yawHoldDeg = logGetFloat(app.ids.yaw);
+  app.run.uApplied = 0.0f;
+  pbLawMemoryReset(&app.run.memory);
+  app.run.firstStep = true;
+  app.run.active = true;
 }
 
 /* This step's law evaluation (no setpoint yet); false (and the failsafe) if
  * the law refused its input. */
 static bool evaluateLaw(const pbFsmInput_t* in, pbPose_t* pose, pbLawOutput_t* out) {
-  const float yawRad = logGetFloat(idYaw) * DEG_TO_RAD;
-  const float theta = (mission.headingMode == HEADING_MODE_YAW) ? yawRad : virtualTheta;
+  const float yawRad = logGetFloat(app.ids.yaw) * DEG_TO_RAD;
+  const float theta = (app.mission.headingMode == HEADING_MODE_YAW) ? yawRad : app.run.virtualTheta;
   pose->x = in->x;
   pose->y = in->y;
   pose->theta = pbWrapPi(theta); /* NaN for a NaN heading: the law refuses it */
-  const int32_t nPeers = pbPeerTableFill(&peerTable, xTaskGetTickCount(), peerList);
+  const int32_t nPeers = pbPeerTableFill(&app.peerTable, xTaskGetTickCount(), app.peerList);
   /* On a copy of the law's memory: it becomes the memory only if this step's
    * turn rate is flown (a hover hold or a refused setpoint flies none). */
-  lawTrial = lawMemory;
-  const int32_t status = pbLawStep(&law, &lawTrial, pose, peerList, nPeers, out);
+  app.run.trial = app.run.memory;
+  const int32_t status = pbLawStep(&app.law, &app.run.trial, pose, app.peerList, nPeers, out);
   if (status != PB_OK) {
     DEBUG_PRINT("law step refused: %s (%d), landing\n", pbStatusField(status), (int)status);
-    pbFsmFailsafe(&fsm, PB_APP_ERR_LAW_STEP, in);
+    pbFsmFailsafe(&app.fsm, PB_APP_ERR_LAW_STEP, in);
     return false;
   }
   if (pbIsFinite(out->eNorm)) {
-    logE = out->eNorm;
+    app.lastStep.eNorm = out->eNorm;
   }
   return true;
 }
 
 static void streamLaw(const pbFsmInput_t* in, const pbPose_t* pose, const pbLawOutput_t* out) {
-  const float v = law.config.speed;
+  const float v = app.law.config.speed;
   setpoint_t sp;
   memset(&sp, 0, sizeof(sp));
   sp.mode.x = modeVelocity;
   sp.mode.y = modeVelocity;
   sp.mode.z = modeAbs;
-  sp.position.z = fsm.limits.height;
-  const float velLag = velocityLagKept;
-  float nextTheta = virtualTheta;
-  if (mission.headingMode == HEADING_MODE_YAW) {
+  sp.position.z = app.fsm.limits.height;
+  const float velLag = lags.velocity.kept;
+  float nextTheta = app.run.virtualTheta;
+  if (app.mission.headingMode == HEADING_MODE_YAW) {
     /* The heading is the estimated yaw, which follows the commanded yaw rate
      * through a first-order lag: commanding u + tau du/dt makes the yaw rate
      * itself follow u (on an ellipse u varies, and the lag would otherwise
      * leave a phase residual). The lead is bounded by u_max, and absent on
      * the first step of a run, where u jumps from the hover's 0. */
-    float lead = firstLawStep ? 0.0f : yawRateLagKept * (out->u - uApplied) / law.period;
-    const float leadMax = law.config.uMax;
+    float lead =
+        app.run.firstStep ? 0.0f : lags.yawRate.kept * (out->u - app.run.uApplied) / app.law.period;
+    const float leadMax = app.law.config.uMax;
     lead = (lead > leadMax) ? leadMax : ((lead < -leadMax) ? -leadMax : lead);
     sp.mode.yaw = modeVelocity;
     sp.attitudeRate.yaw = (out->u + lead) * RAD_TO_DEG; /* + = CCW */
@@ -711,50 +756,52 @@ static void streamLaw(const pbFsmInput_t* in, const pbPose_t* pose, const pbLawO
     float sn, cs;
     pbSinCos(pose->theta, &sn, &cs);
     sp.mode.yaw = modeAbs;
-    sp.attitude.yaw = yawHoldDeg;
+    sp.attitude.yaw = app.run.yawHoldDeg;
     const float lead = out->u * velLag;
     sp.velocity.x = v * (cs - lead * sn);
     sp.velocity.y = v * (sn + lead * cs);
     sp.velocity_body = false;
-    nextTheta = pbWrapPi(virtualTheta + out->u * law.period);
+    nextTheta = pbWrapPi(app.run.virtualTheta + out->u * app.law.period);
   }
   sendSetpoint(&sp, in);
-  if (fsm.state != PB_FSM_RUN) {
+  if (app.fsm.state != PB_FSM_RUN) {
     return; /* refused: nothing of this step is applied */
   }
-  uApplied = out->u; /* finite: the setpoint built from it passed the check */
-  lawMemory = lawTrial; /* the turn rate is flown: the law remembers it */
-  lawTick = xTaskGetTickCount();
-  lawZeta = pbIsFinite(out->zeta) ? out->zeta : 0.0f;
+  app.run.uApplied = out->u; /* finite: the setpoint built from it passed the check */
+  app.run.memory = app.run.trial; /* the turn rate is flown: the law remembers it */
+  app.lastStep.tick = xTaskGetTickCount();
+  app.lastStep.zeta = pbIsFinite(out->zeta) ? out->zeta : 0.0f;
   /* Telemetry and beacons carry only finite values (the wire refuses others). */
   if (pbIsFinite(out->phase)) {
-    logPsi = out->phase;
+    app.lastStep.phase = out->phase;
   }
-  logU = out->u;
-  logTheta = pose->theta;
-  inTube = out->eNorm < law.config.delta;
-  saturated = out->saturated != 0;
-  virtualTheta = nextTheta;
-  firstLawStep = 0;
+  app.lastStep.u = out->u;
+  app.lastStep.theta = pose->theta;
+  app.lastStep.inTube = out->eNorm < app.law.config.delta;
+  app.lastStep.saturated = out->saturated != 0;
+  app.run.virtualTheta = nextTheta;
+  app.run.firstStep = false;
 }
 
 static void runAction(pbFsmAction_t action, const pbFsmInput_t* in, const pbFsmOutput_t* out) {
   switch (action) {
     case PB_FSM_ACT_TAKEOFF:
-      if (crtpCommanderHighLevelTakeoff(fsm.limits.height, fsm.limits.takeoffDurationS) != 0) {
+      if (crtpCommanderHighLevelTakeoff(app.fsm.limits.height, app.fsm.limits.takeoffDurationS) != 0) {
         DEBUG_PRINT("take-off refused by the high-level commander\n");
-        pbFsmActionRefused(&fsm, PB_FSM_ACT_TAKEOFF, in);
+        pbFsmActionRefused(&app.fsm, PB_FSM_ACT_TAKEOFF, in);
       }
       break;
     case PB_FSM_ACT_GOTO_START: {
       /* Yaw mode starts with yaw = start heading; virtual mode keeps its yaw. */
-      const float yaw = (mission.headingMode == HEADING_MODE_YAW) ? mission.startHeading
-                                                                   : logGetFloat(idYaw) * DEG_TO_RAD;
+      const float yaw = (app.mission.headingMode == HEADING_MODE_YAW)
+                            ? app.mission.startHeading
+                            : logGetFloat(app.ids.yaw) * DEG_TO_RAD;
       /* GoTo2 (smooth, not linear): 2026.08 marks crtpCommanderHighLevelGoTo for deprecation. */
-      if (crtpCommanderHighLevelGoTo2(fsm.limits.startX, fsm.limits.startY, fsm.limits.height, yaw,
-                                      out->gotoDurationS, false, false) != 0) {
+      if (crtpCommanderHighLevelGoTo2(app.fsm.limits.startX, app.fsm.limits.startY,
+                                      app.fsm.limits.height, yaw, out->gotoDurationS, false,
+                                      false) != 0) {
         DEBUG_PRINT("go-to refused by the high-level commander, landing\n");
-        pbFsmActionRefused(&fsm, PB_FSM_ACT_GOTO_START, in);
+        pbFsmActionRefused(&app.fsm, PB_FSM_ACT_GOTO_START, in);
       }
       break;
     }
@@ -771,18 +818,18 @@ static void controlStep(uint32_t now) {
   pbFsmInput_t in;
   readInputs(now, &in);
   handleGround(now, &in);
-  if (abortRequest) {
-    abortRequest = 0;
-    pbFsmFailsafe(&fsm, PB_APP_ERR_ABORT, &in);
+  if (app.abortRequest) {
+    app.abortRequest = 0;
+    pbFsmFailsafe(&app.fsm, PB_APP_ERR_ABORT, &in);
   }
-  if (fsm.state == PB_FSM_RUN && !runActive) {
+  if (app.fsm.state == PB_FSM_RUN && !app.run.active) {
     startRun();
   }
   pbPose_t pose;
   pbLawOutput_t lawOut;
   memset(&lawOut, 0, sizeof(lawOut));
   bool haveLaw = false;
-  if (fsm.state == PB_FSM_RUN) {
+  if (app.fsm.state == PB_FSM_RUN) {
     haveLaw = evaluateLaw(&in, &pose, &lawOut);
     if (haveLaw) {
       in.eNorm = lawOut.eNorm;
@@ -790,14 +837,14 @@ static void controlStep(uint32_t now) {
   }
   /* A peer silent for twice the peer timeout (the PEER_SILENT note's rule): with
    * an optional ground link, a drone that also lost the ground lands. */
-  in.peerSilent = haveMission && fsm.state == PB_FSM_RUN &&
-                  pbPeerTableFresh(&peerTable, now, (uint32_t)(law.config.peerTimeoutS * 1000.0f)) <
-                      law.config.nAgents - 1 &&
-                  (float)(now - fsm.enteredMs) * 0.001f > 2.0f * law.config.peerTimeoutS;
+  const uint32_t peerTimeoutMs = (uint32_t)(app.law.config.peerTimeoutS * 1000.0f);
+  in.peerSilent = app.haveMission && app.fsm.state == PB_FSM_RUN &&
+                  pbPeerTableFresh(&app.peerTable, now, peerTimeoutMs) < app.law.config.nAgents - 1 &&
+                  (float)(now - app.fsm.enteredMs) * 0.001f > 2.0f * app.law.config.peerTimeoutS;
   pbFsmOutput_t out;
-  pbFsmStep(&fsm, &in, &out);
+  pbFsmStep(&app.fsm, &in, &out);
   runAction(out.action, &in, &out);
-  if (out.action != PB_FSM_ACT_LAND && fsm.state == PB_FSM_RUN) {
+  if (out.action != PB_FSM_ACT_LAND && app.fsm.state == PB_FSM_RUN) {
     if (out.stream == PB_FSM_STREAM_LAW && haveLaw) {
       streamLaw(&in, &pose, &lawOut);
     } else if (out.stream == PB_FSM_STREAM_HOVER) {
@@ -806,90 +853,90 @@ static void controlStep(uint32_t now) {
   }
   /* A failsafe found while streaming (a setpoint that must not fly): land now,
    * from the last good setpoint the commander still holds. */
-  const pbFsmAction_t late = pbFsmTakeAction(&fsm);
+  const pbFsmAction_t late = pbFsmTakeAction(&app.fsm);
   if (late != PB_FSM_ACT_NONE) {
     runAction(late, &in, &out);
   }
-  if (fsm.state != PB_FSM_RUN) {
-    runActive = false;
+  if (app.fsm.state != PB_FSM_RUN) {
+    app.run.active = false;
   }
 
-  pbPeerTableTick(&peerTable, now);
-  const int32_t fresh = haveMission ? pbPeerTableFresh(&peerTable, now,
-                                                       (uint32_t)(law.config.peerTimeoutS * 1000.0f))
-                                    : 0;
-  if (fsm.state == PB_FSM_RUN && fresh < law.config.nAgents - 1 && fsm.lastError == PB_APP_OK &&
-      (float)(now - fsm.enteredMs) * 0.001f > 2.0f * law.config.peerTimeoutS) {
+  pbPeerTableTick(&app.peerTable, now);
+  const int32_t fresh = app.haveMission ? pbPeerTableFresh(&app.peerTable, now, peerTimeoutMs) : 0;
+  if (app.fsm.state == PB_FSM_RUN && fresh < app.law.config.nAgents - 1 &&
+      app.fsm.lastError == PB_APP_OK &&
+      (float)(now - app.fsm.enteredMs) * 0.001f > 2.0f * app.law.config.peerTimeoutS) {
     /* Degradation, not a failsafe: the silent peer leaves the coupling sum. */
-    pbFsmSetError(&fsm, PB_APP_ERR_PEER_SILENT);
+    pbFsmSetError(&app.fsm, PB_APP_ERR_PEER_SILENT);
   }
-  logState = (uint8_t)fsm.state;
-  logPeers = (uint8_t)fresh;
-  logLastErr = (uint8_t)fsm.lastError;
-  logLoss = peerTable.lossPercent;
-  logMissionId = haveMission ? mission.missionId : 0u;
-  statusRecord = (uint32_t)logState | ((uint32_t)logLastErr << 8) | ((uint32_t)logPeers << 16) |
-                 ((uint32_t)logLoss << 24);
+  app.report.state = (uint8_t)app.fsm.state;
+  app.report.peers = (uint8_t)fresh;
+  app.report.lastErr = (uint8_t)app.fsm.lastError;
+  app.report.loss = app.peerTable.lossPercent;
+  app.report.missionId = app.haveMission ? app.mission.missionId : 0u;
+  app.report.record = (uint32_t)app.report.state | ((uint32_t)app.report.lastErr << 8) |
+                      ((uint32_t)app.report.peers << 16) | ((uint32_t)app.report.loss << 24);
 
-  if (fsm.state != PB_FSM_IDLE || fsm.lastError != PB_APP_OK) {
-    if ((now - lastStatusTick) >= STATUS_PERIOD_MS) {
+  if (app.fsm.state != PB_FSM_IDLE || app.fsm.lastError != PB_APP_OK) {
+    if ((now - app.lastStatusTick) >= STATUS_PERIOD_MS) {
       static uint8_t tx[PB_LINK_MAX_FRAME];
-      lastStatusTick = now;
+      app.lastStatusTick = now;
       pbLinkStatus_t st;
-      st.phase = logPsi;
-      st.u = logU;
-      st.eNorm = logE;
-      st.missionId = logMissionId;
+      st.phase = app.lastStep.phase;
+      st.u = app.lastStep.u;
+      st.eNorm = app.lastStep.eNorm;
+      st.missionId = app.report.missionId;
       const float mv = in.vbat * 1000.0f;
       st.batteryMv = (uint16_t)(mv > 0.0f && mv < 65535.0f ? mv : 0.0f);
-      st.state = logState;
-      st.freshPeers = logPeers;
-      st.beaconLoss = logLoss;
-      st.lastError = logLastErr;
+      st.state = app.report.state;
+      st.freshPeers = app.report.peers;
+      st.beaconLoss = app.report.loss;
+      st.lastError = app.report.lastErr;
       st.flags = agentFlags(&in);
-      st.position = logPosition;
-      sendFrame(tx, pbLinkEncodeStatus(&link, &st, tx));
+      st.position = app.report.position;
+      sendFrame(tx, pbLinkEncodeStatus(&app.link, &st, tx));
     }
   }
 }
 
 static bool beaconing(void) {
-  return haveMission && fsm.state >= PB_FSM_HOVER && fsm.state <= PB_FSM_RUN;
+  return app.haveMission && app.fsm.state >= PB_FSM_HOVER && app.fsm.state <= PB_FSM_RUN;
 }
 
 void appMain(void) {
-  pbFsmInit(&fsm);
-  pbLinkInit(&link, 0u);
-  memset(&peerTable, 0, sizeof(peerTable));
-  idX = logGetVarId("stateEstimate", "x");
-  idY = logGetVarId("stateEstimate", "y");
-  idZ = logGetVarId("stateEstimate", "z");
-  idYaw = logGetVarId("stateEstimate", "yaw");
-  idPoseTick = logGetVarId("locSrvZ", "tick");
-  idVarX = logGetVarId("kalman", "varX");
-  idVarY = logGetVarId("kalman", "varY");
-  idVarZ = logGetVarId("kalman", "varZ");
-  idBsActive = logGetVarId("lighthouse", "bsActive");
-  idLhStatus = logGetVarId("lighthouse", "status");
-  idRanging = logGetVarId("ranging", "state");
-  idLocoMode = logGetVarId("loco", "mode");
-  pbPosInit(&posSource);
-  idController = paramGetVarId("stabilizer", "controller");
-  idEstimator = paramGetVarId("stabilizer", "estimator");
-  idVelLag = paramGetVarId("phasebal", "velLag");
-  idYawLag = paramGetVarId("phasebal", "yawLag");
-  checkStoredLag(&velocityLagS, &velocityLagKept, &velocityLagOk, "velLag");
-  checkStoredLag(&yawRateLagS, &yawRateLagKept, &yawRateLagOk, "yawLag");
+  app.periodMs = IDLE_PERIOD_MS;
+  pbFsmInit(&app.fsm);
+  pbLinkInit(&app.link, 0u);
+  memset(&app.peerTable, 0, sizeof(app.peerTable));
+  app.ids.x = logGetVarId("stateEstimate", "x");
+  app.ids.y = logGetVarId("stateEstimate", "y");
+  app.ids.z = logGetVarId("stateEstimate", "z");
+  app.ids.yaw = logGetVarId("stateEstimate", "yaw");
+  app.ids.poseTick = logGetVarId("locSrvZ", "tick");
+  app.ids.varX = logGetVarId("kalman", "varX");
+  app.ids.varY = logGetVarId("kalman", "varY");
+  app.ids.varZ = logGetVarId("kalman", "varZ");
+  app.ids.bsActive = logGetVarId("lighthouse", "bsActive");
+  app.ids.lhStatus = logGetVarId("lighthouse", "status");
+  app.ids.ranging = logGetVarId("ranging", "state");
+  app.ids.locoMode = logGetVarId("loco", "mode");
+  pbPosInit(&app.position);
+  app.ids.controller = paramGetVarId("stabilizer", "controller");
+  app.ids.estimator = paramGetVarId("stabilizer", "estimator");
+  lags.velocity.id = paramGetVarId("phasebal", lags.velocity.name);
+  lags.yawRate.id = paramGetVarId("phasebal", lags.yawRate.name);
+  checkStoredLag(&lags.velocity);
+  checkStoredLag(&lags.yawRate);
   resetFlight(xTaskGetTickCount());
   p2pRegisterCB(p2pReceive);
   DEBUG_PRINT("ready, waiting for a mission\n");
 
   TickType_t lastWake = xTaskGetTickCount();
-  uint32_t nextControl = lastWake + periodMs;
+  uint32_t nextControl = lastWake + app.periodMs;
   while (1) {
     uint32_t next = nextControl;
-    if (beaconing() && (int32_t)(pbPeerTableNextTx(&peerTable) - next) < 0) {
-      next = pbPeerTableNextTx(&peerTable);
+    if (beaconing() && (int32_t)(pbPeerTableNextTx(&app.peerTable) - next) < 0) {
+      next = pbPeerTableNextTx(&app.peerTable);
     }
     if ((int32_t)(next - lastWake) > 0) {
       vTaskDelayUntil(&lastWake, (TickType_t)(next - lastWake));
@@ -897,13 +944,13 @@ void appMain(void) {
     const uint32_t now = xTaskGetTickCount();
     drainBeacons();
     if ((int32_t)(now - nextControl) >= 0) {
-      nextControl += periodMs;
+      nextControl += app.periodMs;
       if ((int32_t)(now - nextControl) > 0) {
-        nextControl = now + periodMs; /* overrun: resynchronise rather than burst */
+        nextControl = now + app.periodMs; /* overrun: resynchronise rather than burst */
       }
       controlStep(now);
     }
-    if (beaconing() && pbPeerTableTxDue(&peerTable, now)) {
+    if (beaconing() && pbPeerTableTxDue(&app.peerTable, now)) {
       pbFsmInput_t in;
       memset(&in, 0, sizeof(in));
       in.batteryLow = pmIsBatteryLow();
@@ -918,29 +965,29 @@ void appMain(void) {
  */
 LOG_GROUP_START(phasebal)
 /** @brief Own curve phase at the measured pose (rad) */
-LOG_ADD(LOG_FLOAT, psi, &logPsi)
+LOG_ADD(LOG_FLOAT, psi, &app.lastStep.phase)
 /** @brief Turn rate being applied (rad/s, + = CCW) */
-LOG_ADD(LOG_FLOAT, u, &logU)
+LOG_ADD(LOG_FLOAT, u, &app.lastStep.u)
 /** @brief |e|, distance from the contact point (m) */
-LOG_ADD(LOG_FLOAT, e, &logE)
+LOG_ADD(LOG_FLOAT, e, &app.lastStep.eNorm)
 /** @brief Heading the law uses: estimated yaw or the virtual heading (rad) */
-LOG_ADD(LOG_FLOAT, theta, &logTheta)
+LOG_ADD(LOG_FLOAT, theta, &app.lastStep.theta)
 /** @brief Mission state (PB_STATE) */
-LOG_ADD(LOG_UINT8, state, &logState)
+LOG_ADD(LOG_UINT8, state, &app.report.state)
 /** @brief Peers heard within the peer timeout */
-LOG_ADD(LOG_UINT8, npeers, &logPeers)
+LOG_ADD(LOG_UINT8, npeers, &app.report.peers)
 /** @brief Last error (pbStatus_t < 64, app check 64..79, failsafe 80..) */
-LOG_ADD(LOG_UINT8, lastErr, &logLastErr)
+LOG_ADD(LOG_UINT8, lastErr, &app.report.lastErr)
 /** @brief Beacons lost over the last second (%) */
-LOG_ADD(LOG_UINT8, loss, &logLoss)
+LOG_ADD(LOG_UINT8, loss, &app.report.loss)
 /** @brief Status record: state | lastErr << 8 | npeers << 16 | loss << 24 */
-LOG_ADD(LOG_UINT32, status, &statusRecord)
+LOG_ADD(LOG_UINT32, status, &app.report.record)
 /** @brief Tick of the law step psi, u, e, theta belong to (ms), to align telemetry */
-LOG_ADD(LOG_UINT32, lawTick, &lawTick)
+LOG_ADD(LOG_UINT32, lawTick, &app.lastStep.tick)
 /** @brief Position source: verdict (0 OK, 1 HOLD, 2 LOST) | why bits << 2 (position_source.h) */
-LOG_ADD(LOG_UINT8, pos, &logPosition)
+LOG_ADD(LOG_UINT8, pos, &app.report.position)
 /** @brief Estimator position std. dev. the verdict used (m; Lighthouse/Loco, NaN with MoCap) */
-LOG_ADD(LOG_FLOAT, posStd, &logPositionStd)
+LOG_ADD(LOG_FLOAT, posStd, &app.report.positionStd)
 LOG_GROUP_STOP(phasebal)
 
 /**
@@ -948,13 +995,13 @@ LOG_GROUP_STOP(phasebal)
  */
 PARAM_GROUP_START(phasebal)
 /** @brief Status record (read-only): state | lastErr << 8 | npeers << 16 | loss << 24 */
-PARAM_ADD(PARAM_UINT32 | PARAM_RONLY, status, &statusRecord)
+PARAM_ADD(PARAM_UINT32 | PARAM_RONLY, status, &app.report.record)
 /** @brief Accepted mission id (read-only), 0 if none */
-PARAM_ADD(PARAM_UINT16 | PARAM_RONLY, missionId, &logMissionId)
+PARAM_ADD(PARAM_UINT16 | PARAM_RONLY, missionId, &app.report.missionId)
 /** @brief Write 1 to abort: land from any state (the ground's fallback to PB_CMD_ABORT) */
-PARAM_ADD_WITH_CALLBACK(PARAM_UINT8, abort, &abortRequest, abortRequested)
+PARAM_ADD_WITH_CALLBACK(PARAM_UINT8, abort, &app.abortRequest, abortRequested)
 /** @brief Velocity-loop lag the lead term compensates (s, [0, 1]; a write outside it is refused and the value kept); 0 streams the plain v e^{i theta} */
-PARAM_ADD_WITH_CALLBACK(PARAM_FLOAT | PARAM_PERSISTENT, velLag, &velocityLagS, velLagChanged)
+PARAM_ADD_WITH_CALLBACK(PARAM_FLOAT | PARAM_PERSISTENT, velLag, &lags.velocity.value, velLagChanged)
 /** @brief Yaw-rate lag the yaw-mode lead compensates (s, [0, 1]; a write outside it is refused and the value kept); 0 commands the plain u */
-PARAM_ADD_WITH_CALLBACK(PARAM_FLOAT | PARAM_PERSISTENT, yawLag, &yawRateLagS, yawLagChanged)
+PARAM_ADD_WITH_CALLBACK(PARAM_FLOAT | PARAM_PERSISTENT, yawLag, &lags.yawRate.value, yawLagChanged)
 PARAM_GROUP_STOP(phasebal)
