@@ -173,7 +173,7 @@ typedef struct {
 
 /* --- state (firmware style: static, one instance) ------------------------- */
 /* The app's state; its logs and params point into it (see the bottom). Zero at
- * boot (.bss), as an initialiser would put all of it into flash as .data. */
+ * boot (.bss): an initialiser would put all 9 KB of it into flash (.data). */
 static struct {
   pbFsm_t fsm;
   pbLaw_t law;
