@@ -379,3 +379,28 @@ def test_that_a_run_that_cannot_finish_exits_1(tmp_path, monkeypatch):
     assert _error_lines(result.output) == [
         f"error: cannot write the run into {tmp_path / 'run'}: [Errno 28] No space left on "
         "device"]
+
+
+@pytest.mark.parametrize("command", ["sim", "fly"])
+def test_that_a_tube_wider_than_the_tightest_bend_is_noted_before_the_run(tmp_path, command):
+    # The paper circle's delta (1 m) equals its radius: the tube's inner edge folds. Both
+    # commands say so before anything runs (here the run directory then refuses: nothing flies).
+    mission, out = _short_mission(tmp_path), tmp_path / "run"
+    text = mission.read_text()
+    arena = "[safety]\narena_min = [-4.0, -4.0, 0.0]\narena_max = [4.0, 4.0, 2.5]\n\n"
+    text = text.replace("[sim]", arena + "[sim]")
+    for n in (1, 2, 3):  # fly needs an arena and each drone's radio address
+        uri = f"radio://0/80/2M/E7E7E7E70{n}"
+        text = text.replace(f'name = "cf{n}"\n', f'name = "cf{n}"\nuri = "{uri}"\n')
+    mission.write_text(text)
+    source = ["--mocap", "qtm:127.0.0.1"] if command == "fly" else []
+    assert run("sim", str(mission), "--out", str(out)).exit_code == 0
+    result = run(command, str(mission), "--out", str(out), *source)
+    assert result.exit_code == 2 and "already holds a sim" in result.output, result.output
+    notes = [line for line in result.output.splitlines() if line.startswith("note: law.delta")]
+    assert len(notes) == 1 and "folds over itself" in result.output
+    narrow = tmp_path / "narrow.toml"
+    narrow.write_text(mission.read_text().replace("delta = 1.0", "delta = 0.5"))
+    assert "delta = 0.5" in narrow.read_text()
+    result = run(command, str(narrow), "--out", str(out), *source)
+    assert result.exit_code == 2 and "note: law.delta" not in result.output

@@ -161,6 +161,8 @@ def fly(
         check_geometry(m, flight_plan(m))
     except (MissionError, PreflightError, FlightConfigError) as err:
         fail(str(err))
+    for note in m.notes:  # the same notes as sim's: what the mission's geometry means in flight
+        _err.print(Text(f"note: {note}"), soft_wrap=True)
     run_dir = _run_dir(out, "fly", m, force)
     previous = _sigterm_as_interrupt()
     try:
