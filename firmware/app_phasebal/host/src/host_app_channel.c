@@ -24,6 +24,10 @@ static bool appOverflow;
 static appPacket_t appTx[APP_QUEUE];
 static int appTxLen;
 
+static bool rxHasPacket(void) {
+  return appRxLen > 0;
+}
+
 int appchannelSendDataPacket(void* data, size_t length) {
   if (data == NULL || length > APPCHANNEL_MTU || appTxLen >= APP_QUEUE) {
     return 0;
@@ -41,7 +45,8 @@ void appchannelSendDataPacketBlock(void* data, size_t length) {
 size_t appchannelReceiveDataPacket(void* buffer, size_t max_length, int timeout_ms) {
   if (appRxLen == 0 && timeout_ms != 0) {
     /* forever (timeout < 0): only a packet wakes it */
-    hostTaskWaitAppRx(timeout_ms < 0 ? 0xffffffffu : hostState.tick + (uint32_t)timeout_ms);
+    hostTaskWaitQueue(timeout_ms < 0 ? 0xffffffffu : hostState.tick + (uint32_t)timeout_ms,
+                      rxHasPacket);
   }
   if (appRxLen == 0 || buffer == NULL) {
     return 0;
@@ -83,8 +88,4 @@ int32_t pbHostAppPop(uint8_t* data) {
   appTxLen--;
   memcpy(data, p.data, p.len);
   return p.len;
-}
-
-bool hostAppChannelHasPacket(void) {
-  return appRxLen > 0;
 }

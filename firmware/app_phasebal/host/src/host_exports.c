@@ -12,6 +12,7 @@
 #include <stddef.h>
 #include <string.h>
 
+#include "app.h"
 #include "commander.h"
 #include "configblock.h"
 #include "crtp_commander_high_level.h"
@@ -78,7 +79,7 @@ int32_t pbHostStart(void) {
   }
   hostPmStart();
   hostStabilizerUpdateLogs(); /* the logs show the placed drone before its first tick */
-  if (!hostTaskCreate()) {
+  if (!hostTaskCreate(appMain)) { /* app_handler.c's APP task */
     return -2;
   }
   return 0;

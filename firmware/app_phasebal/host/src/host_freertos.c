@@ -13,17 +13,18 @@
 #include <stddef.h>
 
 #include "FreeRTOS.h"
-#include "app.h"
 #include "host_state.h"
 #include "task.h"
 #include "usec_time.h"
 
-enum { WAIT_START, WAIT_DELAY, WAIT_APPRX, WAIT_RUNNING, WAIT_EXITED };
+enum { WAIT_START, WAIT_DELAY, WAIT_QUEUE, WAIT_RUNNING, WAIT_EXITED };
 
 static pthread_t appThread;
 static sem_t semApp, semHost;
 static int started, shutdownFlag, waitKind = WAIT_START;
 static uint32_t wakeTick;
+static bool (*queueReady)(void); /* the queue a WAIT_QUEUE waits on */
+static void (*taskEntry)(void);   /* the task's function: appMain */
 
 static void handToHost(void) {
   sem_post(&semHost);
@@ -40,7 +41,7 @@ static void* appThreadMain(void* arg) {
   sem_wait(&semApp);
   if (!shutdownFlag) {
     waitKind = WAIT_RUNNING;
-    appMain();
+    taskEntry();
   }
   waitKind = WAIT_EXITED;
   sem_post(&semHost);
@@ -81,7 +82,11 @@ void hostTaskInit(void) {
   sem_init(&semHost, 0, 0);
 }
 
-bool hostTaskCreate(void) {
+bool hostTaskCreate(void (*entry)(void)) {
+  if (entry == NULL) {
+    return false;
+  }
+  taskEntry = entry;
   if (pthread_create(&appThread, NULL, appThreadMain, NULL) != 0) {
     return false;
   }
@@ -97,9 +102,10 @@ bool hostTaskExited(void) {
   return waitKind == WAIT_EXITED;
 }
 
-void hostTaskWaitAppRx(uint32_t wakeAt) {
+void hostTaskWaitQueue(uint32_t wakeAt, bool (*ready)(void)) {
   wakeTick = wakeAt;
-  waitKind = WAIT_APPRX;
+  queueReady = ready;
+  waitKind = WAIT_QUEUE;
   handToHost();
 }
 
@@ -109,8 +115,9 @@ void hostTaskRunIfDue(void) {
     due = true;
   } else if (waitKind == WAIT_DELAY) {
     due = (int32_t)(hostState.tick - wakeTick) >= 0;
-  } else if (waitKind == WAIT_APPRX) {
-    due = hostAppChannelHasPacket() || (wakeTick != 0xffffffffu && (int32_t)(hostState.tick - wakeTick) >= 0);
+  } else if (waitKind == WAIT_QUEUE) {
+    due = (queueReady != NULL && queueReady()) ||
+          (wakeTick != 0xffffffffu && (int32_t)(hostState.tick - wakeTick) >= 0);
   }
   if (due) {
     waitKind = WAIT_RUNNING;

@@ -65,20 +65,18 @@ static inline double hostWrapPi(double a) {
 /* --- host_freertos.c: the app task and the lock-step hand-over ---------------------- */
 /** Semaphores for the hand-over between the simulation and the app task. */
 void hostTaskInit(void);
-/** Start the app task (a thread, blocked until its first turn); false if it cannot. */
-bool hostTaskCreate(void);
+/** Start the app task running entry (a thread, blocked until its first turn), as the
+ *  firmware's app handler starts appMain; false if it cannot. */
+bool hostTaskCreate(void (*entry)(void));
 bool hostTaskStarted(void);
 bool hostTaskExited(void);
 /** Run the app task until it waits again, if its wait is over. */
 void hostTaskRunIfDue(void);
-/** The app task waits for an app-channel packet until wakeTick (0xffffffff: forever). */
-void hostTaskWaitAppRx(uint32_t wakeTick);
+/** The app task waits on a queue until ready() or wakeTick (0xffffffff: forever), as a FreeRTOS
+ *  queue receive: the queue's owner passes its own test, so the task model knows no queue. */
+void hostTaskWaitQueue(uint32_t wakeTick, bool (*ready)(void));
 /** Stop the app task at its current wait and join it. */
 void hostTaskShutdown(void);
-
-/* --- host_app_channel.c ---------------------------------------------------------------- */
-/** A packet from the client waits for the app. */
-bool hostAppChannelHasPacket(void);
 
 /* --- host_radiolink.c ------------------------------------------------------------------ */
 /** Hand the P2P packets due by now to the registered callback (the syslink task). */
