@@ -19,7 +19,8 @@
  * Landing is always: stop streaming, crtpCommanderHighLevelLand, then
  * commanderRelaxPriority (relaxing first would let the stopped HL planner
  * output "motors off"). It is called once per landing: the planner refuses
- * a second land while it lands.
+ * a second land while it lands. When the supervisor has stopped the motors
+ * (no land call), the priority is relaxed all the same, once streaming ends.
  *
  * Every setpoint is checked just before commanderSetSetpoint (finite, inside
  * the mission's speed, yaw-rate and height envelope); a bad one is never
@@ -652,6 +653,19 @@ static void landNow(const pbFsmInput_t* in) {
   commanderRelaxPriority();
 }
 
+/* Streaming has ended without a landing (the supervisor stopped the motors:
+ * tumbled, disarmed): hand the commander back all the same. Left at EXTRX, the
+ * last streamed setpoint stays the commander's, and the controller flies it
+ * again as soon as the supervisor lets the drone fly (a re-arm, a crash
+ * recovered), while every high-level setpoint of the next flight is ignored.
+ * Relaxed, the stopped planner holds the motors off. A landing relaxes in
+ * landNow, after its land call, in the same step: nothing to do then. */
+static void releaseCommander(void) {
+  if (commanderGetActivePriority() > COMMANDER_PRIORITY_HIGHLEVEL) {
+    commanderRelaxPriority();
+  }
+}
+
 /* The envelope of what the law can command: speed v sqrt(1 + (u_max tau)^2)
  * with tau at most LAG_MAX_S, yaw rate u + lead with both bounded by u_max,
  * height inside the arena box. A setpoint outside it, or not finite, is a bug
@@ -858,6 +872,9 @@ static void controlStep(uint32_t now) {
     runAction(late, &in, &out);
   }
   if (app.fsm.state != PB_FSM_RUN) {
+    if (app.run.active) {
+      releaseCommander();
+    }
     app.run.active = false;
   }
 
