@@ -36,6 +36,7 @@ set(HOST_SOURCES
   ${CMAKE_CURRENT_SOURCE_DIR}/src/host_pm.c
   ${CMAKE_CURRENT_SOURCE_DIR}/src/host_supervisor.c
   ${CMAKE_CURRENT_SOURCE_DIR}/src/host_exports.c
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/host_judge.c
 )
 
 add_library(phasebal_app SHARED

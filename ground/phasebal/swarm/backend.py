@@ -224,6 +224,9 @@ def _bind(lib: ctypes.CDLL) -> None:
         "pbHostSizeofSetpoint": (c.c_int32, []),
         "pbHostParamUpdatedPop": (c.c_int32, []),
         "pbHostBadSetpoints": (c.c_uint32, []),
+        "pbHostBadHlCalls": (c.c_uint32, []),
+        "pbHostJudgeMission": (c.c_int32, [c.c_float, c.c_float, c.POINTER(c.c_float),
+                                           c.POINTER(c.c_float)]),
         "pbHostHlRefusals": (c.c_uint32, []),
         # Firmware API the host platform implements for the app, used by the CRTP services.
         "commanderRelaxPriority": (None, []),
@@ -345,9 +348,27 @@ class VirtualCrazyflie:
                 f"{e.full_name}: write of {len(data)} bytes refused ({e.size} expected)"
             )
 
+    def judge_mission(self, speed: float, u_max: float, arena_min: Sequence[float],
+                      arena_max: Sequence[float]) -> None:
+        """Tell the test instrumentation the mission this drone was given (law speed m/s,
+        effective u_max rad/s, arena box m): :meth:`bad_setpoints` and :meth:`bad_hl_calls`
+        judge against it, independently of the app's own checks."""
+        lo = (ctypes.c_float * 3)(*arena_min)
+        hi = (ctypes.c_float * 3)(*arena_max)
+        if self._lib.pbHostJudgeMission(speed, u_max, lo, hi) != 0:
+            raise BackendError(f"judge: mission envelope not finite or empty "
+                               f"(speed {speed}, u_max {u_max}, arena {arena_min}..{arena_max})")
+
     def bad_setpoints(self) -> int:
-        """Setpoints with a non-finite field handed to the commander so far (must stay 0)."""
+        """Setpoints handed to the commander so far with a non-finite field the controller reads
+        for their modes, or outside the mission's speed, yaw-rate or arena envelope (see
+        :meth:`judge_mission`; finiteness only before it). Test instrumentation: must stay 0."""
         return int(self._lib.pbHostBadSetpoints())
+
+    def bad_hl_calls(self) -> int:
+        """High-level take-off, land and go-to calls so far with a non-finite or out-of-arena
+        target or a duration not finite or not positive (must stay 0)."""
+        return int(self._lib.pbHostBadHlCalls())
 
     def hl_refusals(self) -> int:
         """High-level commander calls refused so far (the app must cause none)."""
@@ -419,7 +440,8 @@ class VirtualCrazyflie:
         self._lib.pbHostExtPose(x, y, z, qx, qy, qz, qw)
 
     def set_battery(self, volts: float) -> None:
-        """Force the battery voltage (V); a value <= 0 returns to the discharge model."""
+        """Force the battery voltage (V); a value <= 0 returns to the discharge model, NaN
+        stands for a broken reading (pm.vbat reads NaN)."""
         self._lib.pbHostSetBattery(volts)
 
     def send_setpoint(self, setpoint: Setpoint, priority: int = PRIORITY_CRTP) -> None:

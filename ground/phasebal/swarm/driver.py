@@ -333,7 +333,11 @@ class SwarmSim:
     def upload(self, k: int | None = None) -> None:
         """Upload the configuration (six parts and the commit) to one drone or all."""
         for j in range(self.n) if k is None else [k]:
-            for frame in config_packets(self.mission_config(j), self.ground[j]):
+            config = self.mission_config(j)
+            # Test instrumentation: the drone's judge of setpoints and HL calls gets the mission.
+            self.drones[j].judge_mission(config.law.speed, config.law.u_max, config.arena_min,
+                                         config.arena_max)
+            for frame in config_packets(config, self.ground[j]):
                 self.send(j, frame)
                 self.advance(2)
 

@@ -22,18 +22,8 @@ static setpoint_t streamSp;
 static int priority = COMMANDER_PRIORITY_DISABLE;
 static uint32_t streamTick;
 
-/* Instrumentation for the tests: non-finite setpoints received (what the app
- * sets: z, x/y velocity, yaw and yaw rate). */
-static uint32_t badSetpoints;
-
-uint32_t pbHostBadSetpoints(void) { return badSetpoints; }
-
 void commanderSetSetpoint(setpoint_t* setpoint, int prio) {
-  if (setpoint != NULL &&
-      !(isfinite(setpoint->position.z) && isfinite(setpoint->velocity.x) && isfinite(setpoint->velocity.y) &&
-        isfinite(setpoint->attitude.yaw) && isfinite(setpoint->attitudeRate.yaw))) {
-    badSetpoints++;
-  }
+  hostJudgeSetpoint(setpoint); /* test instrumentation: every setpoint received is judged */
   if (setpoint == NULL || prio < priority) {
     return;
   }

@@ -97,8 +97,16 @@ int32_t pbHostLogCount(void);
 int32_t pbHostLogInfo(int32_t index, const char** group, const char** name, int32_t* type);
 int32_t pbHostLogRead(int32_t index, uint8_t* out);
 int32_t pbHostSizeofSetpoint(void);
-/** Test instrumentation: non-finite setpoints handed to commanderSetSetpoint, HL calls refused. */
+/** Test instrumentation (host_judge.c): the mission the drone was given, as the simulation
+ *  uploads it (law speed m/s, effective u_max rad/s, arena box m); -1 if not finite or empty. */
+int32_t pbHostJudgeMission(float speed, float uMax, const float* arenaMin, const float* arenaMax);
+/** Setpoints handed to commanderSetSetpoint with a non-finite field the controller reads, or
+ *  outside the mission's speed, yaw-rate or arena envelope. */
 uint32_t pbHostBadSetpoints(void);
+/** High-level take-off, land and go-to calls with a non-finite or out-of-arena target, or a
+ *  duration not finite or not positive. */
+uint32_t pbHostBadHlCalls(void);
+/** Test instrumentation: high-level calls refused. */
 uint32_t pbHostHlRefusals(void);
 
 #endif /* PB_HOST_EXPORTS_H */

@@ -120,7 +120,9 @@ static bool plannerLanding(void) {
   return plan.active && plan.landing;
 }
 
-int crtpCommanderHighLevelTakeoffYaw(const float height, const float duration, const float yaw) {
+/* The calls below are judged (host_judge.c, test instrumentation) on the arguments their
+ * caller gave, once per call: the public entries judge, the static ones plan. */
+static int takeoffYaw(const float height, const float duration, const float yaw) {
   if (!supervisorCanFly()) {
     return hlRefuse(EBUSY); /* crtpCommanderBlock(!canFly) */
   }
@@ -135,11 +137,17 @@ int crtpCommanderHighLevelTakeoffYaw(const float height, const float duration, c
   return 0;
 }
 
-int crtpCommanderHighLevelTakeoff(const float height, const float duration) {
-  return crtpCommanderHighLevelTakeoffYaw(height, duration, (float)hostState.estYaw);
+int crtpCommanderHighLevelTakeoffYaw(const float height, const float duration, const float yaw) {
+  hostJudgeTakeoff(height, duration, yaw);
+  return takeoffYaw(height, duration, yaw);
 }
 
-int crtpCommanderHighLevelLandYaw(const float height, const float duration, const float yaw) {
+int crtpCommanderHighLevelTakeoff(const float height, const float duration) {
+  hostJudgeTakeoff(height, duration, 0.0f); /* no yaw given: the current one is kept */
+  return takeoffYaw(height, duration, (float)hostState.estYaw);
+}
+
+static int landYaw(const float height, const float duration, const float yaw) {
   if (!supervisorCanFly()) {
     return hlRefuse(EBUSY);
   }
@@ -153,10 +161,16 @@ int crtpCommanderHighLevelLandYaw(const float height, const float duration, cons
   return 0;
 }
 
+int crtpCommanderHighLevelLandYaw(const float height, const float duration, const float yaw) {
+  hostJudgeLand(height, duration, yaw);
+  return landYaw(height, duration, yaw);
+}
+
 int crtpCommanderHighLevelLand(const float height, const float duration) {
+  hostJudgeLand(height, duration, 0.0f); /* no yaw given: the current one is kept */
   double p[3], yaw;
   hlCurrent(p, &yaw);
-  return crtpCommanderHighLevelLandYaw(height, duration, (float)yaw);
+  return landYaw(height, duration, (float)yaw);
 }
 
 int crtpCommanderHighLevelStop() {
@@ -164,33 +178,54 @@ int crtpCommanderHighLevelStop() {
   return 0;
 }
 
-int crtpCommanderHighLevelGoTo(const float x, const float y, const float z, const float yaw,
-                               const float duration, const bool relative) {
-  if (!supervisorCanFly()) {
-    return hlRefuse(EBUSY); /* go_to: refused only while blocked */
-  }
-  double from[3], fromYaw;
-  hlCurrent(from, &fromYaw);
-  double to[3] = {x, y, z};
-  double toYaw = yaw;
+/* A go-to's target (m): relative to the planner's current position when relative. */
+static void goToTarget(const float x, const float y, const float z, const bool relative,
+                       double to[3], double from[3], double* fromYaw) {
+  hlCurrent(from, fromYaw);
+  to[0] = x;
+  to[1] = y;
+  to[2] = z;
   if (relative) {
     for (int i = 0; i < 3; i++) {
       to[i] += from[i];
     }
-    toYaw += fromYaw;
   }
+}
+
+static int goTo(const float x, const float y, const float z, const float yaw,
+                const float duration, const bool relative) {
+  if (!supervisorCanFly()) {
+    return hlRefuse(EBUSY); /* go_to: refused only while blocked */
+  }
+  double from[3], fromYaw, to[3];
+  goToTarget(x, y, z, relative, to, from, &fromYaw);
+  const double toYaw = relative ? (double)yaw + fromYaw : (double)yaw;
   hlPlanFrom(from, fromYaw, to, toYaw, duration, false);
   return 0;
+}
+
+static void judgeGoTo(const float x, const float y, const float z, const float yaw,
+                      const float duration, const bool relative) {
+  double from[3], fromYaw, to[3];
+  goToTarget(x, y, z, relative, to, from, &fromYaw);
+  hostJudgeGoTo(to, yaw, duration);
+}
+
+int crtpCommanderHighLevelGoTo(const float x, const float y, const float z, const float yaw,
+                               const float duration, const bool relative) {
+  judgeGoTo(x, y, z, yaw, duration, relative);
+  return goTo(x, y, z, yaw, duration, relative);
 }
 
 /* The go-to that 2026.08 recommends over crtpCommanderHighLevelGoTo (marked for
  * deprecation). The host plans only the smooth polynomial: a linear go-to is refused. */
 int crtpCommanderHighLevelGoTo2(const float x, const float y, const float z, const float yaw,
                                 const float duration, const bool relative, const bool linear) {
+  judgeGoTo(x, y, z, yaw, duration, relative);
   if (linear) {
     return -1;
   }
-  return crtpCommanderHighLevelGoTo(x, y, z, yaw, duration, relative);
+  return goTo(x, y, z, yaw, duration, relative);
 }
 
 bool crtpCommanderHighLevelIsTrajectoryFinished() {

@@ -5,6 +5,8 @@
  * level by the firmware's LiPo table, and the low-power state after 5 s below
  * pm.lowVoltage.
  */
+#include <math.h>
+#include <stdbool.h>
 #include <stdint.h>
 
 #include "host_state.h"
@@ -19,7 +21,17 @@ static uint16_t vbatMvLog;          /* pm.vbatMV */
 static float pmLowVoltage = 3.2f;   /* pm.lowVoltage (V) */
 static float pmCriticalLowVoltage = 3.0f;
 static uint32_t batteryLowTick;      /* last pm task tick with the voltage above pm.lowVoltage */
-static float batteryOverride = -1.0f;   /* V, set by the simulation; <= 0: the sag model */
+static float batteryOverride = -1.0f;   /* V, set by the simulation; <= 0: the sag model;
+                                         * NaN: a broken reading, passed on as it is */
+
+static bool overridden(float volts) {
+  return volts > 0.0f || isnan(volts);
+}
+
+/* pm.vbatMV of a reading, 0 for one that is not a voltage (NaN, negative, above 65 V). */
+static uint16_t millivolts(float volts) {
+  return (volts >= 0.0f && volts < 65.0f) ? (uint16_t)(volts * 1000.0f) : 0u;
+}
 
 float pmGetBatteryVoltage(void) {
   return vbatLog;
@@ -50,13 +62,13 @@ static void pmTask(void) {
 void hostPmStart(void) {
   batteryLowTick = hostState.tick;
   pmTask();
-  vbatMvLog = (uint16_t)(vbatLog * 1000.0f);
+  vbatMvLog = millivolts(vbatLog);
 }
 
 void hostPmStep(double flightSeconds) {
   /* pm.vbatMV is last tick's pm.vbat: the logs are written before the battery steps. */
-  vbatMvLog = (uint16_t)(vbatLog * 1000.0f);
-  vbatLog = batteryOverride > 0.0f ? batteryOverride : (float)(4.1 - 0.004 * flightSeconds);
+  vbatMvLog = millivolts(vbatLog);
+  vbatLog = overridden(batteryOverride) ? batteryOverride : (float)(4.1 - 0.004 * flightSeconds);
   if (hostState.tick % 100u == 0u) {
     pmTask();
   }
@@ -64,7 +76,7 @@ void hostPmStep(double flightSeconds) {
 
 void pbHostSetBattery(float volts) {
   batteryOverride = volts;
-  vbatLog = volts > 0.0f ? volts : vbatLog;
+  vbatLog = overridden(volts) ? volts : vbatLog;
 }
 
 /* Names and types as the firmware's (the virtual drone's TOC is the firmware's full list,

@@ -114,6 +114,14 @@ void hostPmStart(void);
 /** One tick of the battery model after flightSeconds (s) with the motors on. */
 void hostPmStep(double flightSeconds);
 
+/* --- host_judge.c (test instrumentation) ------------------------------------------- */
+/** Judge a setpoint handed to commanderSetSetpoint against the mission's envelope. */
+void hostJudgeSetpoint(const setpoint_t* sp);
+/** Judge a high-level call's arguments (target m, yaw rad, duration s) as the caller gave them. */
+void hostJudgeTakeoff(float height, float duration, float yaw);
+void hostJudgeLand(float height, float duration, float yaw);
+void hostJudgeGoTo(const double target[3], float yaw, float duration);
+
 #pragma GCC visibility pop
 
 #endif /* PB_HOST_STATE_H */

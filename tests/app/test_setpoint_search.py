@@ -1,0 +1,233 @@
+"""A search for a setpoint or high-level call that must never leave the app (app in the loop).
+
+Hypothesis flies the circle mission (three drones, both heading modes) in the host swarm
+simulation, the ground commanding take-off, go-to-start, start and land as its state
+allows, and at random moments feeds the drones what a broken world sends: external poses
+with NaN, infinite or huge values and jumps, garbage quaternions, MoCap stopping and
+resuming, forged or corrupted beacons (another mission, an index that does not match the
+sender, a NaN or out-of-range phase, a broken checksum), broken battery readings, writes
+of phasebal.velLag / phasebal.yawLag (valid and not), and mission commands at odd times.
+
+After each example: the host's judge (host/src/host_judge.c, test instrumentation that
+knows the mission, not the app's own check) counted no setpoint with a non-finite field or
+outside the mission's speed, yaw-rate and arena envelope, and no take-off, land or go-to
+with a non-finite or out-of-arena target or a bad duration; every drone is in a state the
+protocol names, and one that left the mission (ABORT) has a failsafe code the protocol
+names.
+"""
+
+from __future__ import annotations
+
+import math
+import struct
+
+from app_flights import make_sim
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from phasebal import protocol
+from phasebal.protocol import Command, State
+from phasebal.protocol.codes import error_code, is_failsafe
+from phasebal.protocol.generated import phasebal as gen
+from phasebal.swarm import Setpoint
+
+BEACON_PORT = 5
+MISSION_ID = 1  # AppSettings' default mission id
+TIMELINE_MS = 14_000  # hello to land: a normal flight reaches RUN about 9 s in
+LAND_AT_MS = 12_500
+N = 3
+
+# Values a broken sensor, link or typo produces: NaN, infinities, float32 extremes, zero.
+WILD = st.sampled_from([math.nan, math.inf, -math.inf, 3.0e38, -3.0e38, 1.0e9, 0.0])
+NUMBER = st.one_of(WILD, st.floats(-50.0, 50.0, allow_nan=False))
+DRONE = st.integers(0, N - 1)
+
+
+poses = st.builds(
+    lambda k, offset, quat: ("pose", k, offset, quat),
+    DRONE,
+    st.tuples(NUMBER, NUMBER, NUMBER),
+    st.one_of(st.none(), st.tuples(NUMBER, NUMBER, NUMBER, NUMBER)),
+)
+mocap_gaps = st.builds(lambda k, ms: ("mocap_gap", k, ms), DRONE, st.integers(20, 1500))
+beacons = st.builds(
+    lambda k, sender, system, mission, phase, state, corrupt: (
+        "beacon", k, sender, system, mission, phase, state, corrupt),
+    DRONE,
+    st.one_of(DRONE, st.integers(0, 255)),  # the sender field
+    st.one_of(st.none(), st.integers(0, 255)),  # the header's system id (None: sender + 1)
+    st.sampled_from([MISSION_ID, MISSION_ID + 1, 0, 0xFFFF]),
+    st.one_of(WILD, st.floats(-10.0, 10.0, allow_nan=False)),
+    st.integers(0, 255),
+    st.one_of(st.none(), st.integers(0, 40)),  # a byte flipped (the checksum breaks)
+)
+batteries = st.builds(lambda k, v: ("battery", k, v), DRONE,
+                      st.one_of(WILD, st.sampled_from([-1.0, 3.0, 3.25, 4.2])))
+lags = st.builds(
+    lambda k, name, v: ("lag", k, name, v),
+    DRONE,
+    st.sampled_from(["phasebal.velLag", "phasebal.yawLag"]),
+    st.one_of(WILD, st.sampled_from([-1.0, 1.0, 2.0, 5.0]), st.floats(0.0, 1.0)),
+)
+commands = st.builds(
+    lambda k, cmd: ("command", k, cmd),
+    st.one_of(st.none(), DRONE),
+    st.sampled_from([Command.TAKEOFF, Command.GO_TO_START, Command.START, Command.LAND,
+                     Command.ABORT]),
+)
+INJECTION = st.one_of(poses, mocap_gaps, beacons, batteries, lags, commands)
+SCENARIO = st.tuples(
+    st.sampled_from(["yaw", "virtual"]),
+    st.lists(st.tuples(st.integers(0, TIMELINE_MS), INJECTION), min_size=1, max_size=8),
+)
+
+
+def forged_beacon(sender: int, system_id: int, mission_id: int, phase: float, state: int,
+                  corrupt: int | None) -> bytes:
+    """A PB_BEACON framed as it would cross the air, whatever its fields say."""
+    cls = protocol.MESSAGES["PB_BEACON"]
+    msg = cls(curve_phase=phase, mission_id=mission_id, sender=sender, state=state, flags=0)
+    frame = bytearray(msg.pack(gen.MAVLink(None, srcSystem=system_id, srcComponent=1)))
+    if corrupt is not None:
+        frame[corrupt % len(frame)] ^= 0x5A
+    return bytes(frame)
+
+
+def _f32(x: float) -> float:
+    """x as a float32 crosses ctypes (huge values become infinite, as on the drone)."""
+    try:
+        return struct.unpack("<f", struct.pack("<f", x))[0]
+    except OverflowError:
+        return math.copysign(math.inf, x)
+
+
+def inject(sim, what: tuple) -> None:
+    kind = what[0]
+    if kind == "pose":
+        _, k, (dx, dy, dz), quat = what
+        tr = sim.drones[k].truth()
+        half = tr["yaw"] / 2
+        q = quat if quat is not None else (0.0, 0.0, math.sin(half), math.cos(half))
+        sim.drones[k].send_extpose(*(_f32(v) for v in (tr["x"] + dx, tr["y"] + dy, tr["z"] + dz)),
+                                   *(_f32(v) for v in q))
+    elif kind == "mocap_gap":
+        _, k, ms = what
+        sim.mocap_enabled[k] = False
+        sim.advance(ms)
+        sim.mocap_enabled[k] = True
+    elif kind == "beacon":
+        _, k, sender, system, mission, phase, state, corrupt = what
+        system = (sender + 1) & 0xFF if system is None else system
+        frame = forged_beacon(sender, system, mission, _f32(phase), state, corrupt)
+        sim.drones[k].p2p_deliver(BEACON_PORT, frame, sim.drones[k].tick + 1)
+    elif kind == "battery":
+        sim.drones[what[1]].set_battery(_f32(what[2]))
+    elif kind == "lag":
+        _, k, name, value = what
+        sim.drones[k].param_set(name, _f32(value))
+    elif kind == "command":
+        sim.command(what[2], what[1])
+
+
+def ground_step(sim, t_ms: int) -> None:
+    """The ground's own mission script: each command once every drone is ready for it."""
+    states = sim.states()
+    if t_ms >= LAND_AT_MS:
+        if any(s not in ("IDLE", "CONFIGURED", "LANDING", "ABORT") for s in states):
+            sim.command(Command.LAND)
+    elif all(s == "CONFIGURED" for s in states):
+        sim.command(Command.TAKEOFF)
+    elif all(s == "HOVER" for s in states):
+        sim.command(Command.GO_TO_START)
+    elif all(s == "HOLD" for s in states):
+        sim.command(Command.START)
+
+
+def fly(heading_mode: str, injections: list[tuple[int, tuple]]):
+    sim = make_sim("circle", heading_mode)
+    sim.advance(100)
+    sim.upload()
+    pending = sorted(injections, key=lambda item: item[0])
+    while sim.t_ms < TIMELINE_MS:
+        while pending and pending[0][0] <= sim.t_ms:
+            inject(sim, pending.pop(0)[1])
+        if sim.t_ms % 200 == 0:
+            ground_step(sim, sim.t_ms)
+        sim.advance(20)
+    return sim
+
+
+STATE_CODES = {int(s) for s in State}
+
+
+def assert_every_drone_safe(sim) -> None:
+    assert [d.bad_setpoints() for d in sim.drones] == [0] * N, "bad setpoints reached the commander"
+    assert [d.bad_hl_calls() for d in sim.drones] == [0] * N, "bad high-level calls were made"
+    for k, d in enumerate(sim.drones):
+        state, err = int(d.log_get("phasebal.state")), sim.last_error(k)
+        assert state in STATE_CODES, (k, state)
+        assert err == 0 or error_code(err) is not None, (k, err)
+        if State(state).name == "ABORT":
+            assert is_failsafe(err), (k, err)
+
+
+@settings(max_examples=60, deadline=None, derandomize=True, database=None,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
+@given(SCENARIO)
+def test_that_no_bad_setpoint_or_high_level_call_is_ever_sent(scenario):
+    heading_mode, injections = scenario
+    sim = fly(heading_mode, injections)
+    try:
+        assert_every_drone_safe(sim)
+    finally:
+        sim.close()
+
+
+# ---- the judge itself can fail --------------------------------------------------------
+
+
+def test_that_the_judge_counts_what_breaks_the_mission_envelope():
+    sim = make_sim("circle", "yaw")
+    try:
+        sim.advance(100)
+        sim.upload()
+        d, cfg = sim.drones[0], sim.mission_config(0)
+        v_max = cfg.law.speed * math.sqrt(1.0 + cfg.law.u_max**2)
+        z_ok = cfg.height
+
+        def hover(vx=0.0, yaw_rate=0.0, z=z_ok):
+            d.send_hover_setpoint(vx, 0.0, yaw_rate, z)
+
+        hover(vx=0.99 * v_max, yaw_rate=math.degrees(1.99 * cfg.law.u_max))
+        assert d.bad_setpoints() == 0
+        too_fast_turn = math.degrees(2.01 * cfg.law.u_max)
+        for bad in (dict(vx=math.nan), dict(vx=1.01 * v_max), dict(z=cfg.arena_max[2] + 0.1),
+                    dict(z=cfg.arena_min[2] - 0.1), dict(yaw_rate=too_fast_turn),
+                    dict(yaw_rate=math.inf)):
+            before = d.bad_setpoints()
+            hover(**bad)
+            assert d.bad_setpoints() == before + 1, bad
+        sp = Setpoint()  # an absolute yaw the controller reads: NaN is judged
+        sp.mode.x = sp.mode.y = sp.mode.z = sp.mode.yaw = 1  # modeAbs
+        sp.position.x, sp.position.y, sp.position.z = 0.0, 0.0, z_ok
+        sp.attitude.yaw = math.nan
+        before = d.bad_setpoints()
+        d.send_setpoint(sp)
+        assert d.bad_setpoints() == before + 1
+
+        assert d.bad_hl_calls() == 0
+        calls = [lambda: d.hl_takeoff(z_ok, 2.0), lambda: d.hl_go_to(0.0, 0.0, z_ok, 0.0, 2.0),
+                 lambda: d.hl_land(0.0, 2.0)]
+        for call in calls:
+            call()
+        assert d.bad_hl_calls() == 0
+        bad_calls = [lambda: d.hl_takeoff(math.nan, 2.0), lambda: d.hl_takeoff(z_ok, 0.0),
+                     lambda: d.hl_takeoff(cfg.arena_max[2] + 1.0, 2.0),
+                     lambda: d.hl_go_to(cfg.arena_max[0] + 1.0, 0.0, z_ok, 0.0, 2.0),
+                     lambda: d.hl_go_to(0.0, 0.0, z_ok, math.nan, 2.0),
+                     lambda: d.hl_go_to(0.0, 0.0, z_ok, 0.0, -1.0),
+                     lambda: d.hl_land(0.0, math.inf)]
+        for n, call in enumerate(bad_calls, start=1):
+            call()
+            assert d.bad_hl_calls() == n
+    finally:
+        sim.close()
