@@ -22,7 +22,7 @@ import math
 import struct
 
 from app_flights import make_sim
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
 from phasebal import protocol
 from phasebal.protocol import Command, State
@@ -32,7 +32,7 @@ from phasebal.swarm import Setpoint
 
 BEACON_PORT = 5
 MISSION_ID = 1  # AppSettings' default mission id
-TIMELINE_MS = 14_000  # hello to land: a normal flight reaches RUN about 9 s in
+TIMELINE_MS = 16_000  # a normal flight: RUN at about 9 s, LANDING at 12.5 s, IDLE by 15.5 s
 LAND_AT_MS = 12_500
 N = 3
 
@@ -42,11 +42,16 @@ NUMBER = st.one_of(WILD, st.floats(-50.0, 50.0, allow_nan=False))
 DRONE = st.integers(0, N - 1)
 
 
-poses = st.builds(
-    lambda k, offset, quat: ("pose", k, offset, quat),
-    DRONE,
-    st.tuples(NUMBER, NUMBER, NUMBER),
-    st.one_of(st.none(), st.tuples(NUMBER, NUMBER, NUMBER, NUMBER)),
+# External poses: the true position moved by an offset (a jump, or garbage), the true yaw's
+# quaternion or garbage in its place.
+OFFSET = st.one_of(st.tuples(NUMBER, NUMBER, NUMBER),
+                   st.tuples(*[st.floats(-3.0, 3.0, allow_nan=False)] * 3))
+QUATERNION = st.one_of(st.none(), st.tuples(NUMBER, NUMBER, NUMBER, NUMBER),
+                       st.tuples(st.just(0.0), st.just(0.0), WILD, st.just(1.0)))
+poses = st.one_of(
+    st.builds(lambda k, offset: ("pose", k, offset, None), DRONE, OFFSET),
+    st.builds(lambda k, quat: ("pose", k, (0.0, 0.0, 0.0), quat), DRONE, QUATERNION),
+    st.builds(lambda k, offset, quat: ("pose", k, offset, quat), DRONE, OFFSET, QUATERNION),
 )
 mocap_gaps = st.builds(lambda k, ms: ("mocap_gap", k, ms), DRONE, st.integers(20, 1500))
 beacons = st.builds(
@@ -75,9 +80,12 @@ commands = st.builds(
                      Command.ABORT]),
 )
 INJECTION = st.one_of(poses, mocap_gaps, beacons, batteries, lags, commands)
+# When: so many ms after the first drone entered a state (every phase gets odd moments).
+PHASES = ("CONFIGURED", "TAKEOFF", "HOVER", "GOTO_START", "HOLD", "RUN", "LANDING", "ABORT")
+MOMENT = st.tuples(st.sampled_from(PHASES), st.integers(0, 1500))
 SCENARIO = st.tuples(
     st.sampled_from(["yaw", "virtual"]),
-    st.lists(st.tuples(st.integers(0, TIMELINE_MS), INJECTION), min_size=1, max_size=8),
+    st.lists(st.tuples(MOMENT, INJECTION), min_size=1, max_size=8),
 )
 
 
@@ -142,16 +150,25 @@ def ground_step(sim, t_ms: int) -> None:
         sim.command(Command.START)
 
 
-def fly(heading_mode: str, injections: list[tuple[int, tuple]]):
+def fly(heading_mode: str, injections: list[tuple[tuple[str, int], tuple]]):
+    """The timeline: upload, the ground's script every 200 ms, each injection at its moment."""
     sim = make_sim("circle", heading_mode)
     sim.advance(100)
     sim.upload()
-    pending = sorted(injections, key=lambda item: item[0])
+    entered: dict[str, int] = {}
+    pending = list(injections)
+    next_ground = sim.t_ms
     while sim.t_ms < TIMELINE_MS:
-        while pending and pending[0][0] <= sim.t_ms:
-            inject(sim, pending.pop(0)[1])
-        if sim.t_ms % 200 == 0:
+        for state in sim.states():
+            entered.setdefault(state, sim.t_ms)
+        due = [item for item in pending if item[0][0] in entered
+               and entered[item[0][0]] + item[0][1] <= sim.t_ms]
+        for item in due:
+            pending.remove(item)
+            inject(sim, item[1])
+        if sim.t_ms >= next_ground:
             ground_step(sim, sim.t_ms)
+            next_ground += 200
         sim.advance(20)
     return sim
 
@@ -170,7 +187,10 @@ def assert_every_drone_safe(sim) -> None:
             assert is_failsafe(err), (k, err)
 
 
+# No shrinking: an example is a 16 s flight (about 0.5 s here), and shrinking one takes
+# minutes; the failing example is printed as found.
 @settings(max_examples=60, deadline=None, derandomize=True, database=None,
+          phases=[Phase.explicit, Phase.generate],
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 @given(SCENARIO)
 def test_that_no_bad_setpoint_or_high_level_call_is_ever_sent(scenario):

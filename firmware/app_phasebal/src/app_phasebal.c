@@ -800,7 +800,12 @@ static void streamLaw(const pbFsmInput_t* in, const pbPose_t* pose, const pbLawO
 static void runAction(pbFsmAction_t action, const pbFsmInput_t* in, const pbFsmOutput_t* out) {
   switch (action) {
     case PB_FSM_ACT_TAKEOFF:
-      if (crtpCommanderHighLevelTakeoff(app.fsm.limits.height, app.fsm.limits.takeoffDurationS) != 0) {
+      /* The planner takes off keeping the estimated yaw: a NaN one would be its target. */
+      if (!pbIsFinite(logGetFloat(app.ids.yaw))) {
+        DEBUG_PRINT("take-off refused: estimated yaw not finite\n");
+        pbFsmActionRefused(&app.fsm, PB_FSM_ACT_TAKEOFF, in); /* stays on the ground */
+        pbFsmSetError(&app.fsm, PB_APP_ERR_SETPOINT);
+      } else if (crtpCommanderHighLevelTakeoff(app.fsm.limits.height, app.fsm.limits.takeoffDurationS) != 0) {
         DEBUG_PRINT("take-off refused by the high-level commander\n");
         pbFsmActionRefused(&app.fsm, PB_FSM_ACT_TAKEOFF, in);
       }
@@ -810,6 +815,13 @@ static void runAction(pbFsmAction_t action, const pbFsmInput_t* in, const pbFsmO
       const float yaw = (app.mission.headingMode == HEADING_MODE_YAW)
                             ? app.mission.startHeading
                             : logGetFloat(app.ids.yaw) * DEG_TO_RAD;
+      /* The go-to's yaw and duration are checked as a setpoint is: virtual mode keeps the
+       * estimated yaw, which a broken pose makes NaN. A bad one is not sent: land. */
+      if (!pbIsFinite(yaw) || !pbIsFinite(out->gotoDurationS) || !(out->gotoDurationS > 0.0f)) {
+        DEBUG_PRINT("go-to not finite: not sent, landing\n");
+        pbFsmFailsafe(&app.fsm, PB_APP_ERR_SETPOINT, in);
+        break;
+      }
       /* GoTo2 (smooth, not linear): 2026.08 marks crtpCommanderHighLevelGoTo for deprecation. */
       if (crtpCommanderHighLevelGoTo2(app.fsm.limits.startX, app.fsm.limits.startY,
                                       app.fsm.limits.height, yaw, out->gotoDurationS, false,

@@ -143,7 +143,8 @@ int crtpCommanderHighLevelTakeoffYaw(const float height, const float duration, c
 }
 
 int crtpCommanderHighLevelTakeoff(const float height, const float duration) {
-  hostJudgeTakeoff(height, duration, 0.0f); /* no yaw given: the current one is kept */
+  /* No yaw given: an idle planner keeps the estimate's, which is then the target's. */
+  hostJudgeTakeoff(height, duration, (float)hostState.estYaw);
   return takeoffYaw(height, duration, (float)hostState.estYaw);
 }
 
