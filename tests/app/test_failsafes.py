@@ -137,9 +137,11 @@ ERR_LAW_STEP, ERR_HL, ERR_RUN_TIME, ERR_SETPOINT = 89, 90, 91, 92
 
 
 def no_refusals(sim) -> None:
-    """The app never made a call the firmware refuses, nor streamed a non-finite setpoint."""
+    """The app never made a call the firmware refuses, nor sent a setpoint or high-level call
+    outside the mission's envelope (the host's judge)."""
     assert [d.hl_refusals() for d in sim.drones] == [0] * sim.n
     assert [d.bad_setpoints() for d in sim.drones] == [0] * sim.n
+    assert [d.bad_hl_calls() for d in sim.drones] == [0] * sim.n
 
 
 def test_that_a_battery_sag_under_thrust_does_not_land(flying):
