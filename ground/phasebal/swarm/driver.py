@@ -334,8 +334,10 @@ class SwarmSim:
         """Upload the configuration (six parts and the commit) to one drone or all."""
         for j in range(self.n) if k is None else [k]:
             config = self.mission_config(j)
+            u_max = config.law.u_max
+            assert u_max is not None  # mission_config sends the effective u_max
             # Test instrumentation: the drone's judge of setpoints and HL calls gets the mission.
-            self.drones[j].judge_mission(config.law.speed, config.law.u_max, config.arena_min,
+            self.drones[j].judge_mission(config.law.speed, u_max, config.arena_min,
                                          config.arena_max)
             for frame in config_packets(config, self.ground[j]):
                 self.send(j, frame)
