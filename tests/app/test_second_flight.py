@@ -120,7 +120,7 @@ def run_limit(sim):
     yield FAILSAFES["RUN_TIME"]  # the first mission's run limit is RUN_S - 1 s
 
 
-def setpoint(sim):
+def setpoint(sim, reset_estimator: bool = True):
     # Virtual heading holds the yaw it had when RUN started: a NaN yaw estimate then (a NaN
     # quaternion from MoCap) would become the yaw setpoint. It is not sent; the drone lands.
     sim.mocap_enabled[2] = False
@@ -135,7 +135,8 @@ def setpoint(sim):
     tr = sim.drones[2].truth()
     sim.drones[2].place(tr["x"], tr["y"], 0.0, 0.0)
     sim.advance(100)  # its yaw rate too (motors off), before the estimator starts again
-    sim.drones[2].param_set("kalman.resetEstimation", 1)
+    if reset_estimator:
+        sim.drones[2].param_set("kalman.resetEstimation", 1)
 
 
 def cannot_fly(sim):
@@ -318,6 +319,37 @@ def test_that_a_second_mission_flies_normally_after(case):
         assert_on_the_ground(sim, 1.0)
         assert errors(sim) == [0] * sim.n
         assert [d.hl_refusals() for d in sim.drones] == refused  # none in the second flight
+        assert [d.bad_setpoints() for d in sim.drones] == [0] * sim.n
+    finally:
+        sim.close()
+
+
+def test_that_a_take_off_on_a_non_finite_estimate_is_refused_until_the_estimator_is_reset():
+    # The first flight ends by SETPOINT (a NaN quaternion); nobody resets the estimator.
+    case = Case("SETPOINT", lambda sim: setpoint(sim, reset_estimator=False),
+                {"heading_mode": "virtual"}, at="hold")
+    sim = make_sim("circle", "virtual")
+    try:
+        first_mission(sim, case)
+        assert sim.drones[2].log_get("stateEstimate.yaw") != sim.drones[2].log_get(
+            "stateEstimate.yaw")  # NaN: the Kalman filter keeps it
+        sim.settings = dataclasses.replace(sim.settings, mission_id=2, run_limit_s=600.0)
+        configure(sim)
+        sim.drones[2].console()
+        sim.command(Command.TAKEOFF, 2)
+        sim.advance(1000)
+        # Refused on the ground, as a position not ready (MoCap), with the cause on the console:
+        # the take-off would keep the NaN yaw.
+        assert sim.states()[2] == "CONFIGURED" and sim.last_error(2) == FAILSAFES["MOCAP"]
+        assert "state estimate not finite" in sim.drones[2].console()
+        assert sim.drones[2].truth()["z"] < 0.05 and sim.drones[2].hl_refusals() == 0
+        sim.drones[2].param_set("kalman.resetEstimation", 1)
+        sim.advance(200)
+        take_off_to_hold(sim)
+        start(sim)
+        sim.advance(2000)
+        assert sim.states() == ["RUN"] * sim.n and errors(sim) == [0] * sim.n
+        land_everyone(sim)
         assert [d.bad_setpoints() for d in sim.drones] == [0] * sim.n
     finally:
         sim.close()

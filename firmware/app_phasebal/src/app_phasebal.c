@@ -194,6 +194,7 @@ static struct {
   runState_t run;
   statusReport_t report;
   uint8_t abortRequest;     /* phasebal.abort: 1 = land from any state (the param task writes it) */
+  bool estimateFinite;      /* this step's x, y, z and yaw estimates are all finite */
 } app;
 
 /** A lag param (s) and the checked copy the control step uses. The param
@@ -561,6 +562,13 @@ static void readInputs(uint32_t now, pbFsmInput_t* in) {
   in->y = logGetFloat(app.ids.y);
   in->z = logGetFloat(app.ids.z);
   readPosition(now, in);
+  /* A non-finite estimate is no position to take off on: a NaN pose stays in the
+   * Kalman filter until it is reset, and the take-off would keep its NaN yaw. */
+  app.estimateFinite = pbIsFinite(in->x) && pbIsFinite(in->y) && pbIsFinite(in->z) &&
+                       pbIsFinite(logGetFloat(app.ids.yaw));
+  if (!app.estimateFinite) {
+    in->positionReady = false;
+  }
   in->heartbeatAgeS = (float)(now - app.heartbeatTick) * 0.001f;
   in->eNorm = NAN; /* set in RUN from this step's law evaluation */
   in->vbat = pmGetBatteryVoltage();
@@ -610,6 +618,9 @@ static void handleGround(uint32_t now, const pbFsmInput_t* in) {
             app.heartbeatTick = now;
           }
           result = (uint8_t)pbFsmCommand(&app.fsm, ev.command, in, &detail);
+          if (ev.command == PB_CMD_TAKEOFF && result == PB_RESULT_UNSAFE && !app.estimateFinite) {
+            DEBUG_PRINT("take-off refused: state estimate not finite (reset the estimator)\n");
+          }
         }
         sendFrame(tx, pbLinkEncodeCommandAck(&app.link, app.haveMission ? app.mission.missionId : 0u,
                                              ev.command, result, (uint8_t)detail, (uint8_t)app.fsm.state,
