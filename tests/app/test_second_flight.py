@@ -320,6 +320,7 @@ def test_that_a_second_mission_flies_normally_after(case):
         assert errors(sim) == [0] * sim.n
         assert [d.hl_refusals() for d in sim.drones] == refused  # none in the second flight
         assert [d.bad_setpoints() for d in sim.drones] == [0] * sim.n
+        assert [d.bad_hl_calls() for d in sim.drones] == [0] * sim.n
     finally:
         sim.close()
 
@@ -351,5 +352,6 @@ def test_that_a_take_off_on_a_non_finite_estimate_is_refused_until_the_estimator
         assert sim.states() == ["RUN"] * sim.n and errors(sim) == [0] * sim.n
         land_everyone(sim)
         assert [d.bad_setpoints() for d in sim.drones] == [0] * sim.n
+        assert [d.bad_hl_calls() for d in sim.drones] == [0] * sim.n
     finally:
         sim.close()
