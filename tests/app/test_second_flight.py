@@ -39,13 +39,16 @@ class Case:
     name: str  # the PB_FAILSAFE name it provokes, or "normal"
     fault: Fault
     settings: dict = field(default_factory=dict)  # AppSettings fields for both missions
-    at: str = "run"  # "run": the fault starts 0.5 s into RUN; "configured": before take-off
+    #: When the fault starts: "run" 0.5 s into RUN; "configured" before take-off; "takeoff",
+    #: "goto" 0.3 s into those; "hold" just before START; "landing" during a commanded landing.
+    at: str = "run"
     hl_refusals: int = 0  # refused high-level calls the fault itself provokes (by design)
 
     @property
     def id(self) -> str:
         system = self.settings.get("positioning")
-        return f"{self.name}-{system}" if system else self.name
+        name = f"{self.name}-{system}" if system else self.name
+        return name if self.at in ("run", "configured", "hold") else f"{name}-in-{self.at}"
 
 
 # ---- the faults ----------------------------------------------------------------------------
@@ -185,6 +188,12 @@ CASES = [
     Case("POSITION", position_lost, {"positioning": "loco"}),
     Case("ALONE", alone, {"positioning": "lighthouse", "ground_link": "optional"}),
     Case("normal", normal),
+    # The same failsafes met in the other phases of a flight (the ground link, MoCap).
+    Case("ABORT", abort, at="takeoff"),
+    Case("MOCAP", mocap, at="goto"),
+    Case("HEARTBEAT", heartbeat, at="landing"),
+    Case("MOCAP", mocap, at="landing"),
+    Case("POSITION", position_lost, {"positioning": "lighthouse"}, at="goto"),
 ]
 
 #: Failsafes the host simulation cannot provoke, each with the reason. Empty: every one can.
@@ -216,7 +225,7 @@ def configure(sim) -> None:
     assert sim.wait_positioning(5.0), sim.positions()
 
 
-def take_off_to_hold(sim) -> None:
+def take_off_to_hold(sim, goto: bool = True) -> None:
     sim.command(Command.TAKEOFF)
     # As the ground does: a take-off refused because the supervisor does not let the drone
     # fly is retried for 2 s (it disarms and re-arms a drone 5 s after each landing).
@@ -227,6 +236,8 @@ def take_off_to_hold(sim) -> None:
         for k in again:
             sim.command(Command.TAKEOFF, k)
     assert sim.wait_for(lambda s: all(x == "HOVER" for x in s), 8.0), (sim.states(), sim.events)
+    if not goto:
+        return
     sim.command(Command.GO_TO_START)
     assert sim.wait_for(lambda s: all(x == "HOLD" for x in s), 20.0), sim.states()
 
@@ -265,23 +276,37 @@ def assert_on_the_ground(sim, seconds: float) -> None:
 
 
 def first_mission(sim, case: Case) -> None:
+    """Fly the first mission up to the case's moment, break it, land whoever still flies."""
     configure(sim)
+    fault = case.fault(sim)
     if case.at == "configured":
-        fault = case.fault(sim)
         code = next(fault)
         sim.command(Command.TAKEOFF)
         sim.advance(3000)
+    elif case.at == "takeoff":
+        sim.command(Command.TAKEOFF)
+        sim.advance(300)
+        assert sim.states() == ["TAKEOFF"] * sim.n
+        code = next(fault)
+    elif case.at == "goto":
+        take_off_to_hold(sim, goto=False)
+        sim.command(Command.GO_TO_START)
+        sim.advance(300)
+        assert sim.states() == ["GOTO_START"] * sim.n
+        code = next(fault)
     else:
         take_off_to_hold(sim)
         if case.at == "hold":
-            fault = case.fault(sim)
             code = next(fault)
             start(sim)
         else:
             start(sim)
             assert sim.states() == ["RUN"] * sim.n
             sim.advance(500)
-            fault = case.fault(sim)
+            if case.at == "landing":  # failsafes stay armed while landing
+                sim.command(Command.LAND)
+                sim.advance(400)
+                assert sim.states() == ["LANDING"] * sim.n
             code = next(fault)
     if code:
         assert sim.wait_for(lambda _s: code in errors(sim), RUN_S + 8.0), (case.id, errors(sim))
