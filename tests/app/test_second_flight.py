@@ -48,7 +48,7 @@ class Case:
     def id(self) -> str:
         system = self.settings.get("positioning")
         name = f"{self.name}-{system}" if system else self.name
-        return name if self.at in ("run", "configured", "hold") else f"{name}-in-{self.at}"
+        return name if self.at == "run" else f"{name}-in-{self.at}"
 
 
 # ---- the faults ----------------------------------------------------------------------------
@@ -189,6 +189,7 @@ CASES = [
     Case("ALONE", alone, {"positioning": "lighthouse", "ground_link": "optional"}),
     Case("normal", normal),
     # The same failsafes met in the other phases of a flight (the ground link, MoCap).
+    Case("ABORT", abort, at="configured"),  # on the ground: the mission is dropped
     Case("ABORT", abort, at="takeoff"),
     Case("MOCAP", mocap, at="goto"),
     Case("HEARTBEAT", heartbeat, at="landing"),
