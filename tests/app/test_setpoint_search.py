@@ -32,8 +32,10 @@ from phasebal.swarm import Setpoint
 
 BEACON_PORT = 5
 MISSION_ID = 1  # AppSettings' default mission id
-TIMELINE_MS = 16_000  # a normal flight: RUN at about 9 s, LANDING at 12.5 s, IDLE by 15.5 s
-LAND_AT_MS = 12_500
+# A brisk flight (go-to at 1 m/s): RUN at about 6 s, LANDING at 9.5 s, IDLE by 12 s.
+FLIGHT = dict(takeoff_s=1.5, goto_speed=1.0, land_s=2.0)
+TIMELINE_MS = 12_500
+LAND_AT_MS = 9_500
 N = 3
 
 # Values a broken sensor, link or typo produces: NaN, infinities, float32 extremes, zero.
@@ -49,14 +51,13 @@ OFFSET = st.one_of(st.tuples(NUMBER, NUMBER, NUMBER),
 QUATERNION = st.one_of(st.none(), st.tuples(NUMBER, NUMBER, NUMBER, NUMBER),
                        st.tuples(st.just(0.0), st.just(0.0), WILD, st.just(1.0)))
 poses = st.one_of(
-    st.builds(lambda k, offset: ("pose", k, offset, None), DRONE, OFFSET),
-    st.builds(lambda k, quat: ("pose", k, (0.0, 0.0, 0.0), quat), DRONE, QUATERNION),
-    st.builds(lambda k, offset, quat: ("pose", k, offset, quat), DRONE, OFFSET, QUATERNION),
+    st.tuples(st.just("pose"), DRONE, OFFSET, st.none()),
+    st.tuples(st.just("pose"), DRONE, st.just((0.0, 0.0, 0.0)), QUATERNION),
+    st.tuples(st.just("pose"), DRONE, OFFSET, QUATERNION),
 )
-mocap_gaps = st.builds(lambda k, ms: ("mocap_gap", k, ms), DRONE, st.integers(20, 1500))
-beacons = st.builds(
-    lambda k, sender, system, mission, phase, state, corrupt: (
-        "beacon", k, sender, system, mission, phase, state, corrupt),
+mocap_gaps = st.tuples(st.just("mocap_gap"), DRONE, st.integers(20, 1500))
+beacons = st.tuples(
+    st.just("beacon"),
     DRONE,
     st.one_of(DRONE, st.integers(0, 255)),  # the sender field
     st.one_of(st.none(), st.integers(0, 255)),  # the header's system id (None: sender + 1)
@@ -65,16 +66,15 @@ beacons = st.builds(
     st.integers(0, 255),
     st.one_of(st.none(), st.integers(0, 40)),  # a byte flipped (the checksum breaks)
 )
-batteries = st.builds(lambda k, v: ("battery", k, v), DRONE,
+batteries = st.tuples(st.just("battery"), DRONE,
                       st.one_of(WILD, st.sampled_from([-1.0, 3.0, 3.25, 4.2])))
-lags = st.builds(
-    lambda k, name, v: ("lag", k, name, v),
-    DRONE,
-    st.sampled_from(["phasebal.velLag", "phasebal.yawLag"]),
-    st.one_of(WILD, st.sampled_from([-1.0, 1.0, 2.0, 5.0]), st.floats(0.0, 1.0)),
-)
-commands = st.builds(
-    lambda k, cmd: ("command", k, cmd),
+# A typo (2.0 for 0.2), a unit slip (ms for s) or garbage; in range: any value in [0, 1] s.
+LAG_VALUE = st.one_of(st.sampled_from([math.nan, math.inf, -math.inf, 3.0e38, -1.0, 1.01, 2.0, 5.0,
+                                       50.0, 200.0, 1.0e4]), st.floats(0.0, 1.0))
+lags = st.one_of(*(st.tuples(st.just("lag"), DRONE, st.just(name), LAG_VALUE)
+                   for name in ("phasebal.velLag", "phasebal.yawLag")))
+commands = st.tuples(
+    st.just("command"),
     st.one_of(st.none(), DRONE),
     st.sampled_from([Command.TAKEOFF, Command.GO_TO_START, Command.START, Command.LAND,
                      Command.ABORT]),
@@ -152,7 +152,7 @@ def ground_step(sim, t_ms: int) -> None:
 
 def fly(heading_mode: str, injections: list[tuple[tuple[str, int], tuple]]):
     """The timeline: upload, the ground's script every 200 ms, each injection at its moment."""
-    sim = make_sim("circle", heading_mode)
+    sim = make_sim("circle", heading_mode, **FLIGHT)
     sim.advance(100)
     sim.upload()
     entered: dict[str, int] = {}
@@ -187,9 +187,9 @@ def assert_every_drone_safe(sim) -> None:
             assert is_failsafe(err), (k, err)
 
 
-# No shrinking: an example is a 16 s flight (about 0.5 s here), and shrinking one takes
+# No shrinking: an example is a 12.5 s flight (about 0.6 s here), and shrinking one takes
 # minutes; the failing example is printed as found.
-@settings(max_examples=60, deadline=None, derandomize=True, database=None,
+@settings(max_examples=80, deadline=None, derandomize=True, database=None,
           phases=[Phase.explicit, Phase.generate],
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large])
 @given(SCENARIO)
