@@ -41,6 +41,9 @@ STATUS_SPEED_LATENCY = 18
 
 _CURVE_KIND = {"circle": 0, "ellipse": 1}
 _DIRECTION = {"ccw": 1, "cw": -1}
+#: The curve kinds and travel directions the C core knows (pbCurveKind_t, pbDirection_t).
+CURVE_KINDS = tuple(_CURVE_KIND)
+DIRECTIONS = tuple(_DIRECTION)
 
 
 class CoreError(Exception):

@@ -33,7 +33,10 @@ from typing import Any
 import numpy as np
 
 from .core import (
+    CURVE_KINDS,
+    DIRECTIONS,
     LATENCY_MAX_S,
+    MAX_HARMONICS,
     STATUS_RATE_LOW,
     STATUS_SPEED_LATENCY,
     ConfigError,
@@ -44,6 +47,9 @@ from .core import (
     law_limits,
     tube_allowance,
 )
+from .mocap import KINDS as MOCAP_KINDS
+from .mocap.streaming import RADIO_CAPACITY_PPS
+from .protocol import HeadingMode, wire
 from .sim import AgentStart
 
 if sys.version_info >= (3, 11):
@@ -231,6 +237,11 @@ def _positive(parse: Callable[[Any], Any]) -> Callable[[Any], Any]:
     return checked
 
 
+def _decimals(bounds: tuple[float, float]) -> tuple[float, float]:
+    """Float32 bounds as the decimals they round from (0.1 for 0.10000000149)."""
+    return (float(f"{bounds[0]:.7g}"), float(f"{bounds[1]:.7g}"))
+
+
 def _within(parse: Callable[[Any], Any], lo: float, hi: float) -> Callable[[Any], Any]:
     def checked(value: Any) -> Any:
         out = parse(value)
@@ -256,7 +267,7 @@ SEED = ValueKind("an integer >= 0", "0", _non_negative(_integer))
 BOOLEAN = ValueKind("true or false", "true", _boolean)
 POINT = ValueKind("a list of two numbers [x, y]", "[0.0, 0.0]", _point)
 POINT3 = ValueKind("a list of three numbers [x, y, z]", "[-2.0, -2.0, 0.0]", _point3)
-HARMONICS = ValueKind('"splay" or an integer 0..32', '"splay"', _harmonics)
+HARMONICS = ValueKind(f'"splay" or an integer 0..{MAX_HARMONICS}', '"splay"', _harmonics)
 NAME = ValueKind(
     "a name of 1 to 32 letters, digits, '_', '.' or '-'", '"cf1"', _name
 )
@@ -310,7 +321,7 @@ CURVE = Section(
     "curve",
     "The closed curve the swarm flies, in the world frame.",
     (
-        Key("kind", _choice("circle", "ellipse"), "", "curve shape"),
+        Key("kind", _choice(*CURVE_KINDS), "", "curve shape"),
         Key("radius", POSITIVE, "m", "circle radius", only_when=("kind", "circle"), example="1.0"),
         Key("a", POSITIVE, "m", "semi-axis along the curve's own x axis",
             only_when=("kind", "ellipse"), example="1.25"),
@@ -319,7 +330,7 @@ CURVE = Section(
         Key("center", POINT, "m", "centre [x, y] in the world frame"),
         Key("rotation_deg", NUMBER, "deg", "the curve's x axis from the world x axis, CCW",
             example="0.0"),
-        Key("direction", _choice("ccw", "cw"), "", "travel direction (seen from above)"),
+        Key("direction", _choice(*DIRECTIONS), "", "travel direction (seen from above)"),
     ),
 )
 
@@ -346,7 +357,7 @@ LAW = Section(
         Key("sampled_correction", BOOLEAN, "",
             "evaluate the law half a control period ahead (cuts the ellipse residual)",
             default=True),
-        Key("heading_mode", _choice("yaw", "virtual"), "",
+        Key("heading_mode", _choice(*(m.lower() for m in HeadingMode.__members__)), "",
             "how a Crazyflie realises the heading (app stack and flight): \"yaw\" = body-frame "
             "speed and yaw rate u (the paper's), \"virtual\" = heading integrated onboard, "
             "world-frame velocity, yaw held", default="yaw"),
@@ -386,10 +397,10 @@ AGENTS = Section(
     array=True,
 )
 
-#: Ranges of the high-level commander timing keys, as the wire's PB_CFG_TIMING checks them
-#: (protocol/c/pb_wire.h): take-off and landing durations (s), go-to-start speed (m/s).
-HL_DURATION_RANGE_S = (0.5, 10.0)
-GOTO_SPEED_RANGE = (0.1, 2.0)
+#: Ranges of the high-level commander timing keys: the wire's PB_CFG_TIMING ranges (float32
+#: there), as the decimals they round from: take-off and landing durations (s), go-to speed (m/s).
+HL_DURATION_RANGE_S = _decimals(wire.HL_DURATION_RANGE_S)
+GOTO_SPEED_RANGE = _decimals(wire.GOTO_SPEED_RANGE)
 
 FLIGHT = Section(
     "flight",
@@ -422,7 +433,7 @@ FLIGHT = Section(
         Key("telemetry_hz", POSITIVE, "Hz",
             "rate of the logged telemetry (the app's log group and the estimate), 10..100",
             default=20.0, example="20"),
-        Key("radio", _choice("crazyradio-pa", "crazyradio-2"), "",
+        Key("radio", _choice(*RADIO_CAPACITY_PPS), "",
             "radio the airtime budget is computed for", default="crazyradio-pa"),
     ),
     optional=True,
@@ -497,8 +508,7 @@ MOCAP = Section(
     "The motion-capture system `phasebal fly` streams poses from (`--mocap KIND:ADDRESS` "
     "overrides it). Optional.",
     (
-        Key("kind", _choice("qtm", "vicon", "optitrack", "vrpn", "mock", "replay",
-                            "motioncapture-qualisys"), "",
+        Key("kind", _choice(*MOCAP_KINDS), "",
             "MoCap system (docs/GROUND.md)", default=None, labels_only=True),
         Key("address", TEXT, "", "its address: host, host:port, mock bodies or a run directory",
             default=None, example='"192.168.1.10"', labels_only=True),
