@@ -52,9 +52,8 @@ from ..analysis import gap_error, gaps_ahead
 from ..mission import Mission
 from ..mocap import MissingBodyError, MocapError, MocapSource, MocapTimeoutError
 from ..mocap.streaming import airtime_budget
-from ..protocol import PROTOCOL_VERSION, Command, Result, State
+from ..protocol import PROTOCOL_VERSION, Command, Result, State, state_name
 from ..protocol.generated import phasebal as _gen
-from ..swarm import state_name
 from .config import FlightPlan, flight_plan, mission_configs, mission_id_for
 from .link import (
     CONTROLLER_PID,

@@ -32,7 +32,8 @@ from pathlib import Path
 
 import numpy as np
 
-from ..telemetry import Telemetry, write_telemetry_csv
+from ..protocol import state_name
+from ..telemetry import BASE_COLUMNS, Telemetry, write_telemetry_csv
 
 LAW_VARS = (
     ("phasebal.psi", "float"),
@@ -55,14 +56,8 @@ POSE_VARS = (
 #: Extra columns of a flight's telemetry.csv, after the base ones.
 FLIGHT_COLUMNS = ("z", "yaw", "vbat", "state", "npeers", "last_err", "loss", "t_recv")
 #: Every column of a flight's telemetry.csv, in file order.
-COLUMNS = ("t", "agent", "x", "y", "theta", "psi", "u", "e", *FLIGHT_COLUMNS)
+COLUMNS = (*BASE_COLUMNS, *FLIGHT_COLUMNS)
 _TICK_WRAP = 1 << 24  # log timestamps are 24-bit ms
-
-
-def _state_name(code: int) -> str:
-    from ..swarm import state_name  # the app's names (RUN, HOLD, ...), as `sim --stack app`
-
-    return state_name(int(code))
 
 
 @dataclass
@@ -159,7 +154,7 @@ class TelemetryLog:
         """One telemetry row (in :data:`COLUMNS` order) of one law sample."""
         t_law = rec.law_time(ts, v)
         t_drone = t_law - rec.offset_s
-        state = _state_name(v["phasebal.state"])
+        state = state_name(v["phasebal.state"])
 
         def at(k: str) -> float:
             return float(np.interp(t_drone, pose_t, pose[k]))

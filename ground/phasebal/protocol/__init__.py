@@ -40,6 +40,7 @@ from .wire import (
     decode,
     encode,
     frame_size,
+    state_name,
 )
 
 __all__ = [
@@ -75,4 +76,5 @@ __all__ = [
     "decode",
     "encode",
     "frame_size",
+    "state_name",
 ]

@@ -91,6 +91,18 @@ Positioning = _int_enum("Positioning", "PB_POSITIONING", "PB_POSITIONING_")
 GroundLink = _int_enum("GroundLink", "PB_GROUND_LINK", "PB_GROUND_LINK_")
 AGENT_FLAG_MASK = int(sum(AgentFlag))
 
+
+def state_name(code: int) -> str:
+    """The PB_STATE name of ``code`` (IDLE, RUN, ...): the app's own names, wherever shown.
+
+    ``UNKNOWN(code)`` for a value the definition does not hold.
+    """
+    try:
+        return str(State(int(code)).name)
+    except ValueError:
+        return f"UNKNOWN({code})"
+
+
 #: Message classes by message name, e.g. ``MESSAGES["PB_BEACON"]``.
 MESSAGES: dict[str, type[gen.MAVLink_message]] = {
     cls.msgname: cls for cls in gen.mavlink_map.values()}

@@ -17,7 +17,6 @@ from .driver import (
     SwarmSim,
     gap_error,
     run_app_mission,
-    state_name,
 )
 from .positioning import (
     Anchor,
@@ -49,5 +48,4 @@ __all__ = [
     "default_room",
     "gap_error",
     "run_app_mission",
-    "state_name",
 ]

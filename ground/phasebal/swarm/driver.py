@@ -37,7 +37,7 @@ import numpy as np
 
 from .. import analysis
 from ..core import Law, LawConfig, with_effective_u_max
-from ..protocol import Command, MissionConfig, Sender, State, config_packets, decode
+from ..protocol import Command, MissionConfig, Sender, State, config_packets, decode, state_name
 from ..protocol.wire import WireError
 from .backend import ResponseModel, VirtualCrazyflie
 from .positioning import DronePositioning, PositioningSettings, default_room
@@ -53,14 +53,6 @@ MocapPose = tuple[float, float, float, float, float, float, float] | None
 COLUMNS = ("t", "agent", "x", "y", "z", "theta", "psi", "u", "e", "state")
 #: The drone's 32-bit millisecond tick wraps here.
 TICK_WRAP = 1 << 32
-
-
-def state_name(code: int) -> str:
-    """Onboard state name of a PB_STATE value (the protocol's names: RUN, HOLD, ...)."""
-    try:
-        return State(int(code)).name
-    except ValueError:
-        return f"UNKNOWN({code})"
 
 
 @dataclass(frozen=True)
@@ -632,6 +624,5 @@ __all__ = [
     "SwarmSim",
     "gap_error",
     "run_app_mission",
-    "state_name",
     "State",
 ]
