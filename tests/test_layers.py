@@ -178,6 +178,30 @@ def test_that_the_packages_kept_apart_do_not_import_each_other():
     assert not crossing, "\n".join(crossing)
 
 
+def classes_named_twice(modules: dict[str, Path]) -> dict[str, list[str]]:
+    """Class names defined more than once across ``modules`` (nested classes included)."""
+    where: dict[str, list[str]] = {}
+    for module, path in modules.items():
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, ast.ClassDef):
+                where.setdefault(node.name, []).append(module)
+    return {name: places for name, places in where.items() if len(places) > 1}
+
+
+def test_that_a_class_name_defined_in_two_modules_is_found(tmp_path):
+    (tmp_path / "a.py").write_text("class Packet:\n    pass\nclass Beacon:\n    pass\n")
+    (tmp_path / "b.py").write_text("def f():\n    class Packet:\n        pass\n")
+    (tmp_path / "c.py").write_text("class Frame:\n    pass\n")
+    modules = {p.stem: p for p in sorted(tmp_path.glob("*.py"))}
+    assert classes_named_twice(modules) == {"Packet": ["a", "b"]}
+
+
+def test_that_no_two_classes_of_the_ground_package_share_a_name():
+    """A class name says what the thing is: one name, one thing (ARCHITECTURE.md: Names)."""
+    twice = classes_named_twice(all_modules())
+    assert not twice, f"rename one of each (docs/ARCHITECTURE.md, Names): {twice}"
+
+
 def test_that_every_pending_edge_still_exists():
     edges = graph()
     gone = [f"{a} -> {b}" for a, b in PENDING if b not in edges.get(a, set())]

@@ -574,7 +574,7 @@ class Law:
 SIM_FIELDS = ("x", "y", "theta", "psi", "u", "e")
 
 
-class SimSwarm:
+class UnicycleSwarm:
     """Unicycles under the C law (``pbSimRun``), with each agent's law memory kept between runs.
 
     ``state`` is (N, 3) true x, y, theta (m, m, rad); ``u_held`` (N,) the
@@ -638,8 +638,11 @@ def sim_run(
     substeps: int = 1,
     latency_s: float = 0.0,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """One :class:`SimSwarm` run from ``state`` holding ``u_held``: (new state, new u, record)."""
-    swarm = SimSwarm(law, state, u_held)
+    """One :class:`UnicycleSwarm` run from ``state`` holding ``u_held``.
+
+    Returns (new state, new u, record).
+    """
+    swarm = UnicycleSwarm(law, state, u_held)
     record = swarm.run(n_steps, noise, substeps, latency_s)
     return swarm.state, swarm.u, record
 

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .core import SIM_FIELDS, Law, LawConfig, SimSwarm
+from .core import SIM_FIELDS, Law, LawConfig, UnicycleSwarm
 
 #: Steps simulated per call into C between progress reports.
 _CHUNK = 500
@@ -90,7 +90,7 @@ def simulate(
     n = len(agents)
     steps = int(round(duration_s * config.rate_hz)) + 1
     state = np.array([[a.x, a.y, a.theta] for a in agents], dtype=float)
-    swarm = SimSwarm(law, state)
+    swarm = UnicycleSwarm(law, state)
     rng = np.random.default_rng(seed)
     scale = np.array([pose_noise[0], pose_noise[0], pose_noise[1]], dtype=float)
     noisy = bool(np.any(scale > 0))

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from phasebal.missions import paper_mission
-from phasebal.swarm import AppSettings, P2PSettings, SwarmSim
+from phasebal.swarm import AppSettings, P2PSettings, SimulatedWorld
 
 
 def _paper(name: str) -> dict:
@@ -17,11 +17,11 @@ ELLIPSE = _paper("ellipse")
 MISSIONS = {"circle": CIRCLE, "ellipse": ELLIPSE}
 
 
-def make_sim(
+def make_world(
     mission: str = "circle", heading_mode: str = "yaw", loss: float = 0.0, seed: int = 1, **settings
-) -> SwarmSim:
+) -> SimulatedWorld:
     m = MISSIONS[mission]
-    return SwarmSim(
+    return SimulatedWorld(
         m["law"],
         m["starts"],
         settings=AppSettings(heading_mode=heading_mode, **settings),
@@ -30,17 +30,17 @@ def make_sim(
     )
 
 
-def fly_to_run(sim: SwarmSim) -> None:
+def fly_to_run(world: SimulatedWorld) -> None:
     """Hello, upload, takeoff, go to start, start: returns with every drone in RUN."""
     from phasebal.protocol import Command
 
-    sim.advance(100)
-    sim.upload()
-    assert sim.wait_for(lambda s: all(x == "CONFIGURED" for x in s), 2.0), sim.states()
-    sim.command(Command.TAKEOFF)
-    assert sim.wait_for(lambda s: all(x == "HOVER" for x in s), 8.0), sim.states()
-    sim.command(Command.GO_TO_START)
-    assert sim.wait_for(lambda s: all(x == "HOLD" for x in s), 20.0), sim.states()
-    sim.command(Command.START)
-    sim.advance(100)
-    assert sim.states() == ["RUN"] * sim.n
+    world.advance(100)
+    world.upload()
+    assert world.wait_for(lambda s: all(x == "CONFIGURED" for x in s), 2.0), world.states()
+    world.command(Command.TAKEOFF)
+    assert world.wait_for(lambda s: all(x == "HOVER" for x in s), 8.0), world.states()
+    world.command(Command.GO_TO_START)
+    assert world.wait_for(lambda s: all(x == "HOLD" for x in s), 20.0), world.states()
+    world.command(Command.START)
+    world.advance(100)
+    assert world.states() == ["RUN"] * world.n

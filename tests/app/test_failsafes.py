@@ -5,7 +5,7 @@ from __future__ import annotations
 import math
 
 import pytest
-from app_flights import fly_to_run, make_sim
+from app_flights import fly_to_run, make_world
 from phasebal.protocol import Command
 
 ERR_MOCAP, ERR_HEARTBEAT, ERR_TUBE, ERR_ARENA, ERR_BATTERY, ERR_ABORT, ERR_PEER_SILENT = (
@@ -21,19 +21,19 @@ ERR_MOCAP, ERR_HEARTBEAT, ERR_TUBE, ERR_ARENA, ERR_BATTERY, ERR_ABORT, ERR_PEER_
 
 @pytest.fixture
 def flying():
-    sim = make_sim("circle", "yaw")
-    fly_to_run(sim)
-    sim.advance(3000)
-    yield sim
-    sim.close()
+    world = make_world("circle", "yaw")
+    fly_to_run(world)
+    world.advance(3000)
+    yield world
+    world.close()
 
 
-def assert_landed(sim, k: int, error: int) -> None:
-    assert sim.wait_for(lambda s: s[k] == "IDLE", 10.0), sim.states()
-    truth = sim.drones[k].truth()
+def assert_landed(world, k: int, error: int) -> None:
+    assert world.wait_for(lambda s: s[k] == "IDLE", 10.0), world.states()
+    truth = world.drones[k].truth()
     assert truth["z"] < 0.05 and not truth["crashed"] and not truth["locked"]
-    assert sim.last_error(k) == error
-    assert any(r["agent"] == sim.names[k] and r["state"] == "ABORT" for r in sim.rows)
+    assert world.last_error(k) == error
+    assert any(r["agent"] == world.names[k] and r["state"] == "ABORT" for r in world.rows)
 
 
 def test_that_stale_mocap_first_holds_then_lands(flying):
@@ -62,20 +62,20 @@ def test_that_leaving_the_arena_lands():
     # where the curve heads +y at (1, 0): every estimate between the old and the new position
     # keeps |e| <= 0.7 m, below the tube limit, so the arena is the failsafe that fires
     # whatever the phase of the control step against the move.
-    sim = make_sim("circle", "yaw", arena_min=(-2.2, -2.5, -0.5), arena_max=(1.6, 2.2, 2.0))
+    world = make_world("circle", "yaw", arena_min=(-2.2, -2.5, -0.5), arena_max=(1.6, 2.2, 2.0))
     try:
-        fly_to_run(sim)
+        fly_to_run(world)
 
         def at_curve_east(states):
-            tr = sim.drones[2].truth()
+            tr = world.drones[2].truth()
             return states[2] != "RUN" or (tr["x"] > 0.9 and abs(tr["y"]) < 0.1)
 
-        assert sim.wait_for(at_curve_east, 30.0) and sim.states()[2] == "RUN"
-        tr = sim.drones[2].truth()
-        sim.drones[2].place(1.7, tr["y"], tr["z"], tr["yaw"])  # out of the box
-        assert_landed(sim, 2, ERR_ARENA)
+        assert world.wait_for(at_curve_east, 30.0) and world.states()[2] == "RUN"
+        tr = world.drones[2].truth()
+        world.drones[2].place(1.7, tr["y"], tr["z"], tr["yaw"])  # out of the box
+        assert_landed(world, 2, ERR_ARENA)
     finally:
-        sim.close()
+        world.close()
 
 
 def test_that_a_low_battery_lands(flying):
@@ -91,18 +91,18 @@ def test_that_abort_always_lands_from_run_and_from_the_abort_param(flying):
 
 
 def test_that_abort_during_takeoff_lands():
-    sim = make_sim("circle", "virtual")
+    world = make_world("circle", "virtual")
     try:
-        sim.advance(100)
-        sim.upload()
-        sim.wait_for(lambda s: all(x == "CONFIGURED" for x in s), 2.0)
-        sim.command(Command.TAKEOFF)
-        sim.advance(800)
-        assert sim.states()[0] == "TAKEOFF"
-        sim.command(Command.ABORT, 0)
-        assert_landed(sim, 0, ERR_ABORT)
+        world.advance(100)
+        world.upload()
+        world.wait_for(lambda s: all(x == "CONFIGURED" for x in s), 2.0)
+        world.command(Command.TAKEOFF)
+        world.advance(800)
+        assert world.states()[0] == "TAKEOFF"
+        world.command(Command.ABORT, 0)
+        assert_landed(world, 0, ERR_ABORT)
     finally:
-        sim.close()
+        world.close()
 
 
 def test_that_a_silent_peer_degrades_the_coupling_without_landing(flying):
@@ -116,32 +116,32 @@ def test_that_a_silent_peer_degrades_the_coupling_without_landing(flying):
 
 
 def test_that_the_commander_watchdog_never_fires_while_streaming():
-    sim = make_sim("ellipse", "yaw")
+    world = make_world("ellipse", "yaw")
     try:
-        fly_to_run(sim)
-        inactivity = sim.drones[0]._lib.commanderGetInactivityTime
+        fly_to_run(world)
+        inactivity = world.drones[0]._lib.commanderGetInactivityTime
         worst = 0
         for _ in range(5000):
-            sim.advance(1)
+            world.advance(1)
             worst = max(worst, int(inactivity()))
         assert worst <= 20, f"setpoints {worst} ms apart"
-        sim.command(Command.LAND)
-        assert sim.wait_for(lambda s: all(x == "IDLE" for x in s), 8.0)
-        assert not any(d.truth()["locked"] or d.truth()["crashed"] for d in sim.drones)
+        world.command(Command.LAND)
+        assert world.wait_for(lambda s: all(x == "IDLE" for x in s), 8.0)
+        assert not any(d.truth()["locked"] or d.truth()["crashed"] for d in world.drones)
     finally:
-        sim.close()
+        world.close()
 
 
 # ---- every failsafe right: battery, run limit, the law's refusal, landing -----------------
 ERR_LAW_STEP, ERR_HL, ERR_RUN_TIME, ERR_SETPOINT = 89, 90, 91, 92
 
 
-def no_refusals(sim) -> None:
+def no_refusals(world) -> None:
     """The app never made a call the firmware refuses, nor sent a setpoint or high-level call
     outside the mission's envelope (the host's judge)."""
-    assert [d.hl_refusals() for d in sim.drones] == [0] * sim.n
-    assert [d.bad_setpoints() for d in sim.drones] == [0] * sim.n
-    assert [d.bad_hl_calls() for d in sim.drones] == [0] * sim.n
+    assert [d.hl_refusals() for d in world.drones] == [0] * world.n
+    assert [d.bad_setpoints() for d in world.drones] == [0] * world.n
+    assert [d.bad_hl_calls() for d in world.drones] == [0] * world.n
 
 
 def test_that_a_battery_sag_under_thrust_does_not_land(flying):
@@ -169,17 +169,17 @@ def test_that_a_low_battery_lands_after_the_documented_hold(flying):
 def test_that_the_run_limit_lands_a_swarm_whose_ground_stopped_commanding():
     # The simulated ground keeps its heartbeats going (a ground that hangs after START with
     # its heartbeat thread alive): only the drones' own limit on the time in RUN lands them.
-    sim = make_sim("circle", "yaw", run_limit_s=4.0)
+    world = make_world("circle", "yaw", run_limit_s=4.0)
     try:
-        fly_to_run(sim)
-        t_run = sim.t_ms
-        assert sim.wait_for(lambda s: "RUN" not in s, 6.0)
-        assert 3.9 <= (sim.t_ms - t_run) / 1000.0 <= 4.2
-        for k in range(sim.n):
-            assert_landed(sim, k, ERR_RUN_TIME)
-        no_refusals(sim)
+        fly_to_run(world)
+        t_run = world.t_ms
+        assert world.wait_for(lambda s: "RUN" not in s, 6.0)
+        assert 3.9 <= (world.t_ms - t_run) / 1000.0 <= 4.2
+        for k in range(world.n):
+            assert_landed(world, k, ERR_RUN_TIME)
+        no_refusals(world)
     finally:
-        sim.close()
+        world.close()
 
 
 def test_that_a_refused_law_step_lands_once_with_its_own_code(flying):
@@ -194,28 +194,28 @@ def test_that_a_refused_law_step_lands_once_with_its_own_code(flying):
 def test_that_a_non_finite_setpoint_is_never_sent_and_lands():
     # Virtual heading mode holds the yaw it had when RUN started: a NaN yaw estimate then
     # (a NaN quaternion from MoCap) would be streamed as the yaw setpoint. It must not be.
-    sim = make_sim("circle", "virtual")
+    world = make_world("circle", "virtual")
     try:
-        sim.advance(100)
-        sim.upload()
-        assert sim.wait_for(lambda s: all(x == "CONFIGURED" for x in s), 2.0)
-        sim.command(Command.TAKEOFF)
-        assert sim.wait_for(lambda s: all(x == "HOVER" for x in s), 8.0)
-        sim.command(Command.GO_TO_START)
-        assert sim.wait_for(lambda s: all(x == "HOLD" for x in s), 20.0)
-        sim.mocap_enabled[2] = False
-        tr = sim.drones[2].truth()
-        sim.drones[2].send_extpose(tr["x"], tr["y"], tr["z"], 0.0, 0.0, float("nan"), 1.0)
-        sim.advance(20)
-        sim.mocap_enabled[2] = True
-        sim.command(Command.START)
-        assert sim.wait_for(lambda s: s[2] == "IDLE", 8.0), sim.states()
-        assert sim.last_error(2) == ERR_SETPOINT
-        assert "setpoint not finite or out of range" in sim.drones[2].console()
-        assert sim.drones[2].bad_setpoints() == 0
-        assert sim.drones[2].truth()["z"] < 0.05 and sim.states()[:2] == ["RUN", "RUN"]
+        world.advance(100)
+        world.upload()
+        assert world.wait_for(lambda s: all(x == "CONFIGURED" for x in s), 2.0)
+        world.command(Command.TAKEOFF)
+        assert world.wait_for(lambda s: all(x == "HOVER" for x in s), 8.0)
+        world.command(Command.GO_TO_START)
+        assert world.wait_for(lambda s: all(x == "HOLD" for x in s), 20.0)
+        world.mocap_enabled[2] = False
+        tr = world.drones[2].truth()
+        world.drones[2].send_extpose(tr["x"], tr["y"], tr["z"], 0.0, 0.0, float("nan"), 1.0)
+        world.advance(20)
+        world.mocap_enabled[2] = True
+        world.command(Command.START)
+        assert world.wait_for(lambda s: s[2] == "IDLE", 8.0), world.states()
+        assert world.last_error(2) == ERR_SETPOINT
+        assert "setpoint not finite or out of range" in world.drones[2].console()
+        assert world.drones[2].bad_setpoints() == 0
+        assert world.drones[2].truth()["z"] < 0.05 and world.states()[:2] == ["RUN", "RUN"]
     finally:
-        sim.close()
+        world.close()
 
 
 @pytest.mark.parametrize("loss", ["mocap", "heartbeat"])

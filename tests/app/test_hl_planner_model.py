@@ -12,13 +12,13 @@ from __future__ import annotations
 
 import errno
 
-from phasebal.swarm import VirtualCrazyflie
+from phasebal.swarm import AppInstance
 
 REFUSED = 1  # planner.c's refusal
 
 
 def test_that_take_off_is_refused_unless_the_planner_is_idle():
-    with VirtualCrazyflie(11) as cf:
+    with AppInstance(11) as cf:
         cf.start()
         assert cf.hl_takeoff(0.5, 1.0) == 0
         cf.advance(200)
@@ -36,7 +36,7 @@ def test_that_take_off_is_refused_unless_the_planner_is_idle():
 
 
 def test_that_a_second_land_is_refused_while_landing_but_not_after_streaming():
-    with VirtualCrazyflie(12) as cf:
+    with AppInstance(12) as cf:
         cf.start()
         cf.hl_takeoff(0.6, 1.0)
         cf.advance(1500)
@@ -55,7 +55,7 @@ def test_that_a_second_land_is_refused_while_landing_but_not_after_streaming():
 
 
 def test_that_every_call_but_stop_is_busy_while_the_supervisor_blocks_flight():
-    with VirtualCrazyflie(13) as cf:
+    with AppInstance(13) as cf:
         cf.start()
         cf.hl_takeoff(0.5, 1.0)
         cf.advance(1500)
@@ -69,7 +69,7 @@ def test_that_every_call_but_stop_is_busy_while_the_supervisor_blocks_flight():
 
 
 def test_that_durations_are_not_checked_as_in_the_firmware():
-    with VirtualCrazyflie(14) as cf:
+    with AppInstance(14) as cf:
         cf.start()
         assert cf.hl_takeoff(0.5, 0.0) == 0
         cf.advance(500)

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from phasebal.swarm.backend import VirtualCrazyflie
+from phasebal.swarm.app_instance import AppInstance
 from phasebal.swarm.positioning import (
     Anchor,
     BaseStation,
@@ -27,7 +27,7 @@ ARENA = ((-3.0, -3.0, -0.5), (3.0, 3.0, 2.0))
 
 
 def drone(settings: PositioningSettings, seed: int = 1, at=(0.5, 0.2, 0.0)):
-    d = VirtualCrazyflie(1, boot_tick=5000)
+    d = AppInstance(1, boot_tick=5000)
     pos = DronePositioning(d, settings, seed=seed)
     d.place(*at, 0.0)
     d.start()
@@ -197,7 +197,7 @@ def test_that_a_reset_starts_from_the_firmware_initial_covariance_and_reconverge
 
 
 def test_that_with_mocap_the_variance_follows_the_external_poses():
-    d = VirtualCrazyflie(1, boot_tick=5000)
+    d = AppInstance(1, boot_tick=5000)
     try:
         d.place(0.0, 0.0, 0.0, 0.0)
         d.start()
@@ -270,7 +270,7 @@ def test_that_every_modelled_name_is_the_firmwares_with_its_type():
     if tree is None:
         pytest.skip("no crazyflie-firmware 2026.08 tree (set CRAZYFLIE_BASE)")
     firmware = _firmware_names(tree)
-    d = VirtualCrazyflie(1)
+    d = AppInstance(1)
     try:
         ours = [("PARAM", e) for e in d.params] + [("LOG", e) for e in d.logs]
         checked = 0

@@ -6,7 +6,7 @@ import ctypes
 import math
 
 import pytest
-from phasebal.swarm.backend import library_path
+from phasebal.swarm.app_instance import library_path
 
 F = ctypes.c_float
 

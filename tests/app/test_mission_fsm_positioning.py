@@ -12,7 +12,7 @@ import ctypes
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from phasebal.swarm.backend import library_path
+from phasebal.swarm.app_instance import library_path
 from test_mission_fsm import (
     ABORT,
     CMD_TAKEOFF,

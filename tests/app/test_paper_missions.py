@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 import pytest
-from app_flights import make_sim
+from app_flights import make_world
 from phasebal.swarm import gap_error
 
 RUN_S = 40.0
@@ -23,11 +23,11 @@ GAP_BOUND = {
 
 
 def fly(mission: str, mode: str, loss: float, seed: int = 1):
-    sim = make_sim(mission, mode, loss, seed=seed)
+    world = make_world(mission, mode, loss, seed=seed)
     try:
-        result = sim.fly(RUN_S)
+        result = world.fly(RUN_S)
     finally:
-        sim.close()
+        world.close()
     run = [r for r in result.rows if r["state"] == "RUN"]
     last_t = max(r["t"] for r in run)
     final = {r["agent"]: r["psi"] for r in run if r["t"] == last_t}

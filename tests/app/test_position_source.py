@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from phasebal.swarm.backend import library_path
+from phasebal.swarm.app_instance import library_path
 
 F = ctypes.c_float
 MOCAP, LIGHTHOUSE, LOCO = 0, 1, 2

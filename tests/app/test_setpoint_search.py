@@ -21,7 +21,7 @@ from __future__ import annotations
 import math
 import struct
 
-from app_flights import make_sim
+from app_flights import make_world
 from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
 from phasebal import protocol
@@ -108,79 +108,80 @@ def _f32(x: float) -> float:
         return math.copysign(math.inf, x)
 
 
-def inject(sim, what: tuple) -> None:
+def inject(world, what: tuple) -> None:
     kind = what[0]
     if kind == "pose":
         _, k, (dx, dy, dz), quat = what
-        tr = sim.drones[k].truth()
+        tr = world.drones[k].truth()
         half = tr["yaw"] / 2
         q = quat if quat is not None else (0.0, 0.0, math.sin(half), math.cos(half))
-        sim.drones[k].send_extpose(*(_f32(v) for v in (tr["x"] + dx, tr["y"] + dy, tr["z"] + dz)),
-                                   *(_f32(v) for v in q))
+        world.drones[k].send_extpose(*(_f32(v) for v in (tr["x"] + dx, tr["y"] + dy, tr["z"] + dz)),
+                                     *(_f32(v) for v in q))
     elif kind == "mocap_gap":
         _, k, ms = what
-        sim.mocap_enabled[k] = False
-        sim.advance(ms)
-        sim.mocap_enabled[k] = True
+        world.mocap_enabled[k] = False
+        world.advance(ms)
+        world.mocap_enabled[k] = True
     elif kind == "beacon":
         _, k, sender, system, mission, phase, state, corrupt = what
         system = (sender + 1) & 0xFF if system is None else system
         frame = forged_beacon(sender, system, mission, _f32(phase), state, corrupt)
-        sim.drones[k].p2p_deliver(BEACON_PORT, frame, sim.drones[k].tick + 1)
+        world.drones[k].p2p_deliver(BEACON_PORT, frame, world.drones[k].tick + 1)
     elif kind == "battery":
-        sim.drones[what[1]].set_battery(_f32(what[2]))
+        world.drones[what[1]].set_battery(_f32(what[2]))
     elif kind == "lag":
         _, k, name, value = what
-        sim.drones[k].param_set(name, _f32(value))
+        world.drones[k].param_set(name, _f32(value))
     elif kind == "command":
-        sim.command(what[2], what[1])
+        world.command(what[2], what[1])
 
 
-def ground_step(sim, t_ms: int) -> None:
+def ground_step(world, t_ms: int) -> None:
     """The ground's own mission script: each command once every drone is ready for it."""
-    states = sim.states()
+    states = world.states()
     if t_ms >= LAND_AT_MS:
         if any(s not in ("IDLE", "CONFIGURED", "LANDING", "ABORT") for s in states):
-            sim.command(Command.LAND)
+            world.command(Command.LAND)
     elif all(s == "CONFIGURED" for s in states):
-        sim.command(Command.TAKEOFF)
+        world.command(Command.TAKEOFF)
     elif all(s == "HOVER" for s in states):
-        sim.command(Command.GO_TO_START)
+        world.command(Command.GO_TO_START)
     elif all(s == "HOLD" for s in states):
-        sim.command(Command.START)
+        world.command(Command.START)
 
 
 def fly(heading_mode: str, injections: list[tuple[tuple[str, int], tuple]]):
     """The timeline: upload, the ground's script every 200 ms, each injection at its moment."""
-    sim = make_sim("circle", heading_mode, **FLIGHT)
-    sim.advance(100)
-    sim.upload()
+    world = make_world("circle", heading_mode, **FLIGHT)
+    world.advance(100)
+    world.upload()
     entered: dict[str, int] = {}
     pending = list(injections)
-    next_ground = sim.t_ms
-    while sim.t_ms < TIMELINE_MS:
-        for state in sim.states():
-            entered.setdefault(state, sim.t_ms)
+    next_ground = world.t_ms
+    while world.t_ms < TIMELINE_MS:
+        for state in world.states():
+            entered.setdefault(state, world.t_ms)
         due = [item for item in pending if item[0][0] in entered
-               and entered[item[0][0]] + item[0][1] <= sim.t_ms]
+               and entered[item[0][0]] + item[0][1] <= world.t_ms]
         for item in due:
             pending.remove(item)
-            inject(sim, item[1])
-        if sim.t_ms >= next_ground:
-            ground_step(sim, sim.t_ms)
+            inject(world, item[1])
+        if world.t_ms >= next_ground:
+            ground_step(world, world.t_ms)
             next_ground += 200
-        sim.advance(20)
-    return sim
+        world.advance(20)
+    return world
 
 
 STATE_CODES = {int(s) for s in State}
 
 
-def assert_every_drone_safe(sim) -> None:
-    assert [d.bad_setpoints() for d in sim.drones] == [0] * N, "bad setpoints reached the commander"
-    assert [d.bad_hl_calls() for d in sim.drones] == [0] * N, "bad high-level calls were made"
-    for k, d in enumerate(sim.drones):
-        state, err = int(d.log_get("phasebal.state")), sim.last_error(k)
+def assert_every_drone_safe(world) -> None:
+    assert [d.bad_setpoints() for d in world.drones] == [0] * N, \
+        "bad setpoints reached the commander"
+    assert [d.bad_hl_calls() for d in world.drones] == [0] * N, "bad high-level calls were made"
+    for k, d in enumerate(world.drones):
+        state, err = int(d.log_get("phasebal.state")), world.last_error(k)
         assert state in STATE_CODES, (k, state)
         assert err == 0 or error_code(err) is not None, (k, err)
         if State(state).name == "ABORT":
@@ -195,22 +196,22 @@ def assert_every_drone_safe(sim) -> None:
 @given(SCENARIO)
 def test_that_no_bad_setpoint_or_high_level_call_is_ever_sent(scenario):
     heading_mode, injections = scenario
-    sim = fly(heading_mode, injections)
+    world = fly(heading_mode, injections)
     try:
-        assert_every_drone_safe(sim)
+        assert_every_drone_safe(world)
     finally:
-        sim.close()
+        world.close()
 
 
 # ---- the judge itself can fail --------------------------------------------------------
 
 
 def test_that_the_judge_counts_what_breaks_the_mission_envelope():
-    sim = make_sim("circle", "yaw")
+    world = make_world("circle", "yaw")
     try:
-        sim.advance(100)
-        sim.upload()
-        d, cfg = sim.drones[0], sim.mission_config(0)
+        world.advance(100)
+        world.upload()
+        d, cfg = world.drones[0], world.mission_config(0)
         v_max = cfg.law.speed * math.sqrt(1.0 + cfg.law.u_max**2)
         z_ok = cfg.height
 
@@ -250,4 +251,4 @@ def test_that_the_judge_counts_what_breaks_the_mission_envelope():
             call()
             assert d.bad_hl_calls() == n
     finally:
-        sim.close()
+        world.close()

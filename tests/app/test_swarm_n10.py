@@ -6,7 +6,7 @@ import math
 
 import numpy as np
 from phasebal.core import CurveSpec, LawConfig
-from phasebal.swarm import AppSettings, P2PSettings, SwarmSim, gap_error
+from phasebal.swarm import AppSettings, P2PSettings, SimulatedWorld, gap_error
 
 
 def test_that_ten_drones_end_equally_spaced():
@@ -24,13 +24,13 @@ def test_that_ten_drones_end_equally_spaced():
     rng = np.random.default_rng(3)
     angles = np.sort(rng.uniform(0, 2 * math.pi, n))
     starts = [(2.2 * math.cos(a), 2.2 * math.sin(a), a + math.pi / 2) for a in angles]
-    sim = SwarmSim(
+    world = SimulatedWorld(
         law, starts, settings=AppSettings(heading_mode="virtual"), p2p=P2PSettings(loss=0.1), seed=3
     )
     try:
-        result = sim.fly(60.0)
+        result = world.fly(60.0)
     finally:
-        sim.close()
+        world.close()
     run = [r for r in result.rows if r["state"] == "RUN"]
     last = max(r["t"] for r in run)
     final = [r["psi"] for r in run if r["t"] == last]

@@ -8,7 +8,7 @@ from phasebal import protocol
 from phasebal.analysis import gap_error
 from phasebal.protocol import Command
 from phasebal.protocol.generated import phasebal as gen
-from phasebal.swarm import AppSettings, SwarmSim
+from phasebal.swarm import AppSettings, SimulatedWorld
 
 WRAP = 1 << 32
 BEACON_PORT = 5
@@ -16,12 +16,12 @@ BEACON_PORT = 5
 
 def sim_with_boot_ticks(boot_ticks, seed=1):
     m = MISSIONS["circle"]
-    return SwarmSim(m["law"], m["starts"], settings=AppSettings(heading_mode="yaw"), seed=seed,
-                    boot_ticks=boot_ticks)
+    return SimulatedWorld(m["law"], m["starts"], settings=AppSettings(heading_mode="yaw"),
+                          seed=seed, boot_ticks=boot_ticks)
 
 
-def phases(sim) -> list[float]:
-    return [float(d.log_get("phasebal.psi")) for d in sim.drones]
+def phases(world) -> list[float]:
+    return [float(d.log_get("phasebal.psi")) for d in world.drones]
 
 
 def test_that_a_mission_flies_through_the_tick_wrap_as_it_does_without_it():
@@ -29,21 +29,21 @@ def test_that_a_mission_flies_through_the_tick_wrap_as_it_does_without_it():
     wrapping = sim_with_boot_ticks([WRAP - 40_000, WRAP - 41_500, WRAP - 43_000])
     plain = sim_with_boot_ticks([20_000, 31_000, 42_000])
     try:
-        for sim in (wrapping, plain):
-            fly_to_run(sim)
-            assert sim.t_ms < 38_000
-            while sim.t_ms < 50_000:
-                sim.advance(100)
-                assert sim.states() == ["RUN"] * 3, (sim.t_ms, sim.states())
-                assert [sim.last_error(k) for k in range(3)] == [0, 0, 0]
-                assert [int(d.log_get("phasebal.npeers")) for d in sim.drones] == [2, 2, 2]
+        for world in (wrapping, plain):
+            fly_to_run(world)
+            assert world.t_ms < 38_000
+            while world.t_ms < 50_000:
+                world.advance(100)
+                assert world.states() == ["RUN"] * 3, (world.t_ms, world.states())
+                assert [world.last_error(k) for k in range(3)] == [0, 0, 0]
+                assert [int(d.log_get("phasebal.npeers")) for d in world.drones] == [2, 2, 2]
         assert all(d.tick < 20_000 for d in wrapping.drones)  # every tick did wrap
         err_wrap, err_plain = gap_error(phases(wrapping)), gap_error(phases(plain))
         assert err_wrap < 0.02 and err_plain < 0.02, (err_wrap, err_plain)
-        for sim in (wrapping, plain):
-            sim.command(Command.LAND)
-            assert sim.wait_for(lambda s: s == ["IDLE"] * 3, 8.0)
-            assert [d.hl_refusals() for d in sim.drones] == [0, 0, 0]
+        for world in (wrapping, plain):
+            world.command(Command.LAND)
+            assert world.wait_for(lambda s: s == ["IDLE"] * 3, 8.0)
+            assert [d.hl_refusals() for d in world.drones] == [0, 0, 0]
     finally:
         wrapping.close()
         plain.close()
@@ -59,22 +59,22 @@ def beacon(sender: int, system_id: int, mission_id: int, phase: float = 1.0) -> 
 @pytest.fixture
 def drone1_silent():
     m = MISSIONS["circle"]
-    sim = SwarmSim(m["law"], m["starts"], settings=AppSettings(heading_mode="yaw"), seed=1)
-    fly_to_run(sim)
-    sim.beacons_enabled[1] = False
-    sim.advance(int(1000 * (m["law"].peer_timeout_s + 0.5)))
-    assert int(sim.drones[0].log_get("phasebal.npeers")) == 1
-    yield sim
-    sim.close()
+    world = SimulatedWorld(m["law"], m["starts"], settings=AppSettings(heading_mode="yaw"), seed=1)
+    fly_to_run(world)
+    world.beacons_enabled[1] = False
+    world.advance(int(1000 * (m["law"].peer_timeout_s + 0.5)))
+    assert int(world.drones[0].log_get("phasebal.npeers")) == 1
+    yield world
+    world.close()
 
 
-def feed(sim, frame: bytes, seconds: float = 1.0) -> list[int]:
+def feed(world, frame: bytes, seconds: float = 1.0) -> list[int]:
     """Deliver ``frame`` to drone 0 every 40 ms; its npeers after each."""
     seen = []
     for _ in range(int(seconds / 0.04)):
-        sim.drones[0].p2p_deliver(BEACON_PORT, frame, sim.drones[0].tick + 1)
-        sim.advance(40)
-        seen.append(int(sim.drones[0].log_get("phasebal.npeers")))
+        world.drones[0].p2p_deliver(BEACON_PORT, frame, world.drones[0].tick + 1)
+        world.advance(40)
+        seen.append(int(world.drones[0].log_get("phasebal.npeers")))
     return seen
 
 

@@ -17,7 +17,7 @@ import math
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from phasebal.core import Curve, CurveSpec, LawConfig
-from phasebal.swarm import AppSettings, MocapSettings, SwarmSim
+from phasebal.swarm import AppSettings, MocapSettings, SimulatedWorld
 
 #: What the app stack may add above max(|e| at the start of RUN, 0.9 delta), fraction of delta.
 APP_MARGIN = 0.01
@@ -36,12 +36,12 @@ def fly_near_edge(kind, mode, rate_hz, latency_ms, start_e, side, heading):
         c = curve.at(theta).contact
         r = start_e if j == 0 else 0.3
         starts.append((c[0] + r * math.cos(side), c[1] + r * math.sin(side), theta))
-    sim = SwarmSim(law, starts, settings=AppSettings(heading_mode=mode),
-                   mocap=MocapSettings(latency_ms=latency_ms), seed=3)
+    world = SimulatedWorld(law, starts, settings=AppSettings(heading_mode=mode),
+                           mocap=MocapSettings(latency_ms=latency_ms), seed=3)
     try:
-        result = sim.fly(RUN_S)
+        result = world.fly(RUN_S)
     finally:
-        sim.close()
+        world.close()
     return [r for r in result.rows if r["state"] == "RUN"], result.rows[0]["agent"]
 
 

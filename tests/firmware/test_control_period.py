@@ -19,11 +19,11 @@ import numpy as np
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "app"))
-from app_flights import ELLIPSE, make_sim
+from app_flights import ELLIPSE, make_world
 from phasebal.cli import app
 from phasebal.flight.config import APP_PERIOD_MS, APP_PERIOD_TOLERANCE_MS, app_period_ms
 from phasebal.sim import AgentStart, simulate
-from phasebal.swarm import AppSettings, P2PSettings, SwarmSim, gap_error
+from phasebal.swarm import AppSettings, P2PSettings, SimulatedWorld, gap_error
 from typer.testing import CliRunner
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -55,20 +55,20 @@ def test_that_the_app_accepts_exactly_the_rates_the_ground_accepts():
     accepted = {r for r in RATES if app_period_ms(r) is not None}
     assert {50.0, 62.5, 100.0, 333.333, 1000 / 3, 500.0} <= accepted
     assert not accepted & {7.0, 49.99, 333.3, 400.0, 500.5, 600.0, 1000.0}
-    sim = make_sim("ellipse")
+    world = make_world("ellipse")
     try:
-        sim.advance(100)
+        world.advance(100)
         for rate in RATES:
-            sim.law = dataclasses.replace(ELLIPSE["law"], rate_hz=rate)
-            sim.upload(0)
-            sim.advance(300)
-            ack = [p for p in sim.received[0] if p.name == "PB_CONFIG_ACK"][-1]
+            world.law = dataclasses.replace(ELLIPSE["law"], rate_hz=rate)
+            world.upload(0)
+            world.advance(300)
+            ack = [p for p in world.received[0] if p.name == "PB_CONFIG_ACK"][-1]
             if rate in accepted:
                 assert ack["result"] == 0, (rate, ack)
             else:
                 assert (ack["result"], ack["detail"]) == (RESULT_CONFIG_INVALID, ERR_RATE), rate
     finally:
-        sim.close()
+        world.close()
 
 
 def _bare(law):
@@ -79,12 +79,12 @@ def _bare(law):
 
 
 def _app(law, mode):
-    sim = SwarmSim(law, ELLIPSE["starts"], settings=AppSettings(heading_mode=mode),
-                   p2p=P2PSettings(loss=0.0), seed=1)
+    world = SimulatedWorld(law, ELLIPSE["starts"], settings=AppSettings(heading_mode=mode),
+                           p2p=P2PSettings(loss=0.0), seed=1)
     try:
-        result = sim.fly(RUN_S)
+        result = world.fly(RUN_S)
     finally:
-        sim.close()
+        world.close()
     run = [r for r in result.rows if r["state"] == "RUN"]
     last = max(r["t"] for r in run)
     end_e = max(r["e"] for r in run if r["t"] > last - 5.0)

@@ -74,7 +74,7 @@ def swarm_yaml(uris: list[str], names: list[str]) -> str:
 
 def truth(swarm) -> list[dict]:
     """True state of every virtual drone (read in the server's loop thread)."""
-    return swarm.server.call(lambda: [d.truth() for d in swarm.sim.drones])
+    return swarm.server.call(lambda: [d.truth() for d in swarm.world.drones])
 
 
 def landed(swarm) -> bool:

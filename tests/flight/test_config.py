@@ -49,7 +49,7 @@ def test_that_a_flight_needs_an_arena_but_the_simulation_derives_one():
     m = parse_mission(mission_text("circle_paper").split("[safety]")[0])
     with pytest.raises(FlightConfigError, match="arena"):
         mission_configs(m, 1)
-    assert app_settings(m).arena_min is None  # SwarmSim derives its arena
+    assert app_settings(m).arena_min is None  # SimulatedWorld derives its arena
 
 
 def test_that_the_flight_timing_reaches_the_wire_and_the_simulation():

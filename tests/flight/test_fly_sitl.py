@@ -134,7 +134,7 @@ def test_that_ctrl_c_mid_maneuver_lands_every_drone(tmp_path):
             assert running.wait(60), "".join(lines)
             time.sleep(3.0)
             airborne = [t["z"] for t in swarm.server.call(
-                lambda: [d.truth() for d in swarm.sim.drones])]
+                lambda: [d.truth() for d in swarm.world.drones])]
             assert min(airborne) > 0.4, airborne
             proc.send_signal(signal.SIGINT)
             assert proc.wait(40) == 130, "".join(lines)

@@ -46,10 +46,10 @@ def test_that_the_preflight_reads_each_virtual_drone_over_cflib(system, cache_di
             assert values[deck] == 1
             if system == "lighthouse":
                 assert values["lighthouse.bsActive"] == 0b11
-                swarm.server.call(lambda: swarm.sim.positioning_models[2].block(0))
+                swarm.server.call(lambda: swarm.world.positioning_models[2].block(0))
             else:
                 assert 450 <= values["tdoaEngine.stEst"] <= 550
-                swarm.server.call(lambda: swarm.sim.positioning_models[2].block_all())
+                swarm.server.call(lambda: swarm.world.positioning_models[2].block_all())
             # cf3 is refused for the cause: the lost base station or anchors. Its estimator's
             # growing variance may be named beside it (a true second problem, often seen first,
             # since the measurement rate is judged over a window); no other drone is refused for

@@ -17,7 +17,7 @@ from phasebal.flight.positioning import (
     describe,
 )
 from phasebal.mission import parse_mission
-from phasebal.swarm.backend import VirtualCrazyflie
+from phasebal.swarm.app_instance import AppInstance
 from phasebal.swarm.positioning import (
     BaseStation,
     DronePositioning,
@@ -41,7 +41,7 @@ class Room:
     def __init__(self, settings: PositioningSettings | None, n: int = 3, settle_ms: int = 1500):
         self.drones, self.models = [], []
         for k in range(n):
-            d = VirtualCrazyflie(k + 1, boot_tick=3000 + 17 * k)
+            d = AppInstance(k + 1, boot_tick=3000 + 17 * k)
             self.models.append(DronePositioning(d, settings, seed=k) if settings else None)
             d.place(-1.0 + k, -2.0, 0.0, 0.0)
             d.start()

@@ -141,7 +141,7 @@ def test_that_a_drone_of_another_protocol_version_is_refused_naming_both(tmp_pat
         result = fly(str(mission), "--swarm", str(yaml), "--mocap", f"qtm:{qtm.address}",
                      "--out", str(out))
         states = swarm.server.call(
-            lambda: [int(d.log_get("phasebal.state")) for d in swarm.sim.drones])
+            lambda: [int(d.log_get("phasebal.state")) for d in swarm.world.drones])
         assert landed(swarm) and max(t["z"] for t in truth(swarm)) < 0.05
         assert states == [0, 0, 0]  # IDLE: no configuration was accepted, nothing took off
     assert result.exit_code == 2, result.output

@@ -136,7 +136,7 @@ def test_that_the_ground_names_every_code_the_drone_can_report():
 
 @pytest.fixture(scope="module")
 def app_lib():
-    from phasebal.swarm.backend import library_path
+    from phasebal.swarm.app_instance import library_path
 
     lib = ctypes.CDLL(str(library_path()))
     lib.pbFsmStateName.restype = ctypes.c_char_p

@@ -3,7 +3,7 @@
     PYTHONPATH=ground:tests python3 tests/sitl/bench_swarm_speed.py [--seconds 20] [--repeat 3]
 
 Flies the paper circle mission (3 app drones) to RUN, then times
-``SwarmSim.advance`` over ``--seconds`` of simulated time and prints the
+``SimulatedWorld.advance`` over ``--seconds`` of simulated time and prints the
 simulated seconds per wall-clock second (best of ``--repeat`` runs, so that
 load from other processes shows as little as possible). A timing, not a test:
 it is only compared before and after a change, on the same machine.
@@ -14,7 +14,7 @@ from __future__ import annotations
 import argparse
 import time
 
-from app.app_flights import fly_to_run, make_sim
+from app.app_flights import fly_to_run, make_world
 
 
 def main() -> None:
@@ -25,14 +25,14 @@ def main() -> None:
     args = parser.parse_args()
     rates = []
     for _ in range(args.repeat):
-        sim = make_sim("circle")
+        world = make_world("circle")
         try:
-            fly_to_run(sim)
+            fly_to_run(world)
             start = time.perf_counter()
-            sim.advance(int(args.seconds * 1000))
+            world.advance(int(args.seconds * 1000))
             rates.append(args.seconds / (time.perf_counter() - start))
         finally:
-            sim.close()
+            world.close()
     print(f"swarm simulation, circle N=3 in RUN: best {max(rates):.1f} simulated s per wall s "
           f"(runs: {', '.join(f'{r:.1f}' for r in rates)})")
 

@@ -98,7 +98,7 @@ def swarm():
 
 
 def truth(vs, i):
-    return vs.server.call(lambda: vs.sim.drones[i].truth())
+    return vs.server.call(lambda: vs.world.drones[i].truth())
 
 
 class Track:
@@ -216,10 +216,10 @@ def test_that_cflibs_examples_run_unmodified_against_virtual_drones(cflib_tree, 
         assert state["z"] < 0.05 and not state["crashed"] and not state["locked"], (i, state)
         # "Flying" lasts 2 s after the motors stop (the supervisor's hysteresis), then lands.
         deadline = time.monotonic() + 5.0
-        while (swarm.server.call(lambda d=swarm.sim.drones[i]: d.supervisor_state) not in ready
+        while (swarm.server.call(lambda d=swarm.world.drones[i]: d.supervisor_state) not in ready
                and time.monotonic() < deadline):
             time.sleep(0.1)
-        assert swarm.server.call(lambda d=swarm.sim.drones[i]: d.supervisor_state) in ready, i
+        assert swarm.server.call(lambda d=swarm.world.drones[i]: d.supervisor_state) in ready, i
     # After the MotionCommander landing (motors cut near the floor) the drone takes off again
     # (with the high-level commander after notify-setpoint-stop: the script's close_link left
     # a thrust-0 setpoint at CRTP priority, as on a real 2026.08 drone).

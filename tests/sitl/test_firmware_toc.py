@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 from phasebal.sitl import firmware_toc
 from phasebal.sitl.app_backend import DOCUMENTED_PARAMS, AppBackend
-from phasebal.swarm import VirtualCrazyflie
+from phasebal.swarm import AppInstance
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -32,7 +32,7 @@ def firmware_tree() -> Path | None:
 
 @pytest.fixture(scope="module")
 def app():
-    drone = VirtualCrazyflie(radio_id=3)
+    drone = AppInstance(radio_id=3)
     drone.start()
     yield AppBackend(drone, "cf3")
     drone.close()

@@ -47,12 +47,12 @@ def swarm10(mission):
 
 def truth(swarm: VirtualSwarm, i: int) -> dict[str, float]:
     """True state of drone ``i`` (response model), read in the server's thread."""
-    return swarm.server.call(lambda: swarm.sim.drones[i].truth())
+    return swarm.server.call(lambda: swarm.world.drones[i].truth())
 
 
 def log_value(swarm: VirtualSwarm, i: int, name: str) -> float:
     """Log variable of drone ``i`` read in the server's thread."""
-    return swarm.server.call(lambda: swarm.sim.drones[i].log_get(name))
+    return swarm.server.call(lambda: swarm.world.drones[i].log_get(name))
 
 
 def test_that_cflib_scan_finds_the_app_drones_on_the_scan_ports(mission):
@@ -95,7 +95,7 @@ def test_that_a_swarm_of_ten_app_drones_sets_parameters_in_parallel(swarm10, tmp
                                                   for i, uri in enumerate(swarm10.uris)})
         values = swarm10.server.call(lambda: [
             (d.param_get("stabilizer.estimator"), d.param_get("locSrv.extPosStdDev"))
-            for d in swarm10.sim.drones])
+            for d in swarm10.world.drones])
         for i, (estimator, std_dev) in enumerate(values):
             assert estimator == 2
             assert std_dev == pytest.approx(0.001 * (i + 1))
@@ -168,11 +168,11 @@ def test_that_take_off_and_landing_move_the_simulated_app_drone(swarm10):
 
 def test_that_a_reconnect_to_an_app_drone_uses_the_warm_toc_cache(swarm10, tmp_path):
     cache = str(tmp_path / "toc")
-    vcf = swarm10.server.drones[6]
-    before = swarm10.server.call(lambda: dict(vcf.handled))  # the swarm test connected too
+    services = swarm10.server.drones[6]
+    before = swarm10.server.call(lambda: dict(services.handled))  # the swarm test connected too
     with connected(swarm10.uris[6], rw_cache=cache) as scf:
         scf.cf.param.set_value("locSrv.extQuatStdDev", 0.008)
-    cold = swarm10.server.call(lambda: dict(vcf.handled))
+    cold = swarm10.server.call(lambda: dict(services.handled))
     assert cold["param TOC item"] - before["param TOC item"] == len(
         swarm10.backends[6].param_toc())
     assert cold["log TOC item"] - before["log TOC item"] == len(swarm10.backends[6].log_toc())
@@ -180,14 +180,14 @@ def test_that_a_reconnect_to_an_app_drone_uses_the_warm_toc_cache(swarm10, tmp_p
     with connected(swarm10.uris[6], rw_cache=cache) as scf:
         assert float(scf.cf.param.get_value("locSrv.extQuatStdDev")) == pytest.approx(0.008)
         assert scf.cf.log.toc.get_element_by_complete_name("phasebal.state") is not None
-    warm = swarm10.server.call(lambda: dict(vcf.handled))
+    warm = swarm10.server.call(lambda: dict(services.handled))
     assert warm["param TOC item"] == cold["param TOC item"]
     assert warm["log TOC item"] == cold["log TOC item"]
 
 
 def test_that_ten_thousand_random_datagrams_leave_an_app_drone_in_flight(swarm10):
     k = 7
-    vcf = swarm10.server.drones[k]
+    services = swarm10.server.drones[k]
     with connected(swarm10.uris[k]) as scf:
         scf.cf.commander.send_notify_setpoint_stop()  # an earlier close_link's CRTP priority
         scf.cf.high_level_commander.takeoff(0.5, 0.5, yaw=None)
@@ -198,7 +198,8 @@ def test_that_ten_thousand_random_datagrams_leave_an_app_drone_in_flight(swarm10
                    random_storm(random.Random(2024), STORM_SIZE, keep_flying=True))
 
         assert wait_until(lambda: swarm10.server.call(
-            lambda: sum(vcf.bad_packets.values()) + sum(vcf.handled.values())) >= STORM_SIZE * 0.9)
+            lambda: sum(services.bad_packets.values()) + sum(services.handled.values()))
+            >= STORM_SIZE * 0.9)
         state = truth(swarm10, k)
         assert state["motors_on"] and not state["locked"] and not state["crashed"]
         assert all(math.isfinite(state[a]) for a in ("x", "y", "z")) and state["z"] > 0.1
@@ -265,7 +266,7 @@ def test_that_whoever_connects_configures_the_app_and_p2p_goes_through_the_mediu
             with GroundLoop(swarm, links) as ground:
                 for k in range(n):
                     ground.send(k, ground.senders[k].hello())
-                    for frame in config_packets(swarm.sim.mission_config(k), ground.senders[k]):
+                    for frame in config_packets(swarm.world.mission_config(k), ground.senders[k]):
                         ground.send(k, frame)
                         time.sleep(0.005)
                 assert wait_until(lambda: [log_value(swarm, k, "phasebal.state")

@@ -7,16 +7,16 @@ import struct
 import pytest
 from phasebal.sitl import DroneBackend
 from phasebal.sitl.app_backend import AppBackend
-from phasebal.sitl.crtp import Packet, Port
-from phasebal.sitl.virtual_crazyflie import VirtualCrazyflie as CrtpServices
-from phasebal.swarm import VirtualCrazyflie
+from phasebal.sitl.crtp import CrtpPacket, Port
+from phasebal.sitl.crtp_services import CrtpServices
+from phasebal.swarm import AppInstance
 
 CLIENT = ("127.0.0.1", 40000)
 
 
 @pytest.fixture
 def app():
-    drone = VirtualCrazyflie(radio_id=4, boot_tick=7000)
+    drone = AppInstance(radio_id=4, boot_tick=7000)
     drone.place(1.0, -2.0, 0.0, 0.0)
     drone.start()
     backend = AppBackend(drone, "cf4")
@@ -25,7 +25,7 @@ def app():
 
 
 def send(services: CrtpServices, port: int, channel: int, data: bytes) -> list[bytes]:
-    return [d for d, _ in services.handle_datagram(Packet(port, channel, data).to_datagram(),
+    return [d for d, _ in services.handle_datagram(CrtpPacket(port, channel, data).to_datagram(),
                                                    CLIENT, 0.0)]
 
 

@@ -170,17 +170,17 @@ def test_that_app_channel_and_console_carry_data_both_ways(drones):
 
 def test_that_a_reconnect_uses_the_warm_toc_cache(drones, tmp_path):
     cache = str(tmp_path / "toc")
-    vcf = drones.drones[0]
+    services = drones.drones[0]
     with connected(drones.uris[0], rw_cache=cache) as scf:
         scf.cf.param.set_value("stabilizer.controller", 2)
-    cold_items = dict(vcf.handled)
+    cold_items = dict(services.handled)
     assert cold_items["param TOC item"] == len(drones.backends[0].param_toc())
     assert len(list(tmp_path.joinpath("toc").glob("*.json"))) == 2
     with connected(drones.uris[0], rw_cache=cache) as scf:
         assert scf.cf.param.get_value("stabilizer.controller") == "2"
         assert scf.cf.log.toc.get_element_by_complete_name("stateEstimate.z") is not None
-    assert vcf.handled["param TOC item"] == cold_items["param TOC item"]
-    assert vcf.handled["log TOC item"] == cold_items["log TOC item"]
+    assert services.handled["param TOC item"] == cold_items["param TOC item"]
+    assert services.handled["log TOC item"] == cold_items["log TOC item"]
 
 
 def test_that_a_port_in_use_is_a_typed_error():

@@ -85,9 +85,9 @@ def test_that_the_printed_swarm_file_and_arena_pass_the_flight_checks_of_the_mis
         with VirtualSwarm(mission) as swarm:
             arena = virtual_arena(swarm, mission)
             text = swarm_yaml([(n, f"udp://127.0.0.1:{20000 + i}", (*pad, 0.0)) for i, (n, pad)
-                               in enumerate(zip(swarm.names, swarm.sim.pads, strict=True))],
+                               in enumerate(zip(swarm.names, swarm.world.pads, strict=True))],
                               arena)
-            pads = swarm.sim.pads
+            pads = swarm.world.pads
         assert parse_swarm_arena(text) == arena
         lo, hi = arena
         for px, py in pads:  # the drones stand inside the arena they are given

@@ -16,7 +16,7 @@ from sitl_helpers import (
 
 
 def test_that_ten_thousand_random_datagrams_leave_the_drone_in_flight(drones):
-    vcf, backend = drones.drones[0], drones.backends[0]
+    services, backend = drones.drones[0], drones.backends[0]
     port = drones.base_port
     with connected(drones.uris[0]) as scf:
         scf.cf.high_level_commander.takeoff(0.5, 0.3, yaw=None)
@@ -26,7 +26,8 @@ def test_that_ten_thousand_random_datagrams_leave_the_drone_in_flight(drones):
         send_storm(port, random_storm(random.Random(2024), STORM_SIZE, keep_flying=True))
 
         assert wait_until(lambda: drones.call(
-            lambda: sum(vcf.bad_packets.values()) + sum(vcf.handled.values())) >= STORM_SIZE * 0.9)
+            lambda: sum(services.bad_packets.values()) + sum(services.handled.values()))
+            >= STORM_SIZE * 0.9)
         position, _, flying = backend_state(drones)
         assert flying and not backend.locked
         assert all(math.isfinite(v) for v in position) and position[2] > 0.0
@@ -41,11 +42,11 @@ def test_that_ten_thousand_random_datagrams_leave_the_drone_in_flight(drones):
 
 
 def test_that_fully_random_datagrams_never_stop_the_server(drones):
-    vcf, backend = drones.drones[0], drones.backends[0]
+    services, backend = drones.drones[0], drones.backends[0]
     send_storm(drones.base_port, random_storm(random.Random(7), STORM_SIZE, keep_flying=False))
     t_mid = drones.call(backend.time_ms)
     with connected(drones.uris[0]) as scf:  # still answers a full cflib connect
         assert scf.cf.platform.get_protocol_version() == 12
     assert drones.running and drones.call(backend.time_ms) > t_mid
     assert all(math.isfinite(v) for v in backend_state(drones)[0])
-    assert drones.call(lambda: vcf.bad_packets.get("internal error", 0)) == 0
+    assert drones.call(lambda: services.bad_packets.get("internal error", 0)) == 0

@@ -23,7 +23,7 @@ def one_drone():
 
 
 def onboard(swarm, name: str) -> float:
-    return swarm.server.call(lambda: swarm.sim.drones[0].param_get(name))
+    return swarm.server.call(lambda: swarm.world.drones[0].param_get(name))
 
 
 def write_and_wait(scf, name: str, value: float, expect: float) -> None:

@@ -28,7 +28,7 @@ def test_that_published_frames_carry_the_agents_true_poses_after_the_latency(mis
         frame = swarm.latest_frame()
         assert frame.timestamp == pytest.approx(0.07)  # captured at 70 ms, released at 100 ms
         assert list(frame.poses) == ["cf1", "cf2", "cf3"] == swarm.names
-        for name, drone in zip(swarm.names, swarm.sim.drones, strict=True):
+        for name, drone in zip(swarm.names, swarm.world.drones, strict=True):
             truth = drone.truth()
             pose = frame.poses[name]
             assert pose.position == pytest.approx((truth["x"], truth["y"], truth["z"]))
@@ -42,7 +42,7 @@ def test_that_external_mocap_leaves_the_estimator_to_crtp_and_internal_feeds_it(
     for mode in ("external", "internal"):
         with VirtualSwarm(mission, mocap=mode, mocap_settings=EXACT) as swarm:
             swarm.clock(0.5)
-            ticks[mode] = [d.log_get("locSrvZ.tick") for d in swarm.sim.drones]
+            ticks[mode] = [d.log_get("locSrvZ.tick") for d in swarm.world.drones]
             assert swarm.latest_frame() is not None  # published either way
     assert ticks["external"] == [0, 0, 0]
     assert all(t != 0 for t in ticks["internal"])
@@ -53,7 +53,7 @@ def test_that_noise_and_dropouts_of_the_mocap_settings_apply_to_what_is_publishe
     with VirtualSwarm(mission, mocap_settings=noisy, seed=5) as swarm:
         frames = []
         swarm.add_frame_listener(frames.append)
-        pad_x = swarm.sim.drones[0].truth()["x"]
+        pad_x = swarm.world.drones[0].truth()["x"]
         swarm.clock(2.0)
     assert len(frames) == 200  # 100 Hz
     xs = [f.poses["cf1"].x for f in frames if f.poses["cf1"] is not None]
@@ -80,7 +80,7 @@ def test_that_the_qtm_rt_stream_is_read_by_the_qtm_mocap_source(mission):
         try:
             swarm.add_frame_listener(qtm.publish)
             swarm.serve(base_port=free_base_port(3))
-            truths = swarm.server.call(lambda: [d.truth() for d in swarm.sim.drones])
+            truths = swarm.server.call(lambda: [d.truth() for d in swarm.world.drones])
             with open_mocap(f"qtm:{qtm.address}") as mocap:
                 first = mocap.next_frame(timeout=3.0)
                 second = mocap.next_frame(timeout=3.0)

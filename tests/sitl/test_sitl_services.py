@@ -10,26 +10,26 @@ import struct
 import pytest
 from cflib.utils.encoding import compress_quaternion
 from phasebal.sitl.backend import VarType
-from phasebal.sitl.crtp import LOG_FP16, PROTOCOL_VERSION, Packet, Port, convert_log_value
+from phasebal.sitl.crtp import LOG_FP16, PROTOCOL_VERSION, CrtpPacket, Port, convert_log_value
+from phasebal.sitl.crtp_services import CrtpServices, decompress_quaternion
 from phasebal.sitl.kinematic import KinematicCrazyflie
-from phasebal.sitl.virtual_crazyflie import VirtualCrazyflie, decompress_quaternion
 
 CLIENT = ("127.0.0.1", 40000)
 
 
-def ask(vcf: VirtualCrazyflie, port: int, channel: int, data: bytes, now: float = 0.0):
+def ask(vcf: CrtpServices, port: int, channel: int, data: bytes, now: float = 0.0):
     """Payloads of the replies to one packet, as (port, channel, payload)."""
-    replies = vcf.handle_datagram(Packet(port, channel, data).to_datagram(), CLIENT, now)
+    replies = vcf.handle_datagram(CrtpPacket(port, channel, data).to_datagram(), CLIENT, now)
     assert all(addr == CLIENT for _, addr in replies)
     return [(d[0] >> 4, d[0] & 3, d[1:]) for d, _ in replies]
 
 
 @pytest.fixture
 def vcf():
-    return VirtualCrazyflie(KinematicCrazyflie(radio_id=7), "cf7")
+    return CrtpServices(KinematicCrazyflie(radio_id=7), "cf7")
 
 
-def param_index(vcf: VirtualCrazyflie, name: str) -> int:
+def param_index(vcf: CrtpServices, name: str) -> int:
     group, var = name.split(".")
     specs = vcf.backend.param_toc()
     return next(i for i, s in enumerate(specs) if (s.group, s.name) == (group, var))

@@ -13,16 +13,16 @@ import struct
 import pytest
 from phasebal.sitl import firmware_toc
 from phasebal.sitl.app_backend import AppBackend
-from phasebal.sitl.crtp import Packet, Port
-from phasebal.sitl.virtual_crazyflie import VirtualCrazyflie as CrtpServices
-from phasebal.swarm import VirtualCrazyflie
+from phasebal.sitl.crtp import CrtpPacket, Port
+from phasebal.sitl.crtp_services import CrtpServices
+from phasebal.swarm import AppInstance
 
 CLIENT = ("127.0.0.1", 40002)
 
 
 @pytest.fixture
 def drone():
-    cf = VirtualCrazyflie(radio_id=9)
+    cf = AppInstance(radio_id=9)
     cf.start()
     backend = AppBackend(cf, "cf9")
     yield backend, CrtpServices(backend, "cf9")
@@ -30,7 +30,7 @@ def drone():
 
 
 def send(services, port, channel, data):
-    return [d for d, _ in services.handle_datagram(Packet(port, channel, data).to_datagram(),
+    return [d for d, _ in services.handle_datagram(CrtpPacket(port, channel, data).to_datagram(),
                                                    CLIENT, 0.0)]
 
 

@@ -16,9 +16,9 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from phasebal.sitl.app_backend import AppBackend
-from phasebal.sitl.crtp import Packet, Port
-from phasebal.sitl.virtual_crazyflie import VirtualCrazyflie as CrtpServices
-from phasebal.swarm import VirtualCrazyflie
+from phasebal.sitl.crtp import CrtpPacket, Port
+from phasebal.sitl.crtp_services import CrtpServices
+from phasebal.swarm import AppInstance
 
 CLIENT = ("127.0.0.1", 40001)
 TRAJ_MEM = 1  # memory id of the trajectory memory on a bare Crazyflie 2.1
@@ -26,7 +26,7 @@ TRAJ_MEM = 1  # memory id of the trajectory memory on a bare Crazyflie 2.1
 
 @pytest.fixture(scope="module")
 def drone():
-    cf = VirtualCrazyflie(radio_id=7)
+    cf = AppInstance(radio_id=7)
     cf.place(0.5, -0.5, 0.0, 0.0)
     cf.start()
     backend = AppBackend(cf, "cf7")
@@ -35,7 +35,7 @@ def drone():
 
 
 def send(services, port, channel, data):
-    return [d for d, _ in services.handle_datagram(Packet(port, channel, data).to_datagram(),
+    return [d for d, _ in services.handle_datagram(CrtpPacket(port, channel, data).to_datagram(),
                                                    CLIENT, 0.0)]
 
 

@@ -4,11 +4,11 @@ Layers, from the wire in:
 
 - :mod:`.crtp` - framing, ports, TOC codes (the firmware's numbers);
 - :mod:`.server` - one asyncio loop, one UDP socket per drone, the clock;
-- :mod:`.virtual_crazyflie` - the firmware's CRTP services for one drone;
+- :mod:`.crtp_services` - the firmware's CRTP services for one drone;
 - :mod:`.log_blocks` - the log-block table (``log.c``);
 - :mod:`.backend` - the interface to the drone behind the link;
 - :mod:`.kinematic` - a point-mass test backend (not the app);
-- :mod:`.app_backend` - the app (one :class:`phasebal.swarm.VirtualCrazyflie`) as a backend;
+- :mod:`.app_backend` - the app (one :class:`phasebal.swarm.AppInstance`) as a backend;
 - :mod:`.virtual_swarm` - a mission's swarm simulation behind the links, in lock-step;
 - :mod:`.qtm_rt_server` - the simulation's MoCap as a QTM real-time stream;
 - :mod:`.cli` - ``phasebal sitl serve``.
@@ -31,6 +31,7 @@ from .backend import (
     UnknownVariableError,
     VarType,
 )
+from .crtp_services import CrtpServices
 from .server import (
     DEFAULT_BASE_PORT,
     PortInUseError,
@@ -39,7 +40,6 @@ from .server import (
     serve,
     serve_forever,
 )
-from .virtual_crazyflie import VirtualCrazyflie
 
 __all__ = [
     "DEFAULT_BASE_PORT",
@@ -54,7 +54,7 @@ __all__ = [
     "SitlServer",
     "UnknownVariableError",
     "VarType",
-    "VirtualCrazyflie",
+    "CrtpServices",
     "serve",
     "serve_forever",
 ]

@@ -1,6 +1,6 @@
 """The app as the drone behind a virtual Crazyflie link: a thin DroneBackend shim.
 
-:class:`AppBackend` adapts one :class:`phasebal.swarm.VirtualCrazyflie` (a
+:class:`AppBackend` adapts one :class:`phasebal.swarm.AppInstance` (a
 private copy of ``libphasebal_app.so``: app_phasebal plus the host platform)
 to :class:`~phasebal.sitl.backend.DroneBackend`. The param and log TOCs are
 a real Crazyflie 2.1's with the app (:mod:`phasebal.sitl.firmware_toc`, in
@@ -23,7 +23,7 @@ CRTP service would make:
 
 Time: standalone, :meth:`AppBackend.advance` moves this one drone (its P2P
 broadcasts go nowhere). In a swarm the server's clock advances the whole
-:class:`~phasebal.swarm.SwarmSim` instead (see
+:class:`~phasebal.swarm.SimulatedWorld` instead (see
 :class:`phasebal.sitl.virtual_swarm.VirtualSwarm`); ``advance`` is not
 called. Every call comes from the server's loop thread.
 """
@@ -36,14 +36,14 @@ import math
 import struct
 from collections.abc import Callable
 
-from ..swarm.backend import (
+from ..swarm.app_instance import (
     MODE_ABS,
     MODE_VELOCITY,
     PRIORITY_CRTP,
-    BackendError,
+    AppInstance,
+    AppInstanceError,
     RegistryEntry,
     Setpoint,
-    VirtualCrazyflie,
 )
 from . import firmware_toc, memory
 from .backend import (
@@ -121,11 +121,11 @@ def _hl_status(rc: int) -> int:
 class AppBackend:
     """One app instance behind a virtual Crazyflie (implements ``DroneBackend``).
 
-    ``drone`` must be started (``VirtualCrazyflie.start``); the backend does
-    not own it (close it, or the :class:`~phasebal.swarm.SwarmSim` holding it).
+    ``drone`` must be started (``AppInstance.start``); the backend does
+    not own it (close it, or the :class:`~phasebal.swarm.SimulatedWorld` holding it).
     """
 
-    def __init__(self, drone: VirtualCrazyflie, name: str = "",
+    def __init__(self, drone: AppInstance, name: str = "",
                  toc: firmware_toc.FirmwareToc | None = None):
         self.drone = drone
         self.name = name or f"cf{drone.radio_id}"
@@ -257,7 +257,7 @@ class AppBackend:
             return
         try:
             self.drone.param_write(host, bytes(value))
-        except BackendError as error:
+        except AppInstanceError as error:
             raise BadValueError(str(error)) from None
 
     def param_source(self, index: int) -> str:

@@ -1,6 +1,6 @@
 """What a virtual Crazyflie needs from the drone behind it: the backend interface.
 
-The CRTP server (:mod:`phasebal.sitl.virtual_crazyflie`) speaks the radio
+The CRTP server (:mod:`phasebal.sitl.crtp_services`) speaks the radio
 protocol; a *backend* is the drone itself. Two backends exist:
 
 - :class:`phasebal.sitl.kinematic.KinematicCrazyflie`, a pure-Python point

@@ -121,7 +121,7 @@ def serve_command(
     uris = [f"udp://{host}:{base_port + i}" for i in range(n)]
     text = swarm_yaml(
         [(name, uri, (px, py, 0.0)) for name, uri, (px, py) in
-         zip(swarm.names, uris, swarm.sim.pads, strict=True)],
+         zip(swarm.names, uris, swarm.world.pads, strict=True)],
         arena,
         comment=f"Virtual Crazyflies of: phasebal sitl serve {mission}\n"
         "arena: the virtual room (m, world frame), used by phasebal fly when the mission "
@@ -168,7 +168,7 @@ def serve_command(
 def virtual_arena(swarm, mission) -> Arena:
     """The virtual room: the swarm simulation's arena (curve, tube, starts and pads, with
     margins), high enough for the mission's flight height, rounded out to 0.1 m."""
-    lo, hi = swarm.sim.arena_min, swarm.sim.arena_max
+    lo, hi = swarm.world.arena_min, swarm.world.arena_max
     height = mission.values["flight"]["height_m"]
     top = max(hi[2], height + 1.0)
 

@@ -51,7 +51,7 @@ LINK_BITS = 0x0C
 
 
 @dataclass(frozen=True)
-class Packet:
+class CrtpPacket:
     """One CRTP packet: port (0..15), channel (0..3), payload (<= 30 bytes)."""
 
     port: int
@@ -67,14 +67,14 @@ class MalformedDatagram(ValueError):
     """A datagram that is not one CRTP packet (empty, or payload over 30 bytes)."""
 
 
-def parse_datagram(datagram: bytes) -> Packet:
-    """Split a UDP datagram into a :class:`Packet`; raises :class:`MalformedDatagram`."""
+def parse_datagram(datagram: bytes) -> CrtpPacket:
+    """Split a UDP datagram into a :class:`CrtpPacket`; raises :class:`MalformedDatagram`."""
     if not datagram:
         raise MalformedDatagram("empty datagram")
     if len(datagram) > 1 + MAX_PAYLOAD:
         raise MalformedDatagram("payload over 30 bytes")
     header = datagram[0]
-    return Packet(port=header >> 4, channel=header & 0x03, data=bytes(datagram[1:]))
+    return CrtpPacket(port=header >> 4, channel=header & 0x03, data=bytes(datagram[1:]))
 
 
 # --- TOC type codes ----------------------------------------------------------

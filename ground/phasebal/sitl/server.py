@@ -6,7 +6,7 @@ scan probes only 19850..19859, so drones must sit there to be found by
 ``cflib.crtp.scan_interfaces()``; direct URIs work on any port.
 
 One thread runs the event loop. It receives datagrams, answers them through
-each drone's :class:`~phasebal.sitl.virtual_crazyflie.VirtualCrazyflie`, and
+each drone's :class:`~phasebal.sitl.crtp_services.CrtpServices`, and
 every ``step_s`` advances every backend by ``step_s`` of simulated time and
 sends the streams that came due (log data, console, app channel). With a
 ``clock`` (a swarm in lock-step: drones, P2P medium and MoCap together, see
@@ -31,7 +31,7 @@ from collections.abc import Callable, Iterable, Sequence
 from typing import Any, TypeVar, cast
 
 from .backend import DroneBackend, SitlError
-from .virtual_crazyflie import VirtualCrazyflie
+from .crtp_services import CrtpServices
 
 logger = logging.getLogger(__name__)
 
@@ -55,7 +55,7 @@ class ServerNotRunningError(SitlError):
 class _DroneProtocol(asyncio.DatagramProtocol):
     """Datagram callbacks of one drone's socket."""
 
-    def __init__(self, drone: VirtualCrazyflie):
+    def __init__(self, drone: CrtpServices):
         self.drone = drone
         self.transport: asyncio.DatagramTransport | None = None
         self.send_errors = 0
@@ -105,7 +105,7 @@ class SitlServer:
         self.base_port = base_port
         self.step_s = step_s
         self.max_lag_s = max_lag_s
-        self.drones = [VirtualCrazyflie(backend, f"cf{i}", client_timeout_s=client_timeout_s)
+        self.drones = [CrtpServices(backend, f"cf{i}", client_timeout_s=client_timeout_s)
                        for i, backend in enumerate(backends)]
         self.clock = clock
         #: Simulation steps dropped because the loop fell behind.

@@ -1,6 +1,6 @@
 """A mission's swarm as virtual Crazyflies: the app in lock-step, cflib on the links.
 
-:class:`VirtualSwarm` builds the :class:`~phasebal.swarm.SwarmSim` of a
+:class:`VirtualSwarm` builds the :class:`~phasebal.swarm.SimulatedWorld` of a
 mission (one app instance per agent, on the simulation's scattered take-off
 pads, booted at different ticks) with the simulated ground station **off**:
 whoever connects over cflib configures the app over the app channel,
@@ -46,10 +46,10 @@ from ..swarm import (
     MocapSettings,
     P2PSettings,
     ResponseModel,
-    SwarmSim,
+    SimulatedWorld,
 )
-from ..swarm.driver import MocapPose
 from ..swarm.positioning import PositioningSettings
+from ..swarm.world import MocapPose
 from .app_backend import AppBackend
 from .backend import SitlError
 from .server import DEFAULT_BASE_PORT, DEFAULT_HOST, SitlServer
@@ -93,7 +93,7 @@ class VirtualSwarm:
     ``mission`` needs ``law`` and ``agents`` (a :class:`~phasebal.mission.Mission`);
     ``count`` overrides the number of drones. ``mocap`` is ``"external"`` or
     ``"internal"``; ``mocap_settings``, ``p2p``, ``model`` and ``settings``
-    go to the :class:`~phasebal.swarm.SwarmSim`; ``seed`` defaults to the
+    go to the :class:`~phasebal.swarm.SimulatedWorld`; ``seed`` defaults to the
     mission's ``sim.seed``. ``positioning`` defaults to the mission's
     ``positioning.system`` in the arena's default room: with Lighthouse or
     Loco the drones carry the deck and position themselves (no MoCap frames).
@@ -117,11 +117,12 @@ class VirtualSwarm:
         if positioning is None:
             positioning = PositioningSettings(settings.positioning)
         self.mocap_mode = mocap
-        self.sim = SwarmSim(law, starts, names=names, settings=settings, mocap=mocap_settings,
-                            p2p=p2p, model=model, seed=seed, mocap_mode=mocap,
-                            ground_station=False, record=False, positioning=positioning)
-        self.names = list(self.sim.names)
-        self.backends = [AppBackend(d, name) for d, name in zip(self.sim.drones, self.names,
+        self.world = SimulatedWorld(law, starts, names=names, settings=settings,
+                                    mocap=mocap_settings, p2p=p2p, model=model, seed=seed,
+                                    mocap_mode=mocap, ground_station=False, record=False,
+                                    positioning=positioning)
+        self.names = list(self.world.names)
+        self.backends = [AppBackend(d, name) for d, name in zip(self.world.drones, self.names,
                                                                 strict=True)]
         #: The server started by :meth:`serve`, if any.
         self.server: SitlServer | None = None
@@ -130,7 +131,7 @@ class VirtualSwarm:
         self._frame_count = 0
         self._listeners: list[Callable[[Frame], None]] = []
         self._closed = False
-        self.sim.mocap_listeners.append(self._on_mocap)
+        self.world.mocap_listeners.append(self._on_mocap)
 
     # --- time ---------------------------------------------------------------------------
     def clock(self, dt_s: float) -> None:
@@ -138,12 +139,12 @@ class VirtualSwarm:
 
         The :class:`SitlServer` clock: call it only from the server's loop thread.
         """
-        self.sim.advance(max(1, int(round(dt_s * 1000.0))))
+        self.world.advance(max(1, int(round(dt_s * 1000.0))))
 
     @property
     def time_s(self) -> float:
         """Simulated time since the swarm was built (s)."""
-        return self.sim.t_ms / 1000.0
+        return self.world.t_ms / 1000.0
 
     # --- MoCap output ---------------------------------------------------------------------
     def _on_mocap(self, t_s: float, poses: list[MocapPose]) -> None:
@@ -177,7 +178,7 @@ class VirtualSwarm:
 
         ``rate_hz`` defaults to the simulated MoCap rate. Open it (``with``) to read.
         """
-        return SimulatedMocap(self.latest_frame, rate_hz=rate_hz or self.sim.mocap.rate_hz,
+        return SimulatedMocap(self.latest_frame, rate_hz=rate_hz or self.world.mocap.rate_hz,
                               name="sitl", expected=self.names)
 
     # --- serving ----------------------------------------------------------------------------
@@ -206,7 +207,7 @@ class VirtualSwarm:
         if self.server is not None:
             self.server.stop()
         if not self._closed:
-            self.sim.close()
+            self.world.close()
         self._closed = True
 
     def __enter__(self) -> VirtualSwarm:

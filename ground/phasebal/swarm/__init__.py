@@ -1,23 +1,14 @@
 """App-in-the-loop swarm simulation: app_phasebal's own sources on the host.
 
-:mod:`.backend` is one virtual Crazyflie (the backend of the virtual CRTP
-server); :mod:`.driver` flies N of them with simulated MoCap, P2P medium and
-ground station, and :func:`run_app_mission` is ``phasebal sim --stack app``.
+:mod:`.app_instance` is one drone: a private copy of the app and the host
+platform with a response model (:class:`AppInstance`); :mod:`.world` is the
+world around N of them, stepped in lock-step with simulated MoCap, P2P medium
+and ground station (:class:`SimulatedWorld`), and :func:`run_app_mission` is
+``phasebal sim --stack app``. The virtual Crazyflies of :mod:`phasebal.sitl`
+put the same world behind CRTP links.
 """
 
-from .backend import BackendError, ResponseModel, Setpoint, VirtualCrazyflie
-from .driver import (
-    COLUMNS,
-    MOCAP_EXTERNAL,
-    MOCAP_INTERNAL,
-    AppResult,
-    AppSettings,
-    MocapSettings,
-    P2PSettings,
-    SwarmSim,
-    gap_error,
-    run_app_mission,
-)
+from .app_instance import AppInstance, AppInstanceError, ResponseModel, Setpoint
 from .positioning import (
     Anchor,
     BaseStation,
@@ -26,12 +17,24 @@ from .positioning import (
     PositioningSettings,
     default_room,
 )
+from .world import (
+    COLUMNS,
+    MOCAP_EXTERNAL,
+    MOCAP_INTERNAL,
+    AppResult,
+    AppSettings,
+    MocapSettings,
+    P2PSettings,
+    SimulatedWorld,
+    gap_error,
+    run_app_mission,
+)
 
 __all__ = [
     "Anchor",
     "AppResult",
     "AppSettings",
-    "BackendError",
+    "AppInstanceError",
     "BaseStation",
     "DronePositioning",
     "COLUMNS",
@@ -43,8 +46,8 @@ __all__ = [
     "PositioningSettings",
     "ResponseModel",
     "Setpoint",
-    "SwarmSim",
-    "VirtualCrazyflie",
+    "SimulatedWorld",
+    "AppInstance",
     "default_room",
     "gap_error",
     "run_app_mission",

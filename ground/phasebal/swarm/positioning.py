@@ -1,6 +1,6 @@
 """The virtual drones' own positioning: Lighthouse and Loco rooms and their degradation.
 
-Each :class:`~phasebal.swarm.backend.VirtualCrazyflie` carries the host
+Each :class:`~phasebal.swarm.app_instance.AppInstance` carries the host
 model of host/src/host_positioning.c (rates and noise of crazyflie-firmware
 2026.08 and the LPS node firmware, docs/POSITIONING.md): a deck, the base
 stations or anchors it sees, the measurements they feed its estimator, and the
@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 if TYPE_CHECKING:
-    from .backend import VirtualCrazyflie
+    from .app_instance import AppInstance
 
 #: host_positioning.h PB_HOST_POS_* and the model's capacity (Kconfig defaults).
 DECKS = {"mocap": 0, "lighthouse": 1, "loco": 2}
@@ -141,12 +141,12 @@ def _bind(lib: ctypes.CDLL) -> None:
 class DronePositioning:
     """One virtual drone's positioning model (host_positioning.c), set up from ``settings``.
 
-    ``drone`` is a :class:`~phasebal.swarm.backend.VirtualCrazyflie` (its
+    ``drone`` is a :class:`~phasebal.swarm.app_instance.AppInstance` (its
     private library copy holds the model); ``seed`` makes its noise
     reproducible. Call before the drone starts flying.
     """
 
-    drone: VirtualCrazyflie
+    drone: AppInstance
     settings: PositioningSettings
     seed: int = 0
     blocked: set[int] = field(default_factory=set)

@@ -1,14 +1,15 @@
-"""One simulated Crazyflie: a private copy of the app + host platform library.
+"""One app-in-the-loop instance: a private copy of the app + host platform library.
 
 The app keeps firmware-style static state, so every drone loads its own copy
 of ``libphasebal_app.so`` (copied to a temporary file before ``ctypes.CDLL``;
 the dynamic loader would otherwise hand back the same instance). The copy
 runs the app's own sources unchanged: ``appMain`` in a thread that the host
 layer's ``vTaskDelayUntil`` / ``vTaskDelay`` / ``appchannelReceiveDataPacket``
-block until :meth:`VirtualCrazyflie.advance` moves simulated time to their
+block until :meth:`AppInstance.advance` moves simulated time to their
 wake-up, with a strict hand-over so that exactly one thread runs at a time.
 
-:class:`VirtualCrazyflie` is also the backend the virtual CRTP server needs:
+:class:`AppInstance` offers what a virtual Crazyflie's CRTP services need
+(:class:`phasebal.sitl.app_backend.AppBackend` adapts it to them):
 param and log registries (enumerate, read and write as bytes), external pose,
 generic and hover setpoints, high-level commander, supervisor arming and
 emergency stop, app-channel packets both ways, console text. Units: m, rad
@@ -35,7 +36,7 @@ _LOG_FORMATS = {1: "B", 2: "H", 3: "I", 4: "b", 5: "h", 6: "i", 7: "f"}
 #: Commander priorities (commander.h).
 PRIORITY_CRTP = 2
 PRIORITY_EXTRX = 3
-#: Truth fields returned by :meth:`VirtualCrazyflie.truth`.
+#: Truth fields returned by :meth:`AppInstance.truth`.
 TRUTH_FIELDS = (
     "x",
     "y",
@@ -69,7 +70,7 @@ SUPERVISOR_STATES = (
 )
 
 
-class BackendError(RuntimeError):
+class AppInstanceError(RuntimeError):
     """The host platform refused a call (the message says which and why)."""
 
 
@@ -240,7 +241,7 @@ def _bind(lib: ctypes.CDLL) -> None:
         fn.argtypes = args
 
 
-class VirtualCrazyflie:
+class AppInstance:
     """One simulated Crazyflie running app_phasebal (see the module docstring).
 
     ``radio_id`` is the low byte of the radio address; ``boot_tick`` the
@@ -275,10 +276,10 @@ class VirtualCrazyflie:
         self._buf = ctypes.create_string_buffer(128)
         self._truth = (ctypes.c_double * len(TRUTH_FIELDS))()
         if self._lib.pbHostInit(boot_tick & 0xFFFFFFFF, radio_id & 0xFF) != 0:
-            raise BackendError("pbHostInit refused (already started)")
+            raise AppInstanceError("pbHostInit refused (already started)")
         m = (model or ResponseModel()).as_array()
         if self._lib.pbHostSetModel((ctypes.c_double * len(m))(*m), len(m)) != 0:
-            raise BackendError(f"response model refused: {model}")
+            raise AppInstanceError(f"response model refused: {model}")
         self.params = self._registry(self._lib.pbHostParamCount, self._lib.pbHostParamInfo, True)
         self.logs = self._registry(self._lib.pbHostLogCount, self._lib.pbHostLogInfo, False)
         self._params_by_name = {e.full_name: e for e in self.params}
@@ -342,9 +343,9 @@ class VirtualCrazyflie:
         )
         rc = self._lib.pbHostParamWrite(e.index, bytes(data), len(data))
         if rc == -2:
-            raise BackendError(f"{e.full_name} is read-only")
+            raise AppInstanceError(f"{e.full_name} is read-only")
         if rc < 0:
-            raise BackendError(
+            raise AppInstanceError(
                 f"{e.full_name}: write of {len(data)} bytes refused ({e.size} expected)"
             )
 
@@ -356,7 +357,7 @@ class VirtualCrazyflie:
         lo = (ctypes.c_float * 3)(*arena_min)
         hi = (ctypes.c_float * 3)(*arena_max)
         if self._lib.pbHostJudgeMission(speed, u_max, lo, hi) != 0:
-            raise BackendError(f"judge: mission envelope not finite or empty "
+            raise AppInstanceError(f"judge: mission envelope not finite or empty "
                                f"(speed {speed}, u_max {u_max}, arena {arena_min}..{arena_max})")
 
     def bad_setpoints(self) -> int:
@@ -413,13 +414,13 @@ class VirtualCrazyflie:
     def start(self) -> None:
         """Start the app task (appMain runs at the first :meth:`advance`)."""
         if self._lib.pbHostStart() != 0:
-            raise BackendError("the app task could not be started")
+            raise AppInstanceError("the app task could not be started")
         self._started = True
 
     def advance(self, ms: int = 1) -> int:
         """Advance simulated time by ``ms`` ticks; returns the number of outgoing P2P packets."""
         if self._lib.pbHostAdvance(ms) != 0:
-            raise BackendError("the app task is not running (appMain returned or not started)")
+            raise AppInstanceError("the app task is not running (appMain returned or not started)")
         return self._lib.pbHostP2POutCount()
 
     @property
@@ -447,7 +448,7 @@ class VirtualCrazyflie:
     def send_setpoint(self, setpoint: Setpoint, priority: int = PRIORITY_CRTP) -> None:
         """Generic commander setpoint (as CRTP port 7 would deliver it, priority CRTP)."""
         if self._lib.pbHostSetpoint(ctypes.byref(setpoint), priority) != 0:
-            raise BackendError(f"setpoint priority {priority} out of range")
+            raise AppInstanceError(f"setpoint priority {priority} out of range")
 
     def send_hover_setpoint(self, vx: float, vy: float, yawrate_deg_s: float, z: float) -> None:
         """cflib's hover setpoint: body-frame velocity (m/s), yaw rate (deg/s), height (m)."""
@@ -588,7 +589,7 @@ class VirtualCrazyflie:
         """Queue a P2P packet for the callback at the drone's tick ``at_tick``."""
         raw = bytes([port & 0x0F]) + bytes(data)
         if self._lib.pbHostP2PDeliver(raw, len(data), rssi, at_tick & 0xFFFFFFFF) != 0:
-            raise BackendError("P2P receive queue full or packet too long")
+            raise AppInstanceError("P2P receive queue full or packet too long")
 
     def console(self) -> str:
         """Console text (DEBUG_PRINT) since the last call."""
@@ -602,7 +603,7 @@ class VirtualCrazyflie:
             self._lib.pbHostShutdown()
         self._closed = True
 
-    def __enter__(self) -> VirtualCrazyflie:
+    def __enter__(self) -> AppInstance:
         return self
 
     def __exit__(self, *exc: object) -> None:

@@ -1,10 +1,10 @@
 """The CRTP services of one virtual Crazyflie, as the firmware answers them.
 
-:class:`VirtualCrazyflie` turns datagrams from cflib into calls on a
+:class:`CrtpServices` turns datagrams from cflib into calls on a
 :class:`~phasebal.sitl.backend.DroneBackend` and into reply datagrams; it owns
 no socket and no clock, so it is tested without either. The transport
-(:mod:`phasebal.sitl.server`) calls :meth:`VirtualCrazyflie.handle_datagram`
-for each datagram and :meth:`VirtualCrazyflie.poll` after each simulation
+(:mod:`phasebal.sitl.server`) calls :meth:`CrtpServices.handle_datagram`
+for each datagram and :meth:`CrtpServices.poll` after each simulation
 step, and sends what they return.
 
 Replies go to the address that asked. Streams (log data to the client that
@@ -15,7 +15,7 @@ when the link is lost. cflib pings (link echo) every 0.1 s once connected,
 so a connected cflib never times out.
 
 Every packet that is not answered as the firmware would is counted in
-:attr:`VirtualCrazyflie.bad_packets` under a fixed reason string and
+:attr:`CrtpServices.bad_packets` under a fixed reason string and
 otherwise ignored; nothing a datagram contains can raise out of here.
 """
 
@@ -42,8 +42,8 @@ from .crtp import (
     PARAM_EXTENDED_PERSISTENT,
     PARAM_TYPE_CODE,
     PROTOCOL_VERSION,
+    CrtpPacket,
     MalformedDatagram,
-    Packet,
     Port,
     log_type_byte,
     param_type_byte,
@@ -136,7 +136,7 @@ class _Rejected(Exception):
         self.reason = reason
 
 
-def _need(pk: Packet, size: int, reason: str) -> None:
+def _need(pk: CrtpPacket, size: int, reason: str) -> None:
     if len(pk.data) < size:
         raise _Rejected(reason)
 
@@ -163,7 +163,7 @@ def decompress_quaternion(comp: int) -> tuple[float, float, float, float]:
     return q[0], q[1], q[2], q[3]
 
 
-class VirtualCrazyflie:
+class CrtpServices:
     """The CRTP side of one virtual drone: firmware services over a backend.
 
     ``name`` labels logs and counters (e.g. ``"cf3"``). ``client_timeout_s``
@@ -201,7 +201,7 @@ class VirtualCrazyflie:
         self._close_setpoint: dict[Address, float] = {}
         self._last_now = 0.0
         self._console_backlog = b""
-        self._handlers: dict[int, Callable[[Packet, Address], list[Packet]]] = {
+        self._handlers: dict[int, Callable[[CrtpPacket, Address], list[CrtpPacket]]] = {
             Port.CONSOLE: self._console,
             Port.PARAM: self._param,
             Port.COMMANDER: self._commander_rpyt,
@@ -283,9 +283,9 @@ class VirtualCrazyflie:
             for block in self.log_blocks.take_due(now_ms):
                 if block.owner in self._clients:
                     payload = self.log_blocks.data_payload(block, self.backend.read_log, now_ms)
-                    out.append((Packet(Port.LOG, _LOG_DATA, payload).to_datagram(),
+                    out.append((CrtpPacket(Port.LOG, _LOG_DATA, payload).to_datagram(),
                                 block.owner))
-            streams = [Packet(Port.PLATFORM, _PLATFORM_APP_CHANNEL, data[:MAX_PAYLOAD])
+            streams = [CrtpPacket(Port.PLATFORM, _PLATFORM_APP_CHANNEL, data[:MAX_PAYLOAD])
                        for data in self.backend.app_channel_take_outgoing()]
             # Params the drone set itself (paramSetInt/Float, e.g. a callback
             # that put back a refused value): param_logic.c tells the client.
@@ -296,7 +296,7 @@ class VirtualCrazyflie:
                                           + struct.pack("<H", index) + value))
             self._console_backlog += self.backend.console_take_text().encode("utf-8", "replace")
             if self._clients:
-                streams += [Packet(Port.CONSOLE, 0, chunk)
+                streams += [CrtpPacket(Port.CONSOLE, 0, chunk)
                             for chunk in _console_chunks(self._console_backlog)]
                 self._console_backlog = b""
             elif len(self._console_backlog) > CONSOLE_BACKLOG:
@@ -311,11 +311,12 @@ class VirtualCrazyflie:
         return out
 
     # --- link service, port 15 --------------------------------------------
-    def _link(self, pk: Packet, source: Address) -> list[Packet]:
+    def _link(self, pk: CrtpPacket, source: Address) -> list[CrtpPacket]:
         if pk.channel == _LINK_ECHO:
             return [pk]
         if pk.channel == _LINK_SOURCE:
-            return [Packet(Port.LINK, _LINK_SOURCE, _LINK_SOURCE_TEXT.ljust(MAX_PAYLOAD, b"\0"))]
+            text = _LINK_SOURCE_TEXT.ljust(MAX_PAYLOAD, b"\0")
+            return [CrtpPacket(Port.LINK, _LINK_SOURCE, text)]
         if pk.channel == _LINK_SINK:
             return []
         if pk.data[:1] == b"\xfe":
@@ -323,14 +324,14 @@ class VirtualCrazyflie:
             # radio chip of a real drone carries out; a virtual drone has none.
             raise _Rejected("link: nRF power or bootloader command (no nRF on a virtual drone)")
         # Null packet (keepalive): answer with a null packet, as the radio acks.
-        return [Packet(Port.LINK, _LINK_NULL, b"")]
+        return [CrtpPacket(Port.LINK, _LINK_NULL, b"")]
 
     # --- console, port 0 -----------------------------------------------------
-    def _console(self, pk: Packet, source: Address) -> list[Packet]:
+    def _console(self, pk: CrtpPacket, source: Address) -> list[CrtpPacket]:
         raise _Rejected("console: the console is drone-to-PC only")
 
     # --- parameters, port 2 --------------------------------------------------
-    def _param(self, pk: Packet, source: Address) -> list[Packet]:
+    def _param(self, pk: CrtpPacket, source: Address) -> list[CrtpPacket]:
         if pk.channel == _PARAM_TOC:
             return [self._toc_reply(pk, "param", self._param_type_bytes, self._param_names,
                                     struct.pack("<HI", len(self._params), self.param_crc))]
@@ -338,14 +339,15 @@ class VirtualCrazyflie:
             _need(pk, 2, "param: short read request")
             (index,) = struct.unpack_from("<H", pk.data)
             if index >= len(self._params):
-                return [Packet(Port.PARAM, _PARAM_READ, pk.data[:2] + bytes([errno.ENOENT]))]
+                return [CrtpPacket(Port.PARAM, _PARAM_READ, pk.data[:2] + bytes([errno.ENOENT]))]
             value = self.backend.read_param(index)
-            return [Packet(Port.PARAM, _PARAM_READ, pk.data[:2] + b"\0" + value)]
+            return [CrtpPacket(Port.PARAM, _PARAM_READ, pk.data[:2] + b"\0" + value)]
         if pk.channel == _PARAM_WRITE:
             _need(pk, 2, "param: short write request")
             (index,) = struct.unpack_from("<H", pk.data)
             if index >= len(self._params):
-                return [Packet(Port.PARAM, _PARAM_WRITE, pk.data[:2] + bytes([_PARAM_NOT_FOUND]))]
+                return [CrtpPacket(Port.PARAM, _PARAM_WRITE,
+                                   pk.data[:2] + bytes([_PARAM_NOT_FOUND]))]
             spec = self._params[index]
             if spec.readonly:
                 # paramWriteProcess returns without an answer (cflib never sends one).
@@ -353,7 +355,7 @@ class VirtualCrazyflie:
             # The firmware copies the type's size from the packet buffer whatever
             # the packet's length, and echoes the packet: answered, always.
             self._write_param(index, pk.data[2:2 + spec.type.size].ljust(spec.type.size, b"\0"))
-            return [Packet(Port.PARAM, _PARAM_WRITE, pk.data)]
+            return [CrtpPacket(Port.PARAM, _PARAM_WRITE, pk.data)]
         return self._param_misc(pk)
 
     def _write_param(self, index: int, value: bytes) -> None:
@@ -364,7 +366,7 @@ class VirtualCrazyflie:
         except (UnknownVariableError, ReadOnlyParamError, BadValueError) as error:
             self.bad_packets[f"param: backend kept its value ({type(error).__name__})"] += 1
 
-    def _param_misc(self, pk: Packet) -> list[Packet]:
+    def _param_misc(self, pk: CrtpPacket) -> list[CrtpPacket]:
         _need(pk, 1, "param: empty misc command")
         command = pk.data[0]
         if command == _MISC_SET_BY_NAME:
@@ -407,10 +409,10 @@ class VirtualCrazyflie:
         raise _Rejected("param: unsupported misc command")
 
     @staticmethod
-    def _misc(data: bytes) -> Packet:
-        return Packet(Port.PARAM, _PARAM_MISC, data)
+    def _misc(data: bytes) -> CrtpPacket:
+        return CrtpPacket(Port.PARAM, _PARAM_MISC, data)
 
-    def _param_set_by_name(self, pk: Packet) -> Packet:
+    def _param_set_by_name(self, pk: CrtpPacket) -> CrtpPacket:
         parts = pk.data[1:].split(b"\0", 2)
         if len(parts) < 3 or len(parts[2]) < 1:
             raise _Rejected("param: malformed set-by-name")
@@ -430,24 +432,24 @@ class VirtualCrazyflie:
         return self._misc(bytes([_MISC_SET_BY_NAME]) + group + b"\0" + name + b"\0"
                           + bytes([status]))
 
-    def _toc_reply(self, pk: Packet, service: str, type_bytes: list[int],
-                   names: list[bytes], info: bytes) -> Packet:
+    def _toc_reply(self, pk: CrtpPacket, service: str, type_bytes: list[int],
+                   names: list[bytes], info: bytes) -> CrtpPacket:
         _need(pk, 1, f"{service}: empty TOC command")
         command = pk.data[0]
         if command == _TOC_GET_INFO_V2:
-            return Packet(pk.port, 0, bytes([_TOC_GET_INFO_V2]) + info)
+            return CrtpPacket(pk.port, 0, bytes([_TOC_GET_INFO_V2]) + info)
         if command == _TOC_GET_ITEM_V2:
             _need(pk, 3, f"{service}: short TOC item request")
             (index,) = struct.unpack_from("<H", pk.data, 1)
             self.handled[f"{service} TOC item"] += 1
             if index >= len(names):
-                return Packet(pk.port, 0, bytes([_TOC_GET_ITEM_V2]))
-            return Packet(pk.port, 0, bytes([_TOC_GET_ITEM_V2]) + pk.data[1:3]
-                          + bytes([type_bytes[index]]) + names[index])
+                return CrtpPacket(pk.port, 0, bytes([_TOC_GET_ITEM_V2]))
+            return CrtpPacket(pk.port, 0, bytes([_TOC_GET_ITEM_V2]) + pk.data[1:3]
+                              + bytes([type_bytes[index]]) + names[index])
         raise _Rejected(f"{service}: unsupported TOC command (v1 TOC is gone from the firmware)")
 
     # --- logging, port 5 -----------------------------------------------------
-    def _log(self, pk: Packet, source: Address) -> list[Packet]:
+    def _log(self, pk: CrtpPacket, source: Address) -> list[CrtpPacket]:
         if pk.channel == _LOG_TOC:
             info = struct.pack("<HIBB", len(self._logs), self.log_crc, MAX_BLOCKS, MAX_OPS)
             return [self._toc_reply(pk, "log", self._log_type_bytes, self._log_names, info)]
@@ -481,22 +483,22 @@ class VirtualCrazyflie:
                 self.bad_packets["log: unsupported control command"] += 1
                 status = errno.ENOEXEC
         block_byte = pk.data[1] if len(pk.data) > 1 else 0
-        return [Packet(Port.LOG, _LOG_CONTROL, bytes([command, block_byte, status]))]
+        return [CrtpPacket(Port.LOG, _LOG_CONTROL, bytes([command, block_byte, status]))]
 
     # --- memory, port 4 ------------------------------------------------------
-    def _mem(self, pk: Packet, source: Address) -> list[Packet]:
+    def _mem(self, pk: CrtpPacket, source: Address) -> list[CrtpPacket]:
         memories = self._memories()
         if pk.channel == _MEM_SETTINGS:
             _need(pk, 1, "mem: empty settings command")
             if pk.data[0] == _MEM_GET_NBR:
-                return [Packet(Port.MEM, _MEM_SETTINGS, bytes([_MEM_GET_NBR, len(memories)]))]
+                return [CrtpPacket(Port.MEM, _MEM_SETTINGS, bytes([_MEM_GET_NBR, len(memories)]))]
             if pk.data[0] == _MEM_GET_INFO:
                 _need(pk, 2, "mem: info request without an id")
                 mem_id = pk.data[1]
                 if mem_id >= len(memories):  # the firmware ASSERTs (reboots) here
                     raise _Rejected("mem: info request for a memory that does not exist")
                 mem = memories[mem_id]
-                return [Packet(Port.MEM, _MEM_SETTINGS, bytes([_MEM_GET_INFO, mem_id, mem.type])
+                return [CrtpPacket(Port.MEM, _MEM_SETTINGS, bytes([_MEM_GET_INFO, mem_id, mem.type])
                                + struct.pack("<I", mem.size & 0xFFFFFFFF)
                                + bytes(SERIAL_LENGTH))]
             raise _Rejected("mem: unsupported settings command")
@@ -510,15 +512,15 @@ class VirtualCrazyflie:
             data = memories[mem_id].read(address, length)
             head = pk.data[:5]
             if data is None:
-                return [Packet(Port.MEM, _MEM_READ, head + bytes([errno.EIO]))]
-            return [Packet(Port.MEM, _MEM_READ, head + b"\0" + data)]
+                return [CrtpPacket(Port.MEM, _MEM_READ, head + bytes([errno.EIO]))]
+            return [CrtpPacket(Port.MEM, _MEM_READ, head + b"\0" + data)]
         if pk.channel == _MEM_WRITE:
             _need(pk, 5, "mem: short write request")
             mem_id, address = struct.unpack_from("<BI", pk.data)
             if mem_id >= len(memories):
                 raise _Rejected("mem: write to a memory that does not exist")
             ok = memories[mem_id].write(address, bytes(pk.data[5:]))
-            return [Packet(Port.MEM, _MEM_WRITE, pk.data[:5] + bytes([0 if ok else errno.EIO]))]
+            return [CrtpPacket(Port.MEM, _MEM_WRITE, pk.data[:5] + bytes([0 if ok else errno.EIO]))]
         raise _Rejected("mem: unsupported channel")
 
     def _memories(self) -> list:
@@ -526,7 +528,7 @@ class VirtualCrazyflie:
         return memories() if memories else []
 
     # --- localization, port 6 ------------------------------------------------
-    def _localization(self, pk: Packet, source: Address) -> list[Packet]:
+    def _localization(self, pk: CrtpPacket, source: Address) -> list[CrtpPacket]:
         if pk.channel == _LOC_POSITION:
             if len(pk.data) != 12:
                 raise _Rejected("localization: external position of the wrong size")
@@ -570,12 +572,12 @@ class VirtualCrazyflie:
         if kind == _LOC_LPS_SHORT_LPP:
             _need(pk, 2, "localization: LPP packet without a destination")
             # Relayed by a Loco deck only: with none, the firmware answers "not sent".
-            return [Packet(Port.LOCALIZATION, _LOC_GENERIC,
-                           bytes([_LOC_LPS_SHORT_LPP, pk.data[1], 0]))]
+            return [CrtpPacket(Port.LOCALIZATION, _LOC_GENERIC,
+                               bytes([_LOC_LPS_SHORT_LPP, pk.data[1], 0]))]
         if kind == _LOC_LH_PERSIST_DATA:
             _need(pk, 5, "localization: short Lighthouse persist request")
             # The firmware stores the (empty) Lighthouse geometry and calibration: success.
-            return [Packet(Port.LOCALIZATION, _LOC_GENERIC, bytes([_LOC_LH_PERSIST_DATA, 1]))]
+            return [CrtpPacket(Port.LOCALIZATION, _LOC_GENERIC, bytes([_LOC_LH_PERSIST_DATA, 1]))]
         raise _Rejected("localization: unsupported generic type")
 
     def _packed_position(self, peer_id: int, xmm: int, ymm: int, zmm: int,
@@ -589,7 +591,7 @@ class VirtualCrazyflie:
             self.backend.inject_pose(x, y, z, *decompress_quaternion(quat))
 
     # --- commanders, ports 3 and 7 -------------------------------------------
-    def _commander_rpyt(self, pk: Packet, source: Address) -> list[Packet]:
+    def _commander_rpyt(self, pk: CrtpPacket, source: Address) -> list[CrtpPacket]:
         self._close_setpoint.clear()  # any newer setpoint: the commander is someone's again
         if pk.channel != 0 or len(pk.data) != 14:
             raise _Rejected("commander: malformed RPYT setpoint")
@@ -602,7 +604,7 @@ class VirtualCrazyflie:
             self._close_setpoint[source] = self._last_now
         return []
 
-    def _commander_generic(self, pk: Packet, source: Address) -> list[Packet]:
+    def _commander_generic(self, pk: CrtpPacket, source: Address) -> list[CrtpPacket]:
         self._close_setpoint.clear()
         _need(pk, 1, "commander: empty generic packet")
         if pk.channel == _META_CH:
@@ -654,7 +656,7 @@ class VirtualCrazyflie:
             self.backend.set_position_setpoint(a, b, c, d)
         return []
 
-    def _full_state(self, pk: Packet) -> list[Packet]:
+    def _full_state(self, pk: CrtpPacket) -> list[CrtpPacket]:
         if len(pk.data) != 29:
             raise _Rejected("commander: setpoint of the wrong size")
         values = struct.unpack_from("<hhhhhhhhhIhhh", pk.data, 1)
@@ -679,12 +681,12 @@ class VirtualCrazyflie:
         return act
 
     # --- high-level commander, port 8 ----------------------------------------
-    def _high_level(self, pk: Packet, source: Address) -> list[Packet]:
+    def _high_level(self, pk: CrtpPacket, source: Address) -> list[CrtpPacket]:
         _need(pk, 1, "high-level: empty packet")
         command, body = pk.data[0], pk.data[1:]
         status = self._high_level_status(command, body)
         # The firmware answers every command: first three bytes back, then the status.
-        return [Packet(Port.SETPOINT_HL, pk.channel, pk.data[:3].ljust(3, b"\0")
+        return [CrtpPacket(Port.SETPOINT_HL, pk.channel, pk.data[:3].ljust(3, b"\0")
                        + bytes([status & 0xFF]))]
 
     def _high_level_status(self, command: int, body: bytes) -> int:
@@ -751,7 +753,7 @@ class VirtualCrazyflie:
         return act(height, relative, None if use_current_yaw else yaw, velocity, group_mask)
 
     # --- supervisor, port 9 --------------------------------------------------
-    def _supervisor(self, pk: Packet, source: Address) -> list[Packet]:
+    def _supervisor(self, pk: CrtpPacket, source: Address) -> list[CrtpPacket]:
         _need(pk, 1, "supervisor: empty packet")
         command = pk.data[0]
         if pk.channel == _SUP_INFO:
@@ -762,7 +764,8 @@ class VirtualCrazyflie:
                 value = bytes([(bits >> (command - 1)) & 1])
             else:
                 raise _Rejected("supervisor: unsupported info request")
-            return [Packet(Port.SUPERVISOR, _SUP_INFO, bytes([_SUP_RESPONSE | command]) + value)]
+            reply = bytes([_SUP_RESPONSE | command]) + value
+            return [CrtpPacket(Port.SUPERVISOR, _SUP_INFO, reply)]
         if pk.channel != _SUP_COMMAND:
             raise _Rejected("supervisor: unsupported channel")
         if command == _SUP_EMERGENCY_STOP:
@@ -789,12 +792,12 @@ class VirtualCrazyflie:
         return flags()[1] if flags else bool(self.backend.supervisor_bitfield() & (1 << 7))
 
     @staticmethod
-    def _supervisor_reply(command: int, success: bool, state: bool) -> Packet:
-        return Packet(Port.SUPERVISOR, _SUP_COMMAND,
+    def _supervisor_reply(command: int, success: bool, state: bool) -> CrtpPacket:
+        return CrtpPacket(Port.SUPERVISOR, _SUP_COMMAND,
                       bytes([_SUP_RESPONSE | command, int(success), int(state)]))
 
     # --- platform, port 13 ---------------------------------------------------
-    def _platform(self, pk: Packet, source: Address) -> list[Packet]:
+    def _platform(self, pk: CrtpPacket, source: Address) -> list[CrtpPacket]:
         if pk.channel == _PLATFORM_APP_CHANNEL:
             self.backend.app_channel_receive(pk.data)
             return []
@@ -802,11 +805,11 @@ class VirtualCrazyflie:
         command = pk.data[0]
         if pk.channel == _PLATFORM_VERSION:
             if command == _VERSION_PROTOCOL:
-                return [Packet(Port.PLATFORM, _PLATFORM_VERSION,
+                return [CrtpPacket(Port.PLATFORM, _PLATFORM_VERSION,
                                struct.pack("<Bi", command, PROTOCOL_VERSION))]
             if command in (_VERSION_FIRMWARE, _VERSION_DEVICE_TYPE):
                 text = self.firmware_version if command == _VERSION_FIRMWARE else "SITL"
-                return [Packet(Port.PLATFORM, _PLATFORM_VERSION,
+                return [CrtpPacket(Port.PLATFORM, _PLATFORM_VERSION,
                                bytes([command]) + text.encode()[:MAX_PAYLOAD - 1])]
             raise _Rejected("platform: unsupported version request")
         if pk.channel != _PLATFORM_COMMAND:
@@ -814,15 +817,16 @@ class VirtualCrazyflie:
         # Deprecated arming/recovery (cflib uses the supervisor port from protocol 12).
         if command == _PLAT_ARM:
             success = len(pk.data) >= 2 and self.backend.request_arming(bool(pk.data[1]))
-            return [Packet(Port.PLATFORM, 0, bytes([command, int(success), int(self._is_armed())]))]
+            reply = bytes([command, int(success), int(self._is_armed())])
+            return [CrtpPacket(Port.PLATFORM, 0, reply)]
         if command == _PLAT_RECOVER:
             success = self.backend.request_crash_recovery()
-            return [Packet(Port.PLATFORM, 0, bytes([command, int(success),
+            return [CrtpPacket(Port.PLATFORM, 0, bytes([command, int(success),
                                                     int(not self._is_crashed())]))]
         if command == _PLAT_CONT_WAVE:
             return [pk]  # answered, but a virtual radio has no carrier to emit
         if command == _PLAT_USER_NOTIFICATION:
-            return [Packet(Port.PLATFORM, 0, b"")]
+            return [CrtpPacket(Port.PLATFORM, 0, b"")]
         raise _Rejected("platform: unsupported command")
 
 

@@ -1,11 +1,11 @@
-"""The per-drone backend (for the virtual CRTP server) and the host registries."""
+"""One app instance (what a virtual Crazyflie's CRTP services drive) and the host registries."""
 
 from __future__ import annotations
 
 import struct
 
-from phasebal.swarm import VirtualCrazyflie
-from phasebal.swarm.backend import MODE_ABS, MODE_VELOCITY, Setpoint
+from phasebal.swarm import AppInstance
+from phasebal.swarm.app_instance import MODE_ABS, MODE_VELOCITY, Setpoint
 
 REQUIRED_PARAMS = [
     "stabilizer.estimator",
@@ -36,7 +36,7 @@ REQUIRED_LOGS = [
 
 
 def test_that_the_registries_hold_what_a_mission_uses_within_24_characters():
-    with VirtualCrazyflie(7) as cf:
+    with AppInstance(7) as cf:
         params = [e.full_name for e in cf.params]
         logs = [e.full_name for e in cf.logs]
         assert set(REQUIRED_PARAMS) <= set(params)
@@ -48,7 +48,7 @@ def test_that_the_registries_hold_what_a_mission_uses_within_24_characters():
 
 
 def test_that_params_and_logs_read_and_write_as_bytes():
-    with VirtualCrazyflie(3) as cf:
+    with AppInstance(3) as cf:
         cf.param_write("locSrv.extQuatStdDev", struct.pack("<f", 8e-3))
         assert abs(struct.unpack("<f", cf.param_read("locSrv.extQuatStdDev"))[0] - 8e-3) < 1e-9
         cf.param_set("stabilizer.controller", 1)
@@ -57,7 +57,7 @@ def test_that_params_and_logs_read_and_write_as_bytes():
 
 
 def test_that_an_external_pose_reaches_the_estimator_and_the_pose_tick():
-    with VirtualCrazyflie(4, boot_tick=5000) as cf:
+    with AppInstance(4, boot_tick=5000) as cf:
         cf.start()
         cf.advance(10)
         cf.send_extpose(0.5, -0.25, 0.0, 0.0, 0.0, 0.0, 1.0)
@@ -67,7 +67,7 @@ def test_that_an_external_pose_reaches_the_estimator_and_the_pose_tick():
 
 
 def test_that_hl_takeoff_hover_setpoints_and_landing_fly_the_model():
-    with VirtualCrazyflie(5) as cf:
+    with AppInstance(5) as cf:
         cf.start()
         assert cf.hl_takeoff(0.5, 2.0) == 0
         cf.advance(3000)
@@ -89,7 +89,7 @@ def test_that_hl_takeoff_hover_setpoints_and_landing_fly_the_model():
 
 
 def test_that_relaxing_priority_before_landing_drops_the_drone():
-    with VirtualCrazyflie(6) as cf:
+    with AppInstance(6) as cf:
         cf.start()
         cf.hl_takeoff(1.0, 2.0)
         cf.advance(3000)
@@ -105,7 +105,7 @@ def test_that_relaxing_priority_before_landing_drops_the_drone():
 
 
 def test_that_the_watchdog_locks_the_motors_after_2_s_without_setpoints():
-    with VirtualCrazyflie(8) as cf:
+    with AppInstance(8) as cf:
         cf.start()
         cf.hl_takeoff(0.5, 1.0)
         cf.advance(1500)
@@ -117,7 +117,7 @@ def test_that_the_watchdog_locks_the_motors_after_2_s_without_setpoints():
 def test_that_app_channel_packets_flow_both_ways_and_the_console_speaks():
     from phasebal.protocol import Sender, decode
 
-    with VirtualCrazyflie(9) as cf:
+    with AppInstance(9) as cf:
         cf.start()
         cf.advance(10)
         assert "PHASEBAL" in cf.console()
@@ -128,7 +128,7 @@ def test_that_app_channel_packets_flow_both_ways_and_the_console_speaks():
 
 
 def test_that_emergency_stop_and_arming_reach_the_supervisor():
-    with VirtualCrazyflie(10) as cf:
+    with AppInstance(10) as cf:
         cf.start()
         assert cf.arming_request(True)
         cf.hl_takeoff(0.5, 1.0)

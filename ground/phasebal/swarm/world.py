@@ -1,8 +1,8 @@
-"""Swarm simulation of app_phasebal: N virtual Crazyflies in lock-step.
+"""The simulated world of the app in the loop: N app instances in lock-step.
 
-Each drone is a :class:`~phasebal.swarm.backend.VirtualCrazyflie` (its own
-copy of the app and host platform, its own response model). This driver is
-the world around them, advanced 1 ms at a time:
+Each drone is a :class:`~phasebal.swarm.app_instance.AppInstance` (its own
+copy of the app and host platform, its own response model).
+:class:`SimulatedWorld` is everything around them, advanced 1 ms at a time:
 
 - MoCap: poses at ``MocapSettings.rate_hz`` with Gaussian noise, a fixed
   latency and random dropouts, injected as external poses.
@@ -18,7 +18,7 @@ the real ground station does the ground side over cflib, so it can be
 switched off (``ground_station=False``), and the MoCap can be published
 instead of injected (``mocap_mode="external"``): the estimator then gets only
 the poses that arrive over CRTP, and the noisy, late, gappy MoCap frames go
-to :attr:`SwarmSim.mocap_listeners`.
+to :attr:`SimulatedWorld.mocap_listeners`.
 
 Deterministic under ``seed``: one random generator, lock-step time, exactly
 one thread running at a time.
@@ -39,7 +39,7 @@ from .. import analysis
 from ..core import Law, LawConfig, with_effective_u_max
 from ..protocol import Command, MissionConfig, Sender, State, config_packets, decode, state_name
 from ..protocol.wire import WireError
-from .backend import ResponseModel, VirtualCrazyflie
+from .app_instance import AppInstance, ResponseModel
 from .positioning import DronePositioning, PositioningSettings, default_room
 
 #: P2P port of the phase beacons (app_phasebal.c BEACON_P2P_PORT).
@@ -171,11 +171,11 @@ def _default_pads(law: LawConfig, n: int) -> list[tuple[float, float]]:
     return [(c.center[0] + 0.6 * (k - (n - 1) / 2), y) for k in range(n)]
 
 
-class SwarmSim:
+class SimulatedWorld:
     """N app instances flying one mission; see the module docstring.
 
     ``law`` and ``starts`` ((x, y, heading rad) per agent) define the mission.
-    ``hooks`` are ``(t_s, callable(sim))`` run once when time passes t_s
+    ``hooks`` are ``(t_s, callable(world))`` run once when time passes t_s
     (failsafe tests: stop MoCap, silence a peer, drain a battery, ...).
 
     ``mocap_mode``: :data:`MOCAP_INTERNAL` injects the simulated MoCap into
@@ -240,14 +240,14 @@ class SwarmSim:
         self.arena_min = s.arena_min or amin
         self.arena_max = s.arena_max or amax
         self.t_ms = 0
-        self.drones: list[VirtualCrazyflie] = []
+        self.drones: list[AppInstance] = []
         if boot_ticks is not None and len(boot_ticks) != self.n:
             raise ValueError(f"{len(boot_ticks)} boot ticks given for {self.n} drones")
         for k in range(self.n):
             boot = int(self.rng.integers(1000, 60000))
             if boot_ticks is not None:
                 boot = int(boot_ticks[k]) % TICK_WRAP
-            d = VirtualCrazyflie(radio_id=k + 1, boot_tick=boot, model=self.model)
+            d = AppInstance(radio_id=k + 1, boot_tick=boot, model=self.model)
             px, py = self.pads[k]
             d.place(px, py, 0.0, float(self.rng.uniform(-math.pi, math.pi)))
             self.drones.append(d)
@@ -273,7 +273,7 @@ class SwarmSim:
         self.mocap_enabled = [True] * self.n
         self.beacons_enabled = [True] * self.n
         self.heartbeat_enabled = True
-        self.hooks: list[tuple[float, Callable[[SwarmSim], None]]] = []
+        self.hooks: list[tuple[float, Callable[[SimulatedWorld], None]]] = []
         self.events: list[tuple[float, str, str]] = []
         self.received: list[list[Any]] = [[] for _ in range(self.n)]
         self.rows: list[dict[str, Any]] = []
@@ -372,7 +372,7 @@ class SwarmSim:
             self._released_at = captured
 
     def _medium(self, sent: list[tuple[int, int, int, bytes]]) -> None:
-        """sent: (sim ms, sender, port, data) of this millisecond."""
+        """sent: (simulated ms, sender, port, data) of this millisecond."""
         p = self.p2p
         collided = p.collisions and len({s for _, s, _, _ in sent}) > 1
         if collided:
@@ -592,7 +592,7 @@ def run_app_mission(
     if seed is None:
         seed = int(getattr(sim_settings, "seed", 0) or 0)
     agents = list(mission.agents)
-    sim = SwarmSim(
+    world = SimulatedWorld(
         mission.law,
         [(a.x, a.y, a.theta) for a in agents],
         names=[a.name for a in agents],
@@ -603,9 +603,9 @@ def run_app_mission(
         seed=seed,
     )
     try:
-        result = sim.fly(run_s, progress)
+        result = world.fly(run_s, progress)
     finally:
-        sim.close()
+        world.close()
     if out_dir is not None:
         result.write_csv(Path(out_dir) / "telemetry.csv")
     return result
@@ -621,7 +621,7 @@ __all__ = [
     "MocapSettings",
     "P2PSettings",
     "ResponseModel",
-    "SwarmSim",
+    "SimulatedWorld",
     "gap_error",
     "run_app_mission",
     "State",
