@@ -251,7 +251,7 @@
       <field type="uint16_t" name="mission_id">Mission this part belongs to (nonzero).</field>
       <field type="uint16_t" name="mocap_timeout_ms" units="ms">Failsafe when the last MoCap pose is older (&gt; 0).</field>
       <field type="uint16_t" name="heartbeat_timeout_ms" units="ms">Failsafe when the last ground heartbeat is older (&gt; 0).</field>
-      <field type="uint16_t" name="tube_margin_mm" units="mm">Failsafe when |e| exceeds delta plus this margin.</field>
+      <field type="uint16_t" name="tube_margin_mm" units="mm">Tube margin in mm (a length, not a fraction of delta): a drone in RUN lands when |e| reaches delta plus this margin.</field>
       <field type="uint16_t" name="battery_min_mv" units="mV">Refuse takeoff / land below this voltage.</field>
     </message>
     <message id="14" name="PB_CFG_START">

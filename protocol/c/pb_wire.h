@@ -135,7 +135,7 @@ typedef struct {
   float arenaMax[3];           /**< m, arena box maximum x, y, z (world) */
   uint32_t mocapTimeoutMs;     /**< ms, failsafe when the last MoCap pose is older */
   uint32_t heartbeatTimeoutMs; /**< ms, failsafe when the last heartbeat is older */
-  float tubeMargin;            /**< m, failsafe when |e| > delta + tubeMargin */
+  float tubeMargin;            /**< m beyond delta, failsafe in RUN at |e| >= delta + tubeMargin */
   float batteryMinV;           /**< V, refuse takeoff below this voltage */
   float startX;                /**< m, start pose (world) */
   float startY;                /**< m */

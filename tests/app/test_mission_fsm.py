@@ -6,6 +6,8 @@ import ctypes
 import math
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from phasebal.swarm.app_instance import library_path
 
 F = ctypes.c_float
@@ -387,6 +389,28 @@ def test_that_the_tube_failsafe_needs_a_finite_norm_of_this_step(lib):
     m.to_run()
     out = m.step(eNorm=float("nan"))
     assert (m.fsm.state, out.action, m.fsm.lastError) == (ABORT, ACT_LAND, 82)
+
+
+@settings(max_examples=150, deadline=None)
+@given(delta=st.floats(0.05, 2.0), margin_m=st.floats(0.0, 0.5), below=st.floats(1e-3, 0.05),
+       beyond=st.floats(0.0, 0.5))
+def test_that_the_tube_margin_is_metres_beyond_delta(lib, delta, margin_m, below, beyond):
+    """The wire's tube_margin_mm is a length: RUN lands at |e| = delta + margin, whatever delta.
+
+    Read as a fraction of delta (delta * (1 + margin)), a tube of delta != 1 m would
+    land early (delta < 1) or late (delta > 1).
+    """
+    f32 = lambda x: ctypes.c_float(x).value  # noqa: E731
+    lim = limits(delta=delta, tubeMargin=margin_m)
+    bound = f32(f32(delta) + f32(margin_m))
+    inside = Machine(lib)
+    inside.to_run(lim)
+    inside.step(eNorm=bound - below)
+    assert inside.fsm.state == RUN
+    outside = Machine(lib)
+    outside.to_run(lim)
+    outside.step(eNorm=bound + beyond)
+    assert (outside.fsm.state, outside.fsm.lastError) == (ABORT, 82)
 
 
 def test_that_the_battery_failsafe_filters_and_holds(lib):

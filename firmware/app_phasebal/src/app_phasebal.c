@@ -494,7 +494,7 @@ static int32_t acceptMission(const pbMissionConfig_t* cfg, uint32_t nowMs) {
   limits.startY = cfg->startY;
   limits.startHeading = cfg->startHeading;
   limits.delta = cfg->law.delta;
-  limits.tubeMargin = cfg->tubeMargin / cfg->law.delta; /* wire: metres beyond delta */
+  limits.tubeMargin = cfg->tubeMargin; /* m beyond delta, on the wire and in the state machine */
   for (int32_t i = 0; i < 3; i++) {
     limits.arenaMin[i] = cfg->arenaMin[i];
     limits.arenaMax[i] = cfg->arenaMax[i];

@@ -354,7 +354,7 @@ static int32_t airborneFailsafe(pbFsm_t* fsm, const pbFsmInput_t* in) {
     return l->positionError; /* LOST, or any value that is not a verdict */
   }
   if (fsm->state == PB_FSM_RUN) {
-    if (!(in->eNorm < l->delta * (1.0f + l->tubeMargin))) {
+    if (!(in->eNorm < l->delta + l->tubeMargin)) {
       return PB_APP_ERR_TUBE;
     }
     if (!(secondsSince(in->nowMs, fsm->enteredMs) <= l->runLimitS)) {

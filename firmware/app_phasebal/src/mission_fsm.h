@@ -28,7 +28,7 @@
  *  with PB_APP_ERR_ALONE); estimate outside the arena box; the position
  *  source LOST (positionError: PB_APP_ERR_MOCAP for MoCap, PB_APP_ERR_POSITION
  *  for Lighthouse/Loco; in RUN a HOLD verdict first holds position with a
- *  hover setpoint); in RUN, |e| >= delta (1 + tubeMargin) at this step, and
+ *  hover setpoint); in RUN, |e| >= delta + tubeMargin at this step, and
  *  more than runLimitS in RUN. Each lands (state ABORT) and
  *  records the reason as the last error. A drone whose supervisor does not
  *  let it fly (tumbled, locked) is not asked to land: the firmware refuses
@@ -136,7 +136,7 @@ typedef struct {
   float startX, startY;      /**< m, start position, world frame */
   float startHeading;        /**< rad, start heading */
   float delta;               /**< m, tube half-width */
-  float tubeMargin;          /**< failsafe at |e| >= delta (1 + tubeMargin), >= 0 */
+  float tubeMargin;          /**< m beyond delta: failsafe at |e| >= delta + tubeMargin, >= 0 */
   float arenaMin[3];         /**< m, arena box */
   float arenaMax[3];         /**< m */
   float mocapTimeoutS;       /**< s, > 0 */

@@ -1956,7 +1956,7 @@ class MAVLink(object):
         mission_id                : Mission this part belongs to (nonzero). (type:uint16_t)
         mocap_timeout_ms          : Failsafe when the last MoCap pose is older (> 0). [ms] (type:uint16_t)
         heartbeat_timeout_ms        : Failsafe when the last ground heartbeat is older (> 0). [ms] (type:uint16_t)
-        tube_margin_mm            : Failsafe when |e| exceeds delta plus this margin. [mm] (type:uint16_t)
+        tube_margin_mm            : Tube margin in mm (a length, not a fraction of delta): a drone in RUN lands when |e| reaches delta plus this margin. [mm] (type:uint16_t)
         battery_min_mv            : Refuse takeoff / land below this voltage. [mV] (type:uint16_t)
 
         """
@@ -1975,7 +1975,7 @@ class MAVLink(object):
         mission_id                : Mission this part belongs to (nonzero). (type:uint16_t)
         mocap_timeout_ms          : Failsafe when the last MoCap pose is older (> 0). [ms] (type:uint16_t)
         heartbeat_timeout_ms        : Failsafe when the last ground heartbeat is older (> 0). [ms] (type:uint16_t)
-        tube_margin_mm            : Failsafe when |e| exceeds delta plus this margin. [mm] (type:uint16_t)
+        tube_margin_mm            : Tube margin in mm (a length, not a fraction of delta): a drone in RUN lands when |e| reaches delta plus this margin. [mm] (type:uint16_t)
         battery_min_mv            : Refuse takeoff / land below this voltage. [mV] (type:uint16_t)
 
         """

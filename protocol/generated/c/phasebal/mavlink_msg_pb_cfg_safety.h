@@ -16,7 +16,7 @@ typedef struct __mavlink_pb_cfg_safety_t {
  uint16_t mission_id; /*<  Mission this part belongs to (nonzero).*/
  uint16_t mocap_timeout_ms; /*< [ms] Failsafe when the last MoCap pose is older (> 0).*/
  uint16_t heartbeat_timeout_ms; /*< [ms] Failsafe when the last ground heartbeat is older (> 0).*/
- uint16_t tube_margin_mm; /*< [mm] Failsafe when |e| exceeds delta plus this margin.*/
+ uint16_t tube_margin_mm; /*< [mm] Tube margin in mm (a length, not a fraction of delta): a drone in RUN lands when |e| reaches delta plus this margin.*/
  uint16_t battery_min_mv; /*< [mV] Refuse takeoff / land below this voltage.*/
 } mavlink_pb_cfg_safety_t;
 
@@ -82,7 +82,7 @@ typedef struct __mavlink_pb_cfg_safety_t {
  * @param mission_id  Mission this part belongs to (nonzero).
  * @param mocap_timeout_ms [ms] Failsafe when the last MoCap pose is older (> 0).
  * @param heartbeat_timeout_ms [ms] Failsafe when the last ground heartbeat is older (> 0).
- * @param tube_margin_mm [mm] Failsafe when |e| exceeds delta plus this margin.
+ * @param tube_margin_mm [mm] Tube margin in mm (a length, not a fraction of delta): a drone in RUN lands when |e| reaches delta plus this margin.
  * @param battery_min_mv [mV] Refuse takeoff / land below this voltage.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
@@ -141,7 +141,7 @@ static inline uint16_t mavlink_msg_pb_cfg_safety_pack(uint8_t system_id, uint8_t
  * @param mission_id  Mission this part belongs to (nonzero).
  * @param mocap_timeout_ms [ms] Failsafe when the last MoCap pose is older (> 0).
  * @param heartbeat_timeout_ms [ms] Failsafe when the last ground heartbeat is older (> 0).
- * @param tube_margin_mm [mm] Failsafe when |e| exceeds delta plus this margin.
+ * @param tube_margin_mm [mm] Tube margin in mm (a length, not a fraction of delta): a drone in RUN lands when |e| reaches delta plus this margin.
  * @param battery_min_mv [mV] Refuse takeoff / land below this voltage.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
@@ -203,7 +203,7 @@ static inline uint16_t mavlink_msg_pb_cfg_safety_pack_status(uint8_t system_id, 
  * @param mission_id  Mission this part belongs to (nonzero).
  * @param mocap_timeout_ms [ms] Failsafe when the last MoCap pose is older (> 0).
  * @param heartbeat_timeout_ms [ms] Failsafe when the last ground heartbeat is older (> 0).
- * @param tube_margin_mm [mm] Failsafe when |e| exceeds delta plus this margin.
+ * @param tube_margin_mm [mm] Tube margin in mm (a length, not a fraction of delta): a drone in RUN lands when |e| reaches delta plus this margin.
  * @param battery_min_mv [mV] Refuse takeoff / land below this voltage.
  * @return length of the message in bytes (excluding serial stream start sign)
  */
@@ -301,7 +301,7 @@ static inline uint16_t mavlink_msg_pb_cfg_safety_encode_status(uint8_t system_id
  * @param mission_id  Mission this part belongs to (nonzero).
  * @param mocap_timeout_ms [ms] Failsafe when the last MoCap pose is older (> 0).
  * @param heartbeat_timeout_ms [ms] Failsafe when the last ground heartbeat is older (> 0).
- * @param tube_margin_mm [mm] Failsafe when |e| exceeds delta plus this margin.
+ * @param tube_margin_mm [mm] Tube margin in mm (a length, not a fraction of delta): a drone in RUN lands when |e| reaches delta plus this margin.
  * @param battery_min_mv [mV] Refuse takeoff / land below this voltage.
  */
 #ifdef MAVLINK_USE_CONVENIENCE_FUNCTIONS
@@ -497,7 +497,7 @@ static inline uint16_t mavlink_msg_pb_cfg_safety_get_heartbeat_timeout_ms(const 
 /**
  * @brief Get field tube_margin_mm from pb_cfg_safety message
  *
- * @return [mm] Failsafe when |e| exceeds delta plus this margin.
+ * @return [mm] Tube margin in mm (a length, not a fraction of delta): a drone in RUN lands when |e| reaches delta plus this margin.
  */
 static inline uint16_t mavlink_msg_pb_cfg_safety_get_tube_margin_mm(const mavlink_message_t* msg)
 {
