@@ -160,11 +160,11 @@ def run_app_sim(mission: Mission, out_dir: Path, show_progress: bool = True) -> 
     """
     import numpy as np
 
-    from .flight.config import app_settings, flight_plan
-    from .swarm import run_app_mission
+    from .drone_config import flight_limits, maneuver_s
+    from .swarm import AppSettings, run_app_mission
 
-    settings = app_settings(mission)
-    run_s = flight_plan(mission).maneuver_s
+    settings = AppSettings(flight_limits(mission))
+    run_s = maneuver_s(mission)
     if show_progress:
         bar_columns = (TextColumn("flying"), BarColumn(), TextColumn("{task.percentage:>3.0f}%"))
         with Progress(*bar_columns, console=_err, transient=True) as bar:
@@ -185,20 +185,18 @@ def run_app_sim(mission: Mission, out_dir: Path, show_progress: bool = True) -> 
         raise TelemetryError(f"the swarm never reached RUN; ground events: {result.events[-6:]}")
     summary = write_report(Telemetry({k: v[in_run] for k, v in columns.items()}), mission, out_dir)
     summary["stack"] = "app"
-    summary["heading_mode"] = settings.heading_mode
+    summary["heading_mode"] = settings.limits.heading_mode
     summary["ground_events"] = [list(event) for event in result.events]
     write_summary(summary, out_dir)
     return summary
 
 
 def _run(mission_loader, out_dir: Path, stack: Stack = Stack.law, force: bool = False) -> None:
-    from .flight.config import FlightConfigError
+    from .drone_config import FlightConfigError, check_app_rate
 
     try:
         mission = mission_loader()
         if stack is Stack.app:
-            from .flight.config import check_app_rate
-
             check_app_rate(mission)
     except MissionError as exc:
         fail(f"{exc}")

@@ -2,7 +2,12 @@
 
 from __future__ import annotations
 
+import dataclasses
+
+from phasebal.drone_config import flight_limits
+from phasebal.mission import parse_mission
 from phasebal.missions import paper_mission
+from phasebal.protocol import FlightLimits
 from phasebal.swarm import AppSettings, P2PSettings, SimulatedWorld
 
 
@@ -17,14 +22,28 @@ ELLIPSE = _paper("ellipse")
 MISSIONS = {"circle": CIRCLE, "ellipse": ELLIPSE}
 
 
+def limits(mission: str = "circle", positioning: str = "mocap", **overrides) -> FlightLimits:
+    """A paper mission's flight limits (the schema's defaults) flying with ``positioning``.
+
+    ``overrides`` replace fields of the record, e.g. ``heading_mode="virtual"``.
+    """
+    text = paper_mission(mission).text
+    if positioning != "mocap":
+        text += f'\n[positioning]\nsystem = "{positioning}"\n'
+    return dataclasses.replace(flight_limits(parse_mission(text)), **overrides)
+
+
 def make_world(
-    mission: str = "circle", heading_mode: str = "yaw", loss: float = 0.0, seed: int = 1, **settings
+    mission: str = "circle", heading_mode: str = "yaw", loss: float = 0.0, seed: int = 1,
+    pads=None, positioning: str = "mocap", **overrides
 ) -> SimulatedWorld:
+    """A paper mission's world; ``overrides`` replace fields of its :class:`FlightLimits`."""
     m = MISSIONS[mission]
     return SimulatedWorld(
         m["law"],
         m["starts"],
-        settings=AppSettings(heading_mode=heading_mode, **settings),
+        settings=AppSettings(limits(mission, positioning, heading_mode=heading_mode,
+                                    **overrides), pads=pads),
         p2p=P2PSettings(loss=loss),
         seed=seed,
     )

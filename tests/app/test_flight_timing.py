@@ -39,7 +39,7 @@ def test_that_the_configured_takeoff_duration_is_flown(takeoff_s):
         assert took == pytest.approx(takeoff_s, abs=0.1)
         # The climb itself, not only the state change, takes the configured time.
         rows = [r for r in world.rows if r["agent"] == "cf1" and r["t"] >= t0]
-        half = next(r["t"] for r in rows if r["z"] >= 0.5 * world.settings.height) - t0
+        half = next(r["t"] for r in rows if r["z"] >= 0.5 * world.settings.limits.height) - t0
         assert half == pytest.approx(takeoff_s / 2.0, abs=0.25)
     finally:
         world.close()

@@ -6,8 +6,10 @@ import ctypes
 import math
 
 import pytest
+from app_flights import limits as mission_limits
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from phasebal.protocol.wire import GOTO_MIN_DURATION_S, LANDING_GRACE_S
 from phasebal.swarm.app_instance import library_path
 
 F = ctypes.c_float
@@ -328,8 +330,27 @@ def test_that_a_landing_that_never_reports_down_ends_after_its_bound_across_the_
     while m.fsm.state == LANDING:
         m.step(0.1, trajectoryFinished=False)
         assert m.t - t < 6000
-    # land_s 2.5 s + the 3 s grace, whatever the tick did meanwhile
-    assert 5400 <= m.t - t <= 5700 and m.fsm.state == IDLE
+    # land_s 2.5 s + the 3 s grace, whatever the tick did meanwhile: the bound the ground
+    # stations wait on (FlightLimits.landing_bound_s) is the app's
+    bound_ms = 1000 * (2.5 + LANDING_GRACE_S)
+    assert bound_ms - 100 <= m.t - t <= bound_ms + 200 and m.fsm.state == IDLE
+
+
+@pytest.mark.parametrize("start_x, speed", [(1.05, 0.5), (1.0 + 1e-4, 2.0), (2.5, 0.5),
+                                            (-2.0, 1.25)])
+def test_that_the_go_to_duration_is_the_one_the_ground_waits_on(lib, start_x, speed):
+    """The app's go-to lasts FlightLimits.goto_duration_s: distance / speed, at least 1 s."""
+    m = Machine(lib)
+    assert m.configure(limits(startX=start_x, gotoSpeed=speed)) == 0
+    assert m.command(CMD_TAKEOFF, z=0.0, flying=False) == (0, 0)
+    m.step()
+    m.step(0.2)
+    m.command(CMD_GO_TO_START)
+    out = m.step()  # the drone hovers at x = 1.0, y = 0.0
+    assert out.action == ACT_GOTO
+    expected = mission_limits(goto_speed=speed).goto_duration_s(abs(start_x - 1.0))
+    assert out.gotoDurationS == pytest.approx(expected, rel=1e-5)
+    assert expected >= GOTO_MIN_DURATION_S
 
 
 def test_that_no_landing_is_asked_of_a_drone_the_supervisor_stopped(lib):

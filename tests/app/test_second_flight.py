@@ -332,7 +332,9 @@ def test_that_a_second_mission_flies_normally_after(case):
         assert sum(refused) == case.hl_refusals, (case.id, refused)
 
         # Mission 2, a new mission id, on the same drones: every state of the first is gone.
-        world.settings = dataclasses.replace(world.settings, mission_id=2, run_limit_s=600.0)
+        world.settings = dataclasses.replace(
+            world.settings, mission_id=2,
+            limits=dataclasses.replace(world.settings.limits, run_limit_s=600.0))
         configure(world)
         take_off_to_hold(world)
         start(world)
@@ -362,7 +364,9 @@ def test_that_a_take_off_on_a_non_finite_estimate_is_refused_until_the_estimator
         first_mission(world, case)
         assert world.drones[2].log_get("stateEstimate.yaw") != world.drones[2].log_get(
             "stateEstimate.yaw")  # NaN: the Kalman filter keeps it
-        world.settings = dataclasses.replace(world.settings, mission_id=2, run_limit_s=600.0)
+        world.settings = dataclasses.replace(
+            world.settings, mission_id=2,
+            limits=dataclasses.replace(world.settings.limits, run_limit_s=600.0))
         configure(world)
         world.drones[2].console()
         world.command(Command.TAKEOFF, 2)

@@ -213,7 +213,7 @@ def test_that_the_judge_counts_what_breaks_the_mission_envelope():
         world.upload()
         d, cfg = world.drones[0], world.mission_config(0)
         v_max = cfg.law.speed * math.sqrt(1.0 + cfg.law.u_max**2)
-        z_ok = cfg.height
+        z_ok = cfg.limits.height
 
         def hover(vx=0.0, yaw_rate=0.0, z=z_ok):
             d.send_hover_setpoint(vx, 0.0, yaw_rate, z)
@@ -221,8 +221,8 @@ def test_that_the_judge_counts_what_breaks_the_mission_envelope():
         hover(vx=0.99 * v_max, yaw_rate=math.degrees(1.99 * cfg.law.u_max))
         assert d.bad_setpoints() == 0
         too_fast_turn = math.degrees(2.01 * cfg.law.u_max)
-        for bad in (dict(vx=math.nan), dict(vx=1.01 * v_max), dict(z=cfg.arena_max[2] + 0.1),
-                    dict(z=cfg.arena_min[2] - 0.1), dict(yaw_rate=too_fast_turn),
+        for bad in (dict(vx=math.nan), dict(vx=1.01 * v_max), dict(z=cfg.limits.arena_max[2] + 0.1),
+                    dict(z=cfg.limits.arena_min[2] - 0.1), dict(yaw_rate=too_fast_turn),
                     dict(yaw_rate=math.inf)):
             before = d.bad_setpoints()
             hover(**bad)
@@ -242,8 +242,8 @@ def test_that_the_judge_counts_what_breaks_the_mission_envelope():
             call()
         assert d.bad_hl_calls() == 0
         bad_calls = [lambda: d.hl_takeoff(math.nan, 2.0), lambda: d.hl_takeoff(z_ok, 0.0),
-                     lambda: d.hl_takeoff(cfg.arena_max[2] + 1.0, 2.0),
-                     lambda: d.hl_go_to(cfg.arena_max[0] + 1.0, 0.0, z_ok, 0.0, 2.0),
+                     lambda: d.hl_takeoff(cfg.limits.arena_max[2] + 1.0, 2.0),
+                     lambda: d.hl_go_to(cfg.limits.arena_max[0] + 1.0, 0.0, z_ok, 0.0, 2.0),
                      lambda: d.hl_go_to(0.0, 0.0, z_ok, math.nan, 2.0),
                      lambda: d.hl_go_to(0.0, 0.0, z_ok, 0.0, -1.0),
                      lambda: d.hl_land(0.0, math.inf)]

@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from app_flights import limits
 from phasebal.core import CurveSpec, LawConfig
 from phasebal.swarm import AppSettings, P2PSettings, SimulatedWorld, gap_error
 
@@ -25,7 +26,8 @@ def test_that_ten_drones_end_equally_spaced():
     angles = np.sort(rng.uniform(0, 2 * math.pi, n))
     starts = [(2.2 * math.cos(a), 2.2 * math.sin(a), a + math.pi / 2) for a in angles]
     world = SimulatedWorld(
-        law, starts, settings=AppSettings(heading_mode="virtual"), p2p=P2PSettings(loss=0.1), seed=3
+        law, starts, settings=AppSettings(limits(heading_mode="virtual")),
+        p2p=P2PSettings(loss=0.1), seed=3
     )
     try:
         result = world.fly(60.0)

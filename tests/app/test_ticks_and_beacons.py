@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import pytest
-from app_flights import MISSIONS, fly_to_run
+from app_flights import MISSIONS, fly_to_run, limits
 from phasebal import protocol
 from phasebal.analysis import gap_error
 from phasebal.protocol import Command
@@ -14,9 +14,9 @@ WRAP = 1 << 32
 BEACON_PORT = 5
 
 
-def sim_with_boot_ticks(boot_ticks, seed=1):
+def world_with_boot_ticks(boot_ticks, seed=1):
     m = MISSIONS["circle"]
-    return SimulatedWorld(m["law"], m["starts"], settings=AppSettings(heading_mode="yaw"),
+    return SimulatedWorld(m["law"], m["starts"], settings=AppSettings(limits(heading_mode="yaw")),
                           seed=seed, boot_ticks=boot_ticks)
 
 
@@ -26,8 +26,8 @@ def phases(world) -> list[float]:
 
 def test_that_a_mission_flies_through_the_tick_wrap_as_it_does_without_it():
     # Each drone's tick wraps 40 s, 41.5 s and 43 s into the simulation: in RUN.
-    wrapping = sim_with_boot_ticks([WRAP - 40_000, WRAP - 41_500, WRAP - 43_000])
-    plain = sim_with_boot_ticks([20_000, 31_000, 42_000])
+    wrapping = world_with_boot_ticks([WRAP - 40_000, WRAP - 41_500, WRAP - 43_000])
+    plain = world_with_boot_ticks([20_000, 31_000, 42_000])
     try:
         for world in (wrapping, plain):
             fly_to_run(world)
@@ -59,7 +59,8 @@ def beacon(sender: int, system_id: int, mission_id: int, phase: float = 1.0) -> 
 @pytest.fixture
 def drone1_silent():
     m = MISSIONS["circle"]
-    world = SimulatedWorld(m["law"], m["starts"], settings=AppSettings(heading_mode="yaw"), seed=1)
+    world = SimulatedWorld(m["law"], m["starts"], settings=AppSettings(limits(heading_mode="yaw")),
+                           seed=1)
     fly_to_run(world)
     world.beacons_enabled[1] = False
     world.advance(int(1000 * (m["law"].peer_timeout_s + 0.5)))

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 
+from app_flights import limits
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from phasebal.core import Curve, CurveSpec, LawConfig
@@ -36,7 +37,7 @@ def fly_near_edge(kind, mode, rate_hz, latency_ms, start_e, side, heading):
         c = curve.at(theta).contact
         r = start_e if j == 0 else 0.3
         starts.append((c[0] + r * math.cos(side), c[1] + r * math.sin(side), theta))
-    world = SimulatedWorld(law, starts, settings=AppSettings(heading_mode=mode),
+    world = SimulatedWorld(law, starts, settings=AppSettings(limits(heading_mode=mode)),
                            mocap=MocapSettings(latency_ms=latency_ms), seed=3)
     try:
         result = world.fly(RUN_S)

@@ -19,9 +19,9 @@ import numpy as np
 import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "app"))
-from app_flights import ELLIPSE, make_world
+from app_flights import ELLIPSE, limits, make_world
 from phasebal.cli import app
-from phasebal.flight.config import APP_PERIOD_MS, APP_PERIOD_TOLERANCE_MS, app_period_ms
+from phasebal.drone_config import APP_PERIOD_MS, APP_PERIOD_TOLERANCE_MS, app_period_ms
 from phasebal.sim import AgentStart, simulate
 from phasebal.swarm import AppSettings, P2PSettings, SimulatedWorld, gap_error
 from typer.testing import CliRunner
@@ -79,7 +79,7 @@ def _bare(law):
 
 
 def _app(law, mode):
-    world = SimulatedWorld(law, ELLIPSE["starts"], settings=AppSettings(heading_mode=mode),
+    world = SimulatedWorld(law, ELLIPSE["starts"], settings=AppSettings(limits(heading_mode=mode)),
                            p2p=P2PSettings(loss=0.0), seed=1)
     try:
         result = world.fly(RUN_S)

@@ -29,7 +29,7 @@ def test_that_the_grounds_setpoints_and_high_level_commands_are_rejected_in_run(
     world = make_world("circle", "virtual")
     try:
         fly_to_run(world)
-        height = world.settings.height
+        height = world.settings.limits.height
         # cflib's send_hover_setpoint every 20 ms for 1 s, commanding a descent to 0.2 m.
         for _ in range(50):
             world.drones[0].send_hover_setpoint(0.0, 0.0, 0.0, 0.2)

@@ -4,14 +4,11 @@ from __future__ import annotations
 
 import pytest
 from conftest import mission_text
-from phasebal.flight.config import (
-    FlightConfigError,
-    app_settings,
-    flight_plan,
-    mission_configs,
-)
+from phasebal.drone_config import FlightConfigError, flight_limits, mission_configs
+from phasebal.flight.config import flight_plan
 from phasebal.mission import MissionError, parse_mission
 from phasebal.protocol import config_parts
+from phasebal.swarm import AppSettings
 
 
 def _mission(**kw):
@@ -32,10 +29,11 @@ def test_that_flight_and_safety_keys_reach_the_wire_configuration():
     assert parts["PB_CFG_SAFETY"]["battery_min_mv"] == 3400
     assert parts["PB_CFG_SAFETY"]["arena_min_x"] == -3500
     assert parts["PB_CFG_START"]["start_x"] == pytest.approx(0.0)  # cf2 starts at (0, 1.2)
-    s = app_settings(m)
-    assert (s.height, s.heartbeat_timeout_s, s.tube_margin, s.battery_min_v,
+    s = flight_limits(m)
+    assert (s.height, s.heartbeat_timeout_s, s.tube_margin_m, s.battery_min_v,
             s.mocap_timeout_s) == (0.8, 0.5, 0.2, 3.4, 0.25)
     assert s.arena_min == (-3.5, -3.5, -0.5)
+    assert all(c.limits == s for c in cfgs) and flight_plan(m).limits == s
     assert flight_plan(m).heartbeat_period_s == pytest.approx(0.125)
 
 
@@ -49,7 +47,7 @@ def test_that_a_flight_needs_an_arena_but_the_simulation_derives_one():
     m = parse_mission(mission_text("circle_paper").split("[safety]")[0])
     with pytest.raises(FlightConfigError, match="arena"):
         mission_configs(m, 1)
-    assert app_settings(m).arena_min is None  # SimulatedWorld derives its arena
+    assert flight_limits(m).arena_min is None  # SimulatedWorld derives its arena
 
 
 def test_that_the_flight_timing_reaches_the_wire_and_the_simulation():
@@ -58,16 +56,14 @@ def test_that_the_flight_timing_reaches_the_wire_and_the_simulation():
     # The run limit: the 25 s maneuver plus the 5 s margin (a tenth of 25 s is less).
     assert timing == dict(takeoff_s=3.0, land_s=4.5, goto_speed=1.25, run_limit_s=30.0,
                           mission_id=5)
-    s = app_settings(m)
+    s = flight_limits(m)
     assert (s.takeoff_s, s.land_s, s.goto_speed, s.run_limit_s) == (3.0, 4.5, 1.25, 30.0)
-    plan = flight_plan(m)
-    assert (plan.takeoff_s, plan.land_s, plan.goto_speed) == (3.0, 4.5, 1.25)
 
 
 def test_that_the_run_limit_grows_with_long_maneuvers_and_is_bounded():
-    assert flight_plan(_mission(maneuver_s=200)).run_limit_s == pytest.approx(220.0)
+    assert flight_limits(_mission(maneuver_s=200)).run_limit_s == pytest.approx(220.0)
     long = _mission(maneuver_s=3400)
-    for build in (lambda: mission_configs(long, 1), lambda: app_settings(long)):
+    for build in (lambda: mission_configs(long, 1), lambda: flight_limits(long)):
         with pytest.raises(FlightConfigError, match="flight.maneuver_s"):
             build()
 
@@ -127,4 +123,33 @@ def test_that_sim_stack_app_takes_its_settings_from_the_same_keys(tmp_path, monk
     m = _mission(flight="height_m = 0.7", safety="heartbeat_timeout_s = 0.6")
     with pytest.raises(RuntimeError, match="stop here"):
         cli.run_app_sim(m, tmp_path, show_progress=False)
-    assert seen["settings"] == app_settings(m) and seen["run_s"] == 25
+    assert seen["settings"] == AppSettings(flight_limits(m)) and seen["run_s"] == 25
+
+
+def test_that_the_limits_have_no_defaults_of_their_own():
+    """The mission schema holds every default: the record, the codec and the world have none."""
+    import dataclasses
+
+    from phasebal.protocol import FlightLimits, MissionConfig
+
+    for record in (FlightLimits, MissionConfig):
+        defaulted = [f.name for f in dataclasses.fields(record)
+                     if f.default is not dataclasses.MISSING
+                     or f.default_factory is not dataclasses.MISSING]
+        assert not defaulted, f"{record.__name__} has defaults of its own: {defaulted}"
+    world_settings = {f.name for f in dataclasses.fields(AppSettings)}
+    assert world_settings == {"limits", "pads", "mission_id"}  # no limit outside the record
+
+
+def test_that_a_mission_without_limit_keys_gets_the_schema_defaults():
+    from phasebal.mission import LAW, SAFETY
+
+    m = parse_mission(mission_text("circle_paper").split("[safety]")[0])
+    s = flight_limits(m)
+    defaults = {k.name: k.default for k in SAFETY.keys}
+    assert (s.battery_min_v, s.tube_margin_m, s.mocap_timeout_s, s.heartbeat_timeout_s) == (
+        defaults["battery_min_v"], defaults["tube_margin_m"], defaults["mocap_timeout_s"],
+        defaults["heartbeat_timeout_s"])
+    assert s.heading_mode == next(k.default for k in LAW.keys if k.name == "heading_mode")
+    assert s.positioning == "mocap"
+    assert (s.std_max_m, s.health_timeout_s, s.min_base_stations) == (None, None, None)

@@ -106,18 +106,14 @@ def test_that_a_mission_config_becomes_six_parts_and_a_checked_commit():
         rate_hz=50.0,
         n_agents=4,
     )
-    cfg = protocol.MissionConfig(
-        mission_id=9,
-        law=with_effective_u_max(law),
-        agent_index=1,
-        height=1.0,
-        start=(1.5, 0.0, 1.5707964),
-        arena_min=(-2.0, -2.0, 0.0),
-        arena_max=(2.0, 2.0, 2.0),
-        takeoff_s=3.0,
-        land_s=4.0,
-        goto_speed=0.25,
-    )
+    limits = protocol.FlightLimits(
+        height=1.0, heading_mode="virtual", arena_min=(-2.0, -2.0, 0.0),
+        arena_max=(2.0, 2.0, 2.0), mocap_timeout_s=0.3, heartbeat_timeout_s=1.0,
+        tube_margin_m=0.1, battery_min_v=3.3, takeoff_s=3.0, land_s=4.0, goto_speed=0.25,
+        run_limit_s=600.0, positioning="mocap", ground_link="required", std_max_m=None,
+        health_timeout_s=None, min_base_stations=None)
+    cfg = protocol.MissionConfig(mission_id=9, law=with_effective_u_max(law), agent_index=1,
+                                 start=(1.5, 0.0, 1.5707964), limits=limits)
     frames = protocol.config_packets(cfg, protocol.Sender())
     names = [protocol.decode(f).name for f in frames]
     assert names == [*protocol.CONFIG_PARTS, "PB_CFG_COMMIT"]
@@ -126,6 +122,15 @@ def test_that_a_mission_config_becomes_six_parts_and_a_checked_commit():
     assert sent == pytest.approx(default_u_max(law), rel=1e-7)  # the default, resolved before
     with pytest.raises(protocol.WireError, match="u_max"):  # the codec does not guess it
         protocol.config_parts(replace(cfg, law=law))
+    for system, missing in (("lighthouse", "std_max_m"), ("loco", "health_timeout_s")):
+        given = dict(std_max_m=0.1, health_timeout_s=0.5, min_base_stations=2)
+        onboard = replace(limits, positioning=system, **{**given, missing: None})
+        with pytest.raises(protocol.WireError, match=missing):  # no value made up for it
+            protocol.config_parts(replace(cfg, limits=onboard))
+    # MoCap has no health timeout of its own: the pose-age timeout goes in its place.
+    positioning = dict(protocol.config_parts(cfg))["PB_CFG_POSITIONING"]
+    assert (positioning["health_timeout_ms"], positioning["std_max_mm"],
+            positioning["min_base_stations"]) == (300, 0, 0)
     timing = protocol.decode(frames[5])
     assert (timing["takeoff_s"], timing["land_s"], timing["goto_speed"]) == (3.0, 4.0, 0.25)
     assert protocol.decode(frames[-1])["config_crc"] == protocol.config_crc(

@@ -2,7 +2,7 @@
 
 Data flow, one module each:
 
-- :mod:`.config` - mission [flight]/[safety] -> wire ``MissionConfig`` (and the app sim);
+- :mod:`.config` - the flight plan: the drones' limits and the ground's own values;
 - :mod:`.preflight` - swarm (mission or crazyflies.yaml), MoCap, geometry, battery checks;
 - :mod:`.link` - one drone over cflib: connect (``Swarm``), version, params, upload, commands;
 - :mod:`.streams` - MoCap poses up (``send_extpose``), heartbeats;

@@ -19,11 +19,11 @@ import typer
 from rich.console import Console
 from rich.text import Text
 
+from ..drone_config import FlightConfigError
 from ..mission import Mission, MissionError, load_mission
 from ..mocap import MocapError, MocapSource, open_mocap
 from ..run_summary import print_run_summary
 from ..user_errors import claim_run_dir, fail
-from .config import FlightConfigError
 from .flash import FlashError, check_binary, emergency_stop, find_binary, flash, stale_sources
 from .preflight import DroneSpec, PreflightError, check_geometry, resolve_drones, resolve_mocap
 from .report import ReportError, failsafe_lines, make_report

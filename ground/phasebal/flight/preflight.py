@@ -109,11 +109,11 @@ def curve_points(mission: Mission, n: int = 720) -> np.ndarray:
 
 def check_geometry(mission: Mission, plan: FlightPlan) -> None:
     """Curve + tube, starts and height inside the arena; initial |e| < delta."""
-    if plan.arena_min is None or plan.arena_max is None:
+    if plan.limits.arena_min is None or plan.limits.arena_max is None:
         raise PreflightError(
             "the mission has no arena box: add [safety] arena_min = [x, y, z] and arena_max = "
             "[x, y, z] (m, world frame) around the space the drones may use")
-    lo, hi = plan.arena_min, plan.arena_max
+    lo, hi = plan.limits.arena_min, plan.limits.arena_max
     delta = mission.law.delta
     pts = curve_points(mission)
     box_lo = pts.min(axis=0) - delta
@@ -128,8 +128,8 @@ def check_geometry(mission: Mission, plan: FlightPlan) -> None:
         if not (lo[0] <= agent.x <= hi[0] and lo[1] <= agent.y <= hi[1]):
             raise PreflightError(f'agent "{agent.name}" starts at ({agent.x:g}, {agent.y:g}) m, '
                                  "outside the arena box: move it or enlarge the arena")
-    if not lo[2] < plan.height < hi[2]:
-        raise PreflightError(f"flight.height_m = {plan.height:g} m is outside the arena's z "
+    if not lo[2] < plan.limits.height < hi[2]:
+        raise PreflightError(f"flight.height_m = {plan.limits.height:g} m is outside the arena's z "
                              f"range {lo[2]:g}..{hi[2]:g} m")
     for agent, e in zip(mission.agents, mission.initial_e, strict=True):
         if not e < delta:
@@ -140,11 +140,11 @@ def check_geometry(mission: Mission, plan: FlightPlan) -> None:
 def check_battery(voltages: Mapping[str, float], plan: FlightPlan,
                   warnings: Mapping[str, float | None] | None = None) -> list[str]:
     """Refuse a drone below ``battery_min_v``; returns notes for those below their warning."""
-    low = {n: v for n, v in voltages.items() if not v >= plan.battery_min_v}
+    low = {n: v for n, v in voltages.items() if not v >= plan.limits.battery_min_v}
     if low:
         detail = ", ".join(f"{n} {v:.2f} V" for n, v in low.items())
         raise PreflightError(f"battery too low to take off: {detail} (safety.battery_min_v = "
-                             f"{plan.battery_min_v:g} V): charge or swap the batteries")
+                             f"{plan.limits.battery_min_v:g} V): charge or swap the batteries")
     notes = []
     for name, v in voltages.items():
         warn = (warnings or {}).get(name)
@@ -155,7 +155,7 @@ def check_battery(voltages: Mapping[str, float], plan: FlightPlan,
 
 def check_standing(positions: Mapping[str, tuple[float, float, float]], plan: FlightPlan) -> None:
     """Refuse a drone that stands outside the arena box (m)."""
-    lo, hi = plan.arena_min, plan.arena_max
+    lo, hi = plan.limits.arena_min, plan.limits.arena_max
     assert lo is not None and hi is not None
     out = [f"{n} at ({p[0]:.2f}, {p[1]:.2f}, {p[2]:.2f}) m" for n, p in positions.items()
            if not all(lo[k] <= p[k] <= hi[k] for k in range(3))]

@@ -23,7 +23,7 @@ is never abandoned: its heartbeats stop at once (so its own heartbeat
 failsafe lands it even if it still hears us), and it gets PB_CMD_LAND every
 :data:`LOST_LAND_PERIOD_S` for as long as the process lives; if its landing
 is not confirmed (link back and on the ground) within its heartbeat timeout
-plus its landing time plus :data:`LOST_STOP_GRACE_S`, it also gets the
+plus the longest its landing can last (``FlightLimits.landing_bound_s``), it also gets the
 supervisor's emergency stop, every second. Its MoCap body tells when it came
 down; when its link returns, the drone tells which failsafe it took. The
 metadata records each of these with the time it was measured.
@@ -36,6 +36,7 @@ reads.
 
 from __future__ import annotations
 
+import dataclasses
 import logging
 import math
 import platform
@@ -49,12 +50,19 @@ from typing import Any
 from rich.console import Console
 
 from ..analysis import gap_error, gaps_ahead
+from ..drone_config import (
+    goto_timeout_s,
+    landing_timeout_s,
+    mission_configs,
+    mission_id_for,
+    takeoff_timeout_s,
+)
 from ..mission import Mission
 from ..mocap import MissingBodyError, MocapError, MocapSource, MocapTimeoutError
 from ..mocap.streaming import airtime_budget
 from ..protocol import PROTOCOL_VERSION, Command, Result, State, state_name
 from ..protocol.generated import phasebal as _gen
-from .config import FlightPlan, flight_plan, mission_configs, mission_id_for
+from .config import FlightPlan, flight_plan
 from .link import (
     CONTROLLER_PID,
     ESTIMATOR_KALMAN,
@@ -92,9 +100,6 @@ LANDABLE = {State.TAKEOFF, State.HOVER, State.GOTO_START, State.HOLD, State.RUN}
 LINK_TIMEOUT_S = 1.0
 #: A lost drone gets PB_CMD_LAND this often (s).
 LOST_LAND_PERIOD_S = 0.5
-#: After its heartbeat timeout and its landing time, plus this (s), an unconfirmed lost
-#: drone also gets the emergency stop (the app declares a landing done 3 s after land_s).
-LOST_STOP_GRACE_S = 3.0
 #: MoCap height (m) below which a drone counts as on the ground.
 LANDED_Z_M = 0.05
 #: How long a take-off refused for "cannot fly" is retried (s): the supervisor's re-arm.
@@ -201,7 +206,7 @@ class Flight:
         self.budget: dict[str, Any] = {}
         self.firmware: dict[str, dict[str, str]] = {}
         #: Lighthouse / Loco: the drones position themselves, no MoCap, no poses streamed.
-        self.onboard = self.plan.onboard_positioning
+        self.onboard = self.plan.limits.onboard_positioning
         self.positioning: PositioningLog | None = None
         #: Drones lost in RUN with safety.ground_link = "optional": they fly on by themselves.
         self.flying_on: set[str] = set()
@@ -369,13 +374,15 @@ class Flight:
             self.heartbeat.drop(link.name)
             self.lost_info[link.name]["heartbeats_stopped_at_s"] = round(self.now(), 3)
         self.event(f"link lost: nothing received for {silent:.1f} s; heartbeats to it stopped "
-                   f"(its heartbeat failsafe fires after {self.plan.heartbeat_timeout_s:g} s), "
+                   f"(its heartbeat failsafe fires after "
+                   f"{self.plan.limits.heartbeat_timeout_s:g} s), "
                    f"LAND sent every {LOST_LAND_PERIOD_S:g} s until it is confirmed down",
                    link.name)
 
     def command_lost(self) -> None:
         """LAND (and, once overdue, the emergency stop) to every unconfirmed lost drone."""
-        stop_after = self.plan.heartbeat_timeout_s + self.plan.land_s + LOST_STOP_GRACE_S
+        limits = self.plan.limits
+        stop_after = limits.heartbeat_timeout_s + limits.landing_bound_s
         by_name = self.links.by_name() if self.links else {}
         with self._lost_lock:
             lost = [(name, info) for name, info in self.lost_info.items()
@@ -484,7 +491,7 @@ class Flight:
 
     def flies_on_alone(self, link: DroneLink) -> bool:
         """True if this drone flies on without the ground: optional link, in RUN's phase."""
-        return (self.plan.ground_link == "optional" and self.phase == "run"
+        return (self.plan.limits.ground_link == "optional" and self.phase == "run"
                 and self.drone_state(link) == State.RUN)
 
     def rejoined(self, link: DroneLink, info: dict[str, Any], code: int) -> None:
@@ -510,16 +517,16 @@ class Flight:
             names, self.flying_on = set(self.flying_on), set()
             for name in names:
                 info = self.lost_info[name]
-                info["stop_after_s"] = round(max(0.0, run_start + self.plan.run_limit_s
+                info["stop_after_s"] = round(max(0.0, run_start + self.plan.limits.run_limit_s
                                                  - info["lost_at_s"])
-                                             + self.plan.land_s + LOST_STOP_GRACE_S, 3)
+                                             + self.plan.limits.landing_bound_s, 3)
         for name in names:
             if self.heartbeat is not None:
                 self.heartbeat.drop(name)
                 self.lost_info[name]["heartbeats_stopped_at_s"] = round(self.now(), 3)
             self.event("still lost at the end of the maneuver: LAND sent every "
                        f"{LOST_LAND_PERIOD_S:g} s; it lands by itself at its run limit "
-                       f"({self.plan.run_limit_s:g} s in RUN) if it cannot hear us", name)
+                       f"({self.plan.limits.run_limit_s:g} s in RUN) if it cannot hear us", name)
 
     def wait_states(self, targets: set[State], timeout_s: float, what: str) -> None:
         """Wait until every live drone is in ``targets``; raise FlightInterrupted on failure."""
@@ -632,8 +639,8 @@ class Flight:
         configs = mission_configs(self.mission, self.mission_id)
         if self.onboard:
             self._phase("positioning")
-            self.event(f"positioning {plan.positioning}: each drone estimates its own position, "
-                       "no MoCap, no poses streamed")
+            self.event(f"positioning {plan.limits.positioning}: each drone estimates its own "
+                       "position, no MoCap, no poses streamed")
         else:
             self.open_mocap()
         self._phase("connect")
@@ -725,7 +732,7 @@ class Flight:
 
     def start_positioning_log(self) -> None:
         """The positioning log block of every drone (health and the estimator's uncertainty)."""
-        log = PositioningLog(self.link_list, self.plan.positioning, period_ms=100)
+        log = PositioningLog(self.link_list, self.plan.limits.positioning, period_ms=100)
         missing = {n: v for n, v in log.missing().items() if v}
         if missing and self.onboard:
             raise PreflightError(
@@ -756,7 +763,7 @@ class Flight:
             if not problems:
                 stds = ", ".join(f"{r.drone} {1000 * r.std_m:.0f} mm"
                                  for r in self.positioning.readings())
-                self.event(f"positioning ready ({self.plan.positioning}): std. dev. {stds}")
+                self.event(f"positioning ready ({self.plan.limits.positioning}): std. dev. {stds}")
                 return
             if time.monotonic() > deadline:
                 raise PreflightError(f"positioning not ready after {timeout_s:g} s:\n"
@@ -834,7 +841,7 @@ class Flight:
         plan = self.plan
         self._phase("takeoff")
         self.command_all(Command.TAKEOFF, {State.TAKEOFF, State.HOVER})
-        self.wait_states({State.HOVER}, plan.takeoff_s + 6.0, "take-off")
+        self.wait_states({State.HOVER}, takeoff_timeout_s(plan.limits), "take-off")
         self._phase("goto_start")
         self.command_all(Command.GO_TO_START, {State.GOTO_START, State.HOLD})
         farthest = 0.0
@@ -844,7 +851,7 @@ class Flight:
                 farthest = max(farthest, math.dist((pose["stateEstimate.x"],
                                                      pose["stateEstimate.y"]),
                                                     (agent.x, agent.y)))
-        self.wait_states({State.HOLD}, farthest / plan.goto_speed + 8.0, "go-to-start")
+        self.wait_states({State.HOLD}, goto_timeout_s(plan.limits, farthest), "go-to-start")
         self._phase("run")
         self.command_all(Command.START, {State.RUN})
         start = time.monotonic()
@@ -881,7 +888,7 @@ class Flight:
         self.event(ended)
         self._phase("land")
         self.command_all(Command.LAND, {State.LANDING, State.IDLE})
-        self.wait_states({State.IDLE}, plan.land_s + 8.0, "landing")
+        self.wait_states({State.IDLE}, landing_timeout_s(plan.limits), "landing")
         self._phase("landed")
         self.await_lost()  # a drone that flew on alone: what it did, once its link is back
         return "completed", ended
@@ -910,7 +917,7 @@ class Flight:
                     link.set_param("phasebal.abort", 1, timeout=1.0)
                 except LinkError as err:
                     self.event(f"could not command a landing: {err}", link.name)
-        deadline = time.monotonic() + self.plan.land_s + 8.0
+        deadline = time.monotonic() + landing_timeout_s(self.plan.limits)
         while time.monotonic() < deadline:
             self.check_failures()
             flying = [link for link in self.link_list if link.name not in self.lost
@@ -948,7 +955,8 @@ class Flight:
         """
         if not self.lost:
             return
-        stop_after = self.plan.heartbeat_timeout_s + self.plan.land_s + LOST_STOP_GRACE_S
+        limits = self.plan.limits
+        stop_after = limits.heartbeat_timeout_s + limits.landing_bound_s
         grace = stop_after + 3.0  # the emergency stop goes out before we give up waiting
         for info in self.lost_info.values():
             if info.get("stop_after_s") is not None:  # flew on alone: its run limit first
@@ -1076,9 +1084,13 @@ class Flight:
             },
             "drones": [{"name": d.name, "uri": d.uri, "body": d.body} for d in self.drones],
             "mocap": self.mocap_spec,
-            "positioning": {"system": self.plan.positioning, "ground_link": self.plan.ground_link,
-                            "std_max_m": self.plan.std_max_m if self.onboard else None},
-            "plan": {k: getattr(self.plan, k) for k in self.plan.__dataclass_fields__},
+            "positioning": {"system": self.plan.limits.positioning,
+                            "ground_link": self.plan.limits.ground_link,
+                            "std_max_m": self.plan.limits.std_max_m if self.onboard else None},
+            # One flat table: the drones' limits, then the ground's own values.
+            "plan": {**dataclasses.asdict(self.plan.limits),
+                     **{k: getattr(self.plan, k) for k in self.plan.__dataclass_fields__
+                        if k != "limits"}},
             "config_crc": self.crcs,
             "timings_s": dict(self.timings),
             "events": list(self.events),

@@ -421,60 +421,111 @@ def check_hello_reply(packet: Packet) -> None:
 # ---- mission configuration -------------------------------------------------
 
 
+#: The app's go-to-start lasts distance / goto_speed, and at least this long (s)
+#: (mission_fsm.c GOTO_MIN_DURATION_S).
+GOTO_MIN_DURATION_S = 1.0
+#: A landing not finished this long after land_s is declared complete: the app is
+#: IDLE by then at the latest (s) (mission_fsm.c LANDING_GRACE_S).
+LANDING_GRACE_S = 3.0
+
+
+@dataclass(frozen=True)
+class FlightLimits:
+    """The flight and safety limits of a mission, as every drone gets them; no defaults.
+
+    One record for the wire codec (:class:`MissionConfig`), the app-in-the-loop
+    world (``swarm.AppSettings``) and the ground station (``flight.FlightPlan``):
+    the mission schema holds the defaults, ``phasebal.drone_config.flight_limits``
+    maps a mission to this record. Units (the wire rounds to mm, ms and mV):
+
+    - ``height`` (m): flight height of take-off, go-to-start and the maneuver;
+    - ``heading_mode``: a :data:`HeadingMode` name, any case ("yaw", "virtual");
+    - ``arena_min`` / ``arena_max`` (m, world frame): the box every drone stays in;
+      ``None`` when the mission gives none (a flight refuses, a simulation derives one);
+    - ``mocap_timeout_s``, ``heartbeat_timeout_s`` (s);
+    - ``tube_margin_m`` (m, a length, not a fraction of delta): in RUN a drone
+      lands when its tube error reaches delta + tube_margin_m;
+    - ``battery_min_v`` (V);
+    - ``takeoff_s``, ``land_s`` (s, :data:`HL_DURATION_RANGE_S`): the high-level
+      take-off and landing durations; ``goto_speed`` (m/s, :data:`GOTO_SPEED_RANGE`)
+      the go-to-start speed; ``run_limit_s`` (s, :data:`RUN_LIMIT_RANGE_S`) the
+      longest time in RUN, after which the drone lands by itself (PB_CFG_TIMING);
+    - ``positioning`` ("mocap", "lighthouse", "loco"), ``ground_link``
+      ("required", "optional"), and for the onboard systems ``std_max_m`` (m),
+      ``health_timeout_s`` (s) and, for Lighthouse, ``min_base_stations``: ``None``
+      where the system has no use for them (PB_CFG_POSITIONING).
+    """
+
+    height: float
+    heading_mode: str
+    arena_min: tuple[float, float, float] | None
+    arena_max: tuple[float, float, float] | None
+    mocap_timeout_s: float
+    heartbeat_timeout_s: float
+    tube_margin_m: float
+    battery_min_v: float
+    takeoff_s: float
+    land_s: float
+    goto_speed: float
+    run_limit_s: float
+    positioning: str
+    ground_link: str
+    std_max_m: float | None
+    health_timeout_s: float | None
+    min_base_stations: int | None
+
+    @property
+    def onboard_positioning(self) -> bool:
+        """True for Lighthouse and Loco: the drones position themselves, no poses stream."""
+        return self.positioning != "mocap"
+
+    def goto_duration_s(self, distance_m: float) -> float:
+        """How long the app's go-to-start over ``distance_m`` (m) lasts (s)."""
+        return max(GOTO_MIN_DURATION_S, distance_m / self.goto_speed)
+
+    @property
+    def landing_bound_s(self) -> float:
+        """The longest an app landing lasts (s): land_s plus the app's grace."""
+        return self.land_s + LANDING_GRACE_S
+
+
 @dataclass(frozen=True)
 class MissionConfig:
-    """What one drone needs for a mission: the law plus its app fields.
+    """What one drone needs for a mission: the law, its place in the swarm and the limits.
 
     ``law.u_max`` is the turn-rate limit in effect (rad/s), never ``None``: the
     mapping from a mission resolves the default (:func:`phasebal.core.with_effective_u_max`),
-    so the codec encodes what it is given and needs no law library.
-    Arena box (m, world frame), timeouts (s), tube margin (m) and battery
-    threshold (V) are rounded to mm, ms and mV on the wire. ``takeoff_s`` and
-    ``land_s`` (s, 0.5..10) are the high-level take-off and landing durations,
-    ``goto_speed`` (m/s, 0.1..2.0) the go-to-start speed, ``run_limit_s`` (s,
-    1..3600) the longest time in RUN, after which the drone lands by itself
-    (PB_CFG_TIMING). ``positioning`` ("mocap", "lighthouse", "loco"),
-    ``ground_link`` ("required", "optional"), ``std_max_m`` (m, rounded to mm),
-    ``health_timeout_s`` (s, to ms) and ``min_base_stations`` are the
-    positioning part (PB_CFG_POSITIONING); with MoCap the std. dev. bound and
-    the base stations are sent as 0.
+    so the codec encodes what it is given and needs no law library. ``start`` is
+    x (m), y (m), heading (rad); ``limits`` must hold the arena box.
     """
 
     mission_id: int
     law: LawConfig
     agent_index: int
-    height: float
-    start: tuple[float, float, float]  # x (m), y (m), heading (rad)
-    arena_min: tuple[float, float, float]
-    arena_max: tuple[float, float, float]
-    heading_mode: str = "virtual"  # a HeadingMode name, any case
-    mocap_timeout_s: float = 0.3
-    heartbeat_timeout_s: float = 1.0
-    tube_margin: float = 0.1
-    battery_min_v: float = 3.5
-    takeoff_s: float = 2.0
-    land_s: float = 2.5
-    goto_speed: float = 0.5
-    run_limit_s: float = 600.0
-    positioning: str = "mocap"  # "mocap", "lighthouse" or "loco"
-    ground_link: str = "required"  # "required" or "optional"
-    std_max_m: float = 0.1
-    health_timeout_s: float = 0.5
-    min_base_stations: int = 2
+    start: tuple[float, float, float]
+    limits: FlightLimits
 
 
 def config_parts(cfg: MissionConfig) -> list[tuple[str, dict[str, Any]]]:
     """The seven configuration messages of ``cfg`` (name, fields), in part order."""
-    law, curve = cfg.law, cfg.law.curve
-    if cfg.heading_mode.upper() not in HeadingMode.__members__:
-        raise WireError(Reason.RANGE, "heading_mode", f"{cfg.heading_mode!r} is not one of "
+    law, curve, lim = cfg.law, cfg.law.curve, cfg.limits
+    if lim.heading_mode.upper() not in HeadingMode.__members__:
+        raise WireError(Reason.RANGE, "heading_mode", f"{lim.heading_mode!r} is not one of "
                         f"{', '.join(m.lower() for m in HeadingMode.__members__)}")
+    if lim.arena_min is None or lim.arena_max is None:
+        raise WireError(Reason.RANGE, "arena_min", "a drone's configuration needs the arena box")
+    onboard = lim.onboard_positioning
+    lighthouse = lim.positioning == "lighthouse"
+    needed = (("std_max_m", onboard), ("health_timeout_s", onboard),
+              ("min_base_stations", lighthouse))
+    for name, needs in needed:
+        if needs and getattr(lim, name) is None:
+            raise WireError(Reason.RANGE, name, f"positioning {lim.positioning!r} needs {name}")
     if law.u_max is None:
         raise WireError(Reason.NOT_FINITE, "u_max", "the configuration must carry the turn-rate "
                         "limit in effect: resolve the default with core.with_effective_u_max")
     mm = lambda x: int(round(x * 1000.0))  # noqa: E731
     mid = cfg.mission_id
-    onboard = cfg.positioning != "mocap"
     return [
         (
             "PB_CFG_CURVE",
@@ -495,7 +546,7 @@ def config_parts(cfg: MissionConfig) -> list[tuple[str, dict[str, Any]]]:
         (
             "PB_CFG_FLIGHT",
             dict(
-                height=cfg.height,
+                height=lim.height,
                 rate_hz=law.rate_hz,
                 peer_timeout_s=law.peer_timeout_s,
                 mission_id=mid,
@@ -504,24 +555,24 @@ def config_parts(cfg: MissionConfig) -> list[tuple[str, dict[str, Any]]]:
                 n_agents=law.n_agents,
                 agent_index=cfg.agent_index,
                 harmonics=HARMONICS_SPLAY if law.harmonics == "splay" else int(law.harmonics),
-                heading_mode=int(HeadingMode[cfg.heading_mode.upper()]),
+                heading_mode=int(HeadingMode[lim.heading_mode.upper()]),
                 sampled_correction=1 if law.sampled_correction else 0,
             ),
         ),
         (
             "PB_CFG_SAFETY",
             dict(
-                arena_min_x=mm(cfg.arena_min[0]),
-                arena_min_y=mm(cfg.arena_min[1]),
-                arena_min_z=mm(cfg.arena_min[2]),
-                arena_max_x=mm(cfg.arena_max[0]),
-                arena_max_y=mm(cfg.arena_max[1]),
-                arena_max_z=mm(cfg.arena_max[2]),
+                arena_min_x=mm(lim.arena_min[0]),
+                arena_min_y=mm(lim.arena_min[1]),
+                arena_min_z=mm(lim.arena_min[2]),
+                arena_max_x=mm(lim.arena_max[0]),
+                arena_max_y=mm(lim.arena_max[1]),
+                arena_max_z=mm(lim.arena_max[2]),
                 mission_id=mid,
-                mocap_timeout_ms=mm(cfg.mocap_timeout_s),
-                heartbeat_timeout_ms=mm(cfg.heartbeat_timeout_s),
-                tube_margin_mm=mm(cfg.tube_margin),
-                battery_min_mv=mm(cfg.battery_min_v),
+                mocap_timeout_ms=mm(lim.mocap_timeout_s),
+                heartbeat_timeout_ms=mm(lim.heartbeat_timeout_s),
+                tube_margin_mm=mm(lim.tube_margin_m),
+                battery_min_mv=mm(lim.battery_min_v),
             ),
         ),
         (
@@ -536,22 +587,25 @@ def config_parts(cfg: MissionConfig) -> list[tuple[str, dict[str, Any]]]:
         (
             "PB_CFG_TIMING",
             dict(
-                takeoff_s=cfg.takeoff_s,
-                land_s=cfg.land_s,
-                goto_speed=cfg.goto_speed,
-                run_limit_s=cfg.run_limit_s,
+                takeoff_s=lim.takeoff_s,
+                land_s=lim.land_s,
+                goto_speed=lim.goto_speed,
+                run_limit_s=lim.run_limit_s,
                 mission_id=mid,
             ),
         ),
         (
             "PB_CFG_POSITIONING",
             dict(
-                std_max_mm=mm(cfg.std_max_m) if onboard else 0,
-                health_timeout_ms=mm(cfg.health_timeout_s),
+                # A system without a std. dev. bound or base stations is sent 0; MoCap's
+                # health timeout is its pose-age timeout (the app uses that one).
+                std_max_mm=mm(lim.std_max_m) if onboard and lim.std_max_m is not None else 0,
+                health_timeout_ms=mm(lim.health_timeout_s if lim.health_timeout_s is not None
+                                     else lim.mocap_timeout_s),
                 mission_id=mid,
-                system=int(Positioning[cfg.positioning.upper()]),
-                ground_link=int(GroundLink[cfg.ground_link.upper()]),
-                min_base_stations=cfg.min_base_stations if cfg.positioning == "lighthouse" else 0,
+                system=int(Positioning[lim.positioning.upper()]),
+                ground_link=int(GroundLink[lim.ground_link.upper()]),
+                min_base_stations=(lim.min_base_stations or 0) if lighthouse else 0,
             ),
         ),
     ]

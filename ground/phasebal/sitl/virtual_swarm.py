@@ -38,6 +38,7 @@ from collections.abc import Callable
 from typing import Any
 
 from ..core import MAX_AGENTS
+from ..drone_config import flight_limits
 from ..mocap import BodyPose, Frame, SimulatedMocap
 from ..swarm import (
     MOCAP_EXTERNAL,
@@ -109,13 +110,13 @@ class VirtualSwarm:
         law, starts, names = swarm_layout(mission, count)
         if seed is None:
             seed = int(getattr(getattr(mission, "sim", None), "seed", 0) or 0)
-        values = getattr(mission, "values", {}) or {}
-        system = values.get("positioning", {}).get("system", "mocap")
         if settings is None:
-            settings = AppSettings(heading_mode=values.get("law", {}).get("heading_mode", "yaw"),
-                                   positioning=system)
+            # The mission's limits; the room is the world's own, around the curve and the
+            # pads (the ground station uploads the mission's arena to the drones).
+            settings = AppSettings(dataclasses.replace(flight_limits(mission), arena_min=None,
+                                                       arena_max=None))
         if positioning is None:
-            positioning = PositioningSettings(settings.positioning)
+            positioning = PositioningSettings(settings.limits.positioning)
         self.mocap_mode = mocap
         self.world = SimulatedWorld(law, starts, names=names, settings=settings,
                                     mocap=mocap_settings, p2p=p2p, model=model, seed=seed,

@@ -27,6 +27,7 @@ one thread running at a time.
 from __future__ import annotations
 
 import csv
+import dataclasses
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -37,7 +38,17 @@ import numpy as np
 
 from .. import analysis
 from ..core import Law, LawConfig, with_effective_u_max
-from ..protocol import Command, MissionConfig, Sender, State, config_packets, decode, state_name
+from ..drone_config import flight_limits, goto_timeout_s, landing_timeout_s, takeoff_timeout_s
+from ..protocol import (
+    Command,
+    FlightLimits,
+    MissionConfig,
+    Sender,
+    State,
+    config_packets,
+    decode,
+    state_name,
+)
 from ..protocol.wire import WireError
 from .app_instance import AppInstance, ResponseModel
 from .positioning import DronePositioning, PositioningSettings, default_room
@@ -57,39 +68,18 @@ TICK_WRAP = 1 << 32
 
 @dataclass(frozen=True)
 class AppSettings:
-    """What a mission adds for the app (mission keys are mapped here by the CLI).
+    """What the simulated world adds to the law: the mission's limits, the pads, the id.
 
-    ``heading_mode``: "yaw" (body-frame vx = v, yaw rate = u) or "virtual"
-    (onboard heading, world-frame velocity). ``arena_min``/``arena_max`` (m):
-    ``None`` takes the curve's box grown by delta + 1 m, including the pads.
-    ``pads``: takeoff positions (m); ``None`` puts them on a row 1 m below
-    the arena's curve box. Timeouts in s, ``tube_margin`` in m beyond delta,
-    battery in V. ``takeoff_s``, ``land_s`` (s) and ``goto_speed`` (m/s) are the
-    high-level commander timing the app flies, ``run_limit_s`` (s) the longest
-    time in RUN before the drone lands by itself (PB_CFG_TIMING).
-    ``positioning`` ("mocap", "lighthouse", "loco"), ``ground_link``
-    ("required", "optional"), ``std_max_m`` (m), ``health_timeout_s`` (s) and
-    ``min_base_stations`` are the mission's positioning part (PB_CFG_POSITIONING).
+    ``limits`` are the mission's flight and safety limits, as every drone gets
+    them (:func:`phasebal.drone_config.flight_limits`, the schema's defaults
+    included); with no arena box the world takes the curve's box grown by
+    delta + 1 m, including the pads. ``pads``: takeoff positions (m); ``None``
+    puts them on a row 1 m below the arena's curve box. ``mission_id``: the id
+    the simulated ground station uploads.
     """
 
-    height: float = 0.6
-    heading_mode: str = "yaw"
-    arena_min: tuple[float, float, float] | None = None
-    arena_max: tuple[float, float, float] | None = None
+    limits: FlightLimits
     pads: Sequence[tuple[float, float]] | None = None
-    mocap_timeout_s: float = 0.3
-    heartbeat_timeout_s: float = 1.0
-    tube_margin: float = 0.1
-    battery_min_v: float = 3.3
-    takeoff_s: float = 2.0
-    land_s: float = 2.5
-    goto_speed: float = 0.5
-    run_limit_s: float = 600.0
-    positioning: str = "mocap"
-    ground_link: str = "required"
-    std_max_m: float = 0.1
-    health_timeout_s: float = 0.5
-    min_base_stations: int = 2
     mission_id: int = 1
 
 
@@ -201,8 +191,8 @@ class SimulatedWorld:
         self,
         law: LawConfig,
         starts: Sequence[tuple[float, float, float]],
+        settings: AppSettings,
         names: Sequence[str] | None = None,
-        settings: AppSettings | None = None,
         mocap: MocapSettings | None = None,
         p2p: P2PSettings | None = None,
         model: ResponseModel | None = None,
@@ -228,7 +218,7 @@ class SimulatedWorld:
             raise ValueError(f"{self.n} starts given but the law is configured for {law.n_agents}")
         self.starts = [(float(x), float(y), float(heading)) for x, y, heading in starts]
         self.names = list(names) if names else [f"cf{k + 1}" for k in range(self.n)]
-        self.settings = settings or AppSettings()
+        self.settings = settings
         self.mocap = mocap or MocapSettings()
         self.p2p = p2p or P2PSettings()
         self.model = model or ResponseModel()
@@ -236,9 +226,9 @@ class SimulatedWorld:
         self._law = Law(law)
         s = self.settings
         self.pads = list(s.pads) if s.pads else _default_pads(law, self.n)
-        amin, amax = _default_arena(law, self.pads, self.starts, s.height)
-        self.arena_min = s.arena_min or amin
-        self.arena_max = s.arena_max or amax
+        amin, amax = _default_arena(law, self.pads, self.starts, s.limits.height)
+        self.arena_min = s.limits.arena_min or amin
+        self.arena_max = s.limits.arena_max or amax
         self.t_ms = 0
         self.drones: list[AppInstance] = []
         if boot_ticks is not None and len(boot_ticks) != self.n:
@@ -253,10 +243,10 @@ class SimulatedWorld:
             self.drones.append(d)
         self.boot = [d.tick for d in self.drones]
         if positioning is None:
-            positioning = PositioningSettings(self.settings.positioning)
-        elif positioning.system != self.settings.positioning:
+            positioning = PositioningSettings(self.settings.limits.positioning)
+        elif positioning.system != self.settings.limits.positioning:
             raise ValueError(f"the room is {positioning.system!r} but the drones are configured "
-                             f"for {self.settings.positioning!r} (AppSettings.positioning)")
+                             f"for {self.settings.limits.positioning!r} (FlightLimits.positioning)")
         self.positioning = positioning
         if self.positioning.onboard and not (self.positioning.base_stations
                                              or self.positioning.anchors):
@@ -294,29 +284,11 @@ class SimulatedWorld:
     def mission_config(self, k: int) -> MissionConfig:
         """The wire configuration of agent k."""
         s = self.settings
-        return MissionConfig(
-            mission_id=s.mission_id,
-            law=with_effective_u_max(self.law),
-            agent_index=k,
-            height=s.height,
-            start=self.starts[k],
-            arena_min=tuple(self.arena_min),
-            arena_max=tuple(self.arena_max),
-            heading_mode=s.heading_mode,
-            mocap_timeout_s=s.mocap_timeout_s,
-            heartbeat_timeout_s=s.heartbeat_timeout_s,
-            tube_margin=s.tube_margin,
-            battery_min_v=s.battery_min_v,
-            takeoff_s=s.takeoff_s,
-            land_s=s.land_s,
-            goto_speed=s.goto_speed,
-            run_limit_s=s.run_limit_s,
-            positioning=s.positioning,
-            ground_link=s.ground_link,
-            std_max_m=s.std_max_m,
-            health_timeout_s=s.health_timeout_s,
-            min_base_stations=s.min_base_stations,
-        )
+        # The world's arena: the mission's, or the one derived around curve and pads.
+        limits = dataclasses.replace(s.limits, arena_min=tuple(self.arena_min),
+                                     arena_max=tuple(self.arena_max))
+        return MissionConfig(mission_id=s.mission_id, law=with_effective_u_max(self.law),
+                             agent_index=k, start=self.starts[k], limits=limits)
 
     def send(self, k: int, frame: bytes) -> None:
         """Ground -> drone k, one app-channel frame."""
@@ -326,11 +298,11 @@ class SimulatedWorld:
         """Upload the configuration (six parts and the commit) to one drone or all."""
         for j in range(self.n) if k is None else [k]:
             config = self.mission_config(j)
-            u_max = config.law.u_max
-            assert u_max is not None  # mission_config sends the effective u_max
+            u_max, lo, hi = config.law.u_max, config.limits.arena_min, config.limits.arena_max
+            # mission_config sends the effective u_max and the world's arena
+            assert u_max is not None and lo is not None and hi is not None
             # Test instrumentation: the drone's judge of setpoints and HL calls gets the mission.
-            self.drones[j].judge_mission(config.law.speed, u_max, config.arena_min,
-                                         config.arena_max)
+            self.drones[j].judge_mission(config.law.speed, u_max, lo, hi)
             for frame in config_packets(config, self.ground[j]):
                 self.send(j, frame)
                 self.advance(2)
@@ -538,11 +510,10 @@ class SimulatedWorld:
         if not self.wait_positioning(5.0):
             raise RuntimeError(f"the drones' positioning is not ready: {self.positions()}")
         self.command(Command.TAKEOFF)
-        self.wait_for(lambda st: all(x == "HOVER" for x in st), max(8.0, s.takeoff_s + 6.0))
+        self.wait_for(lambda st: all(x == "HOVER" for x in st), takeoff_timeout_s(s.limits))
         self.command(Command.GO_TO_START)
         farthest = max(math.dist(self.pads[k], self.starts[k][:2]) for k in range(self.n))
-        goto_timeout = max(20.0, farthest / s.goto_speed + 8.0)
-        self.wait_for(lambda st: all(x == "HOLD" for x in st), goto_timeout)
+        self.wait_for(lambda st: all(x == "HOLD" for x in st), goto_timeout_s(s.limits, farthest))
         self.command(Command.START)
         t0 = self.t_ms / 1000.0
         total = int(run_s * 1000)
@@ -556,7 +527,7 @@ class SimulatedWorld:
                 progress(done, total)
         t1 = self.t_ms / 1000.0
         self.command(Command.LAND)
-        self.wait_for(lambda st: all(x == "IDLE" for x in st), max(8.0, s.land_s + 6.0))
+        self.wait_for(lambda st: all(x == "IDLE" for x in st), landing_timeout_s(s.limits))
         self.advance(200)
         return AppResult(
             self.names,
@@ -584,8 +555,11 @@ def run_app_mission(
     ``agents`` (name, x, y, theta rad); ``mission.sim.duration_s`` and
     ``mission.sim.seed`` are used when present (``run_s`` / ``seed`` override).
     ``run_s`` is the time the law runs (after takeoff and go-to-start).
+    ``settings`` default to the mission's limits (a :class:`~phasebal.mission.Mission`).
     Writes ``telemetry.csv`` into ``out_dir`` if given.
     """
+    if settings is None:
+        settings = AppSettings(flight_limits(mission))
     sim_settings = getattr(mission, "sim", None)
     if run_s is None:
         run_s = float(getattr(sim_settings, "duration_s", 40.0))
