@@ -162,6 +162,15 @@
       <entry value="0" name="PB_HEADING_MODE_YAW"><description>Body-frame velocity plus yaw rate (PID controller).</description></entry>
       <entry value="1" name="PB_HEADING_MODE_VIRTUAL"><description>Virtual heading integrated onboard, world-frame velocity.</description></entry>
     </enum>
+    <enum name="PB_CFG_RANGE">
+      <description>The ranges a configuration is checked against, in whole units (ms, mm/s, s): the one definition that pb_wire.h, the Python codec and the mission loader take theirs from.</description>
+      <entry value="500" name="PB_CFG_RANGE_HL_DURATION_MIN_MS"><description>PB_CFG_TIMING takeoff_s and land_s: shortest high-level take-off or landing, in ms.</description></entry>
+      <entry value="10000" name="PB_CFG_RANGE_HL_DURATION_MAX_MS"><description>PB_CFG_TIMING takeoff_s and land_s: longest high-level take-off or landing, in ms.</description></entry>
+      <entry value="100" name="PB_CFG_RANGE_GOTO_SPEED_MIN_MM_S"><description>PB_CFG_TIMING goto_speed: slowest go-to-start, in mm/s.</description></entry>
+      <entry value="2000" name="PB_CFG_RANGE_GOTO_SPEED_MAX_MM_S"><description>PB_CFG_TIMING goto_speed: fastest go-to-start, in mm/s.</description></entry>
+      <entry value="1" name="PB_CFG_RANGE_RUN_LIMIT_MIN_S"><description>PB_CFG_TIMING run_limit_s: shortest limit on the time in RUN, in s.</description></entry>
+      <entry value="3600" name="PB_CFG_RANGE_RUN_LIMIT_MAX_S"><description>PB_CFG_TIMING run_limit_s: longest limit on the time in RUN, in s.</description></entry>
+    </enum>
   </enums>
   <messages>
     <message id="0" name="PB_HELLO">
@@ -263,10 +272,10 @@
     </message>
     <message id="17" name="PB_CFG_TIMING">
       <description>Mission configuration part 6/7 (since v2; run_limit_s since v3): high-level commander durations and speed, and the longest time in RUN.</description>
-      <field type="float" name="takeoff_s" units="s">Take-off duration, 0.5..10.</field>
-      <field type="float" name="land_s" units="s">Landing duration, 0.5..10.</field>
-      <field type="float" name="goto_speed" units="m/s">Go-to-start speed, 0.1..2.0 (duration = distance / speed, at least 1 s).</field>
-      <field type="float" name="run_limit_s" units="s">Longest time in RUN, 1..3600: the drone lands by itself after it (failsafe RUN_TIME).</field>
+      <field type="float" name="takeoff_s" units="s">Take-off duration, in the PB_CFG_RANGE_HL_DURATION range.</field>
+      <field type="float" name="land_s" units="s">Landing duration, in the PB_CFG_RANGE_HL_DURATION range.</field>
+      <field type="float" name="goto_speed" units="m/s">Go-to-start speed, in the PB_CFG_RANGE_GOTO_SPEED range (duration = distance / speed, at least 1 s).</field>
+      <field type="float" name="run_limit_s" units="s">Longest time in RUN, in the PB_CFG_RANGE_RUN_LIMIT range: the drone lands by itself after it (failsafe RUN_TIME).</field>
       <field type="uint16_t" name="mission_id">Mission this part belongs to (nonzero).</field>
     </message>
     <message id="18" name="PB_CFG_POSITIONING">

@@ -59,15 +59,15 @@
 #define PB_WIRE_AGENT_FLAG_MASK                                                  \
   ((uint8_t)(PB_AGENT_FLAG_IN_TUBE | PB_AGENT_FLAG_SATURATED |                   \
              PB_AGENT_FLAG_MOCAP_FRESH | PB_AGENT_FLAG_BATTERY_LOW | PB_AGENT_FLAG_POSITION_OK))
-/** PB_CFG_TIMING ranges: take-off and landing durations, s. */
-#define PB_WIRE_HL_DURATION_MIN_S 0.5f
-#define PB_WIRE_HL_DURATION_MAX_S 10.0f
-/** PB_CFG_TIMING range: go-to-start speed, m/s. */
-#define PB_WIRE_GOTO_SPEED_MIN 0.1f
-#define PB_WIRE_GOTO_SPEED_MAX 2.0f
-/** PB_CFG_TIMING range: longest time in RUN, s. */
-#define PB_WIRE_RUN_LIMIT_MIN_S 1.0f
-#define PB_WIRE_RUN_LIMIT_MAX_S 3600.0f
+/** PB_CFG_TIMING ranges, from phasebal.xml's PB_CFG_RANGE (whole ms, mm/s, s): take-off
+ *  and landing durations (s), go-to-start speed (m/s), longest time in RUN (s). A quotient
+ *  by 1000 is the float nearest the decimal (0.1 m/s is 0.1f). */
+#define PB_WIRE_HL_DURATION_MIN_S ((float)PB_CFG_RANGE_HL_DURATION_MIN_MS / 1000.0f)
+#define PB_WIRE_HL_DURATION_MAX_S ((float)PB_CFG_RANGE_HL_DURATION_MAX_MS / 1000.0f)
+#define PB_WIRE_GOTO_SPEED_MIN ((float)PB_CFG_RANGE_GOTO_SPEED_MIN_MM_S / 1000.0f)
+#define PB_WIRE_GOTO_SPEED_MAX ((float)PB_CFG_RANGE_GOTO_SPEED_MAX_MM_S / 1000.0f)
+#define PB_WIRE_RUN_LIMIT_MIN_S ((float)PB_CFG_RANGE_RUN_LIMIT_MIN_S)
+#define PB_WIRE_RUN_LIMIT_MAX_S ((float)PB_CFG_RANGE_RUN_LIMIT_MAX_S)
 /** PB_CFG_POSITIONING ranges: std. dev. bound (mm), health timeout (ms), base stations. */
 #define PB_WIRE_POSITION_STD_MAX_MM 10000u
 #define PB_WIRE_HEALTH_TIMEOUT_MAX_MS 60000u

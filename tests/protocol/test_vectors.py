@@ -11,6 +11,7 @@ import c_wire
 import pytest
 from phasebal import protocol
 from phasebal.core import _LawConfig
+from phasebal.protocol import wire
 from phasebal.protocol.generated import phasebal as gen
 
 VECTORS = Path(__file__).resolve().parents[2] / "protocol" / "vectors" / "vectors.json"
@@ -214,6 +215,35 @@ def test_that_the_timing_part_has_valid_and_invalid_vectors():
     refused = {(v["reason"], v["field"]) for v in doc["invalid"] if v["name"].startswith("timing_")}
     for field in ("takeoff_s", "land_s", "goto_speed", "run_limit_s"):
         assert ("RANGE", field) in refused and ("NOT_FINITE", field) in refused
+
+
+@pytest.mark.parametrize("field, bounds", [
+    ("takeoff_s", wire.HL_DURATION_RANGE_S), ("land_s", wire.HL_DURATION_RANGE_S),
+    ("goto_speed", wire.GOTO_SPEED_RANGE), ("run_limit_s", wire.RUN_LIMIT_RANGE_S)])
+def test_that_c_and_python_take_the_timing_ranges_from_the_one_definition(field, bounds):
+    """phasebal.xml's PB_CFG_RANGE: the C decoder accepts both bounds Python accepts, and
+    refuses the float32 just outside each, as Python does."""
+    import numpy as np
+
+    good = dict(takeoff_s=2.0, land_s=2.5, goto_speed=0.5, run_limit_s=60.0, mission_id=1)
+    lo, hi = bounds
+    outside = (float(np.nextafter(np.float32(lo), np.float32(-np.inf))),
+               float(np.nextafter(np.float32(hi), np.float32(np.inf))))
+    for value, accepted in ((lo, True), (hi, True), (outside[0], False), (outside[1], False)):
+        # Built without the sender's checks (as protocol/vectors/build_vectors.py does).
+        cls = wire.MESSAGES["PB_CFG_TIMING"]
+        fields = {**good, field: value}
+        payload = cls.unpacker.pack(*(fields[n] for n in cls.ordered_fieldnames))
+        body = bytes([0xFE, len(payload), 0, 255, 1, cls.id]) + payload
+        frame = body + wire._crc16(body, cls.crc_extra).to_bytes(2, "little")
+        reason, msg = c_wire.decode(frame)
+        assert (reason == 0) is accepted, (field, value, reason)
+        if not accepted:
+            assert c_wire.field_name(msg) == field
+            with pytest.raises(protocol.WireError, match=field):
+                protocol.decode(frame)
+        else:
+            assert protocol.decode(frame)[field] == value
 
 
 def test_that_a_version_one_upload_without_the_timing_part_is_incomplete():

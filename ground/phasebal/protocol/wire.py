@@ -43,12 +43,17 @@ def _f32(x: float) -> float:
 
 #: 2 pi rounded up to float32: the largest curve phase a sender may report (rad).
 TWO_PI_F32: float = _f32(2 * math.pi)
-#: PB_CFG_TIMING ranges as float32 (pb_wire.h PB_WIRE_HL_DURATION_*, PB_WIRE_GOTO_SPEED_*):
-#: take-off and landing durations (s), go-to-start speed (m/s).
-HL_DURATION_RANGE_S: tuple[float, float] = (_f32(0.5), _f32(10.0))
-GOTO_SPEED_RANGE: tuple[float, float] = (_f32(0.1), _f32(2.0))
-#: PB_CFG_TIMING run_limit_s range as float32 (pb_wire.h PB_WIRE_RUN_LIMIT_*), s.
-RUN_LIMIT_RANGE_S: tuple[float, float] = (_f32(1.0), _f32(3600.0))
+def _cfg_range(name: str, unit: str, scale: float) -> tuple[float, float]:
+    """The float32 bounds of phasebal.xml's PB_CFG_RANGE_<name>_MIN/MAX_<unit>, in SI units."""
+    lo, hi = (getattr(gen, f"PB_CFG_RANGE_{name}_{end}_{unit}") for end in ("MIN", "MAX"))
+    return _f32(lo / scale), _f32(hi / scale)
+
+
+#: PB_CFG_TIMING ranges as float32, as pb_wire.h takes them from PB_CFG_RANGE: take-off and
+#: landing durations (s), go-to-start speed (m/s), longest time in RUN (s).
+HL_DURATION_RANGE_S: tuple[float, float] = _cfg_range("HL_DURATION", "MS", 1000.0)
+GOTO_SPEED_RANGE: tuple[float, float] = _cfg_range("GOTO_SPEED", "MM_S", 1000.0)
+RUN_LIMIT_RANGE_S: tuple[float, float] = _cfg_range("RUN_LIMIT", "S", 1.0)
 #: PB_CFG_POSITIONING ranges (pb_wire.h PB_WIRE_POSITION_STD_MAX_MM, _HEALTH_TIMEOUT_MAX_MS,
 #: _MAX_BASE_STATIONS): std. dev. bound (mm), health timeout (ms), base stations.
 POSITION_STD_MAX_MM = 10000

@@ -654,6 +654,24 @@ enums["PB_HEADING_MODE"][1] = EnumEntry("PB_HEADING_MODE_VIRTUAL", """Virtual he
 PB_HEADING_MODE_ENUM_END = 2
 enums["PB_HEADING_MODE"][2] = EnumEntry("PB_HEADING_MODE_ENUM_END", """""")
 
+# PB_CFG_RANGE
+enums["PB_CFG_RANGE"] = Enum()
+enums["PB_CFG_RANGE"].bitmask = False
+PB_CFG_RANGE_RUN_LIMIT_MIN_S = 1
+enums["PB_CFG_RANGE"][1] = EnumEntry("PB_CFG_RANGE_RUN_LIMIT_MIN_S", """PB_CFG_TIMING run_limit_s: shortest limit on the time in RUN, in s.""")
+PB_CFG_RANGE_GOTO_SPEED_MIN_MM_S = 100
+enums["PB_CFG_RANGE"][100] = EnumEntry("PB_CFG_RANGE_GOTO_SPEED_MIN_MM_S", """PB_CFG_TIMING goto_speed: slowest go-to-start, in mm/s.""")
+PB_CFG_RANGE_HL_DURATION_MIN_MS = 500
+enums["PB_CFG_RANGE"][500] = EnumEntry("PB_CFG_RANGE_HL_DURATION_MIN_MS", """PB_CFG_TIMING takeoff_s and land_s: shortest high-level take-off or landing, in ms.""")
+PB_CFG_RANGE_GOTO_SPEED_MAX_MM_S = 2000
+enums["PB_CFG_RANGE"][2000] = EnumEntry("PB_CFG_RANGE_GOTO_SPEED_MAX_MM_S", """PB_CFG_TIMING goto_speed: fastest go-to-start, in mm/s.""")
+PB_CFG_RANGE_RUN_LIMIT_MAX_S = 3600
+enums["PB_CFG_RANGE"][3600] = EnumEntry("PB_CFG_RANGE_RUN_LIMIT_MAX_S", """PB_CFG_TIMING run_limit_s: longest limit on the time in RUN, in s.""")
+PB_CFG_RANGE_HL_DURATION_MAX_MS = 10000
+enums["PB_CFG_RANGE"][10000] = EnumEntry("PB_CFG_RANGE_HL_DURATION_MAX_MS", """PB_CFG_TIMING takeoff_s and land_s: longest high-level take-off or landing, in ms.""")
+PB_CFG_RANGE_ENUM_END = 10001
+enums["PB_CFG_RANGE"][10001] = EnumEntry("PB_CFG_RANGE_ENUM_END", """""")
+
 # message IDs
 MAVLINK_MSG_ID_BAD_DATA = -1
 MAVLINK_MSG_ID_UNKNOWN = -2
@@ -2011,10 +2029,10 @@ class MAVLink(object):
         level commander durations and speed, and the longest time in
         RUN.
 
-        takeoff_s                 : Take-off duration, 0.5..10. [s] (type:float)
-        land_s                    : Landing duration, 0.5..10. [s] (type:float)
-        goto_speed                : Go-to-start speed, 0.1..2.0 (duration = distance / speed, at least 1 s). [m/s] (type:float)
-        run_limit_s               : Longest time in RUN, 1..3600: the drone lands by itself after it (failsafe RUN_TIME). [s] (type:float)
+        takeoff_s                 : Take-off duration, in the PB_CFG_RANGE_HL_DURATION range. [s] (type:float)
+        land_s                    : Landing duration, in the PB_CFG_RANGE_HL_DURATION range. [s] (type:float)
+        goto_speed                : Go-to-start speed, in the PB_CFG_RANGE_GOTO_SPEED range (duration = distance / speed, at least 1 s). [m/s] (type:float)
+        run_limit_s               : Longest time in RUN, in the PB_CFG_RANGE_RUN_LIMIT range: the drone lands by itself after it (failsafe RUN_TIME). [s] (type:float)
         mission_id                : Mission this part belongs to (nonzero). (type:uint16_t)
 
         """
@@ -2026,10 +2044,10 @@ class MAVLink(object):
         level commander durations and speed, and the longest time in
         RUN.
 
-        takeoff_s                 : Take-off duration, 0.5..10. [s] (type:float)
-        land_s                    : Landing duration, 0.5..10. [s] (type:float)
-        goto_speed                : Go-to-start speed, 0.1..2.0 (duration = distance / speed, at least 1 s). [m/s] (type:float)
-        run_limit_s               : Longest time in RUN, 1..3600: the drone lands by itself after it (failsafe RUN_TIME). [s] (type:float)
+        takeoff_s                 : Take-off duration, in the PB_CFG_RANGE_HL_DURATION range. [s] (type:float)
+        land_s                    : Landing duration, in the PB_CFG_RANGE_HL_DURATION range. [s] (type:float)
+        goto_speed                : Go-to-start speed, in the PB_CFG_RANGE_GOTO_SPEED range (duration = distance / speed, at least 1 s). [m/s] (type:float)
+        run_limit_s               : Longest time in RUN, in the PB_CFG_RANGE_RUN_LIMIT range: the drone lands by itself after it (failsafe RUN_TIME). [s] (type:float)
         mission_id                : Mission this part belongs to (nonzero). (type:uint16_t)
 
         """

@@ -7,10 +7,10 @@
 
 
 typedef struct __mavlink_pb_cfg_timing_t {
- float takeoff_s; /*< [s] Take-off duration, 0.5..10.*/
- float land_s; /*< [s] Landing duration, 0.5..10.*/
- float goto_speed; /*< [m/s] Go-to-start speed, 0.1..2.0 (duration = distance / speed, at least 1 s).*/
- float run_limit_s; /*< [s] Longest time in RUN, 1..3600: the drone lands by itself after it (failsafe RUN_TIME).*/
+ float takeoff_s; /*< [s] Take-off duration, in the PB_CFG_RANGE_HL_DURATION range.*/
+ float land_s; /*< [s] Landing duration, in the PB_CFG_RANGE_HL_DURATION range.*/
+ float goto_speed; /*< [m/s] Go-to-start speed, in the PB_CFG_RANGE_GOTO_SPEED range (duration = distance / speed, at least 1 s).*/
+ float run_limit_s; /*< [s] Longest time in RUN, in the PB_CFG_RANGE_RUN_LIMIT range: the drone lands by itself after it (failsafe RUN_TIME).*/
  uint16_t mission_id; /*<  Mission this part belongs to (nonzero).*/
 } mavlink_pb_cfg_timing_t;
 
@@ -55,10 +55,10 @@ typedef struct __mavlink_pb_cfg_timing_t {
  * @param component_id ID of this component (e.g. 200 for IMU)
  * @param msg The MAVLink message to compress the data into
  *
- * @param takeoff_s [s] Take-off duration, 0.5..10.
- * @param land_s [s] Landing duration, 0.5..10.
- * @param goto_speed [m/s] Go-to-start speed, 0.1..2.0 (duration = distance / speed, at least 1 s).
- * @param run_limit_s [s] Longest time in RUN, 1..3600: the drone lands by itself after it (failsafe RUN_TIME).
+ * @param takeoff_s [s] Take-off duration, in the PB_CFG_RANGE_HL_DURATION range.
+ * @param land_s [s] Landing duration, in the PB_CFG_RANGE_HL_DURATION range.
+ * @param goto_speed [m/s] Go-to-start speed, in the PB_CFG_RANGE_GOTO_SPEED range (duration = distance / speed, at least 1 s).
+ * @param run_limit_s [s] Longest time in RUN, in the PB_CFG_RANGE_RUN_LIMIT range: the drone lands by itself after it (failsafe RUN_TIME).
  * @param mission_id  Mission this part belongs to (nonzero).
  * @return length of the message in bytes (excluding serial stream start sign)
  */
@@ -96,10 +96,10 @@ static inline uint16_t mavlink_msg_pb_cfg_timing_pack(uint8_t system_id, uint8_t
  * @param status MAVLink status structure
  * @param msg The MAVLink message to compress the data into
  *
- * @param takeoff_s [s] Take-off duration, 0.5..10.
- * @param land_s [s] Landing duration, 0.5..10.
- * @param goto_speed [m/s] Go-to-start speed, 0.1..2.0 (duration = distance / speed, at least 1 s).
- * @param run_limit_s [s] Longest time in RUN, 1..3600: the drone lands by itself after it (failsafe RUN_TIME).
+ * @param takeoff_s [s] Take-off duration, in the PB_CFG_RANGE_HL_DURATION range.
+ * @param land_s [s] Landing duration, in the PB_CFG_RANGE_HL_DURATION range.
+ * @param goto_speed [m/s] Go-to-start speed, in the PB_CFG_RANGE_GOTO_SPEED range (duration = distance / speed, at least 1 s).
+ * @param run_limit_s [s] Longest time in RUN, in the PB_CFG_RANGE_RUN_LIMIT range: the drone lands by itself after it (failsafe RUN_TIME).
  * @param mission_id  Mission this part belongs to (nonzero).
  * @return length of the message in bytes (excluding serial stream start sign)
  */
@@ -140,10 +140,10 @@ static inline uint16_t mavlink_msg_pb_cfg_timing_pack_status(uint8_t system_id, 
  * @param component_id ID of this component (e.g. 200 for IMU)
  * @param chan The MAVLink channel this message will be sent over
  * @param msg The MAVLink message to compress the data into
- * @param takeoff_s [s] Take-off duration, 0.5..10.
- * @param land_s [s] Landing duration, 0.5..10.
- * @param goto_speed [m/s] Go-to-start speed, 0.1..2.0 (duration = distance / speed, at least 1 s).
- * @param run_limit_s [s] Longest time in RUN, 1..3600: the drone lands by itself after it (failsafe RUN_TIME).
+ * @param takeoff_s [s] Take-off duration, in the PB_CFG_RANGE_HL_DURATION range.
+ * @param land_s [s] Landing duration, in the PB_CFG_RANGE_HL_DURATION range.
+ * @param goto_speed [m/s] Go-to-start speed, in the PB_CFG_RANGE_GOTO_SPEED range (duration = distance / speed, at least 1 s).
+ * @param run_limit_s [s] Longest time in RUN, in the PB_CFG_RANGE_RUN_LIMIT range: the drone lands by itself after it (failsafe RUN_TIME).
  * @param mission_id  Mission this part belongs to (nonzero).
  * @return length of the message in bytes (excluding serial stream start sign)
  */
@@ -220,10 +220,10 @@ static inline uint16_t mavlink_msg_pb_cfg_timing_encode_status(uint8_t system_id
  * @brief Send a pb_cfg_timing message
  * @param chan MAVLink channel to send the message
  *
- * @param takeoff_s [s] Take-off duration, 0.5..10.
- * @param land_s [s] Landing duration, 0.5..10.
- * @param goto_speed [m/s] Go-to-start speed, 0.1..2.0 (duration = distance / speed, at least 1 s).
- * @param run_limit_s [s] Longest time in RUN, 1..3600: the drone lands by itself after it (failsafe RUN_TIME).
+ * @param takeoff_s [s] Take-off duration, in the PB_CFG_RANGE_HL_DURATION range.
+ * @param land_s [s] Landing duration, in the PB_CFG_RANGE_HL_DURATION range.
+ * @param goto_speed [m/s] Go-to-start speed, in the PB_CFG_RANGE_GOTO_SPEED range (duration = distance / speed, at least 1 s).
+ * @param run_limit_s [s] Longest time in RUN, in the PB_CFG_RANGE_RUN_LIMIT range: the drone lands by itself after it (failsafe RUN_TIME).
  * @param mission_id  Mission this part belongs to (nonzero).
  */
 #ifdef MAVLINK_USE_CONVENIENCE_FUNCTIONS
@@ -305,7 +305,7 @@ static inline void mavlink_msg_pb_cfg_timing_send_buf(mavlink_message_t *msgbuf,
 /**
  * @brief Get field takeoff_s from pb_cfg_timing message
  *
- * @return [s] Take-off duration, 0.5..10.
+ * @return [s] Take-off duration, in the PB_CFG_RANGE_HL_DURATION range.
  */
 static inline float mavlink_msg_pb_cfg_timing_get_takeoff_s(const mavlink_message_t* msg)
 {
@@ -315,7 +315,7 @@ static inline float mavlink_msg_pb_cfg_timing_get_takeoff_s(const mavlink_messag
 /**
  * @brief Get field land_s from pb_cfg_timing message
  *
- * @return [s] Landing duration, 0.5..10.
+ * @return [s] Landing duration, in the PB_CFG_RANGE_HL_DURATION range.
  */
 static inline float mavlink_msg_pb_cfg_timing_get_land_s(const mavlink_message_t* msg)
 {
@@ -325,7 +325,7 @@ static inline float mavlink_msg_pb_cfg_timing_get_land_s(const mavlink_message_t
 /**
  * @brief Get field goto_speed from pb_cfg_timing message
  *
- * @return [m/s] Go-to-start speed, 0.1..2.0 (duration = distance / speed, at least 1 s).
+ * @return [m/s] Go-to-start speed, in the PB_CFG_RANGE_GOTO_SPEED range (duration = distance / speed, at least 1 s).
  */
 static inline float mavlink_msg_pb_cfg_timing_get_goto_speed(const mavlink_message_t* msg)
 {
@@ -335,7 +335,7 @@ static inline float mavlink_msg_pb_cfg_timing_get_goto_speed(const mavlink_messa
 /**
  * @brief Get field run_limit_s from pb_cfg_timing message
  *
- * @return [s] Longest time in RUN, 1..3600: the drone lands by itself after it (failsafe RUN_TIME).
+ * @return [s] Longest time in RUN, in the PB_CFG_RANGE_RUN_LIMIT range: the drone lands by itself after it (failsafe RUN_TIME).
  */
 static inline float mavlink_msg_pb_cfg_timing_get_run_limit_s(const mavlink_message_t* msg)
 {

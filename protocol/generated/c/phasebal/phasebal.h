@@ -271,6 +271,21 @@ typedef enum PB_HEADING_MODE
 } PB_HEADING_MODE;
 #endif
 
+/** @brief The ranges a configuration is checked against, in whole units (ms, mm/s, s): the one definition that pb_wire.h, the Python codec and the mission loader take theirs from. */
+#ifndef HAVE_ENUM_PB_CFG_RANGE
+#define HAVE_ENUM_PB_CFG_RANGE
+typedef enum PB_CFG_RANGE
+{
+   PB_CFG_RANGE_RUN_LIMIT_MIN_S=1, /* PB_CFG_TIMING run_limit_s: shortest limit on the time in RUN, in s. | */
+   PB_CFG_RANGE_GOTO_SPEED_MIN_MM_S=100, /* PB_CFG_TIMING goto_speed: slowest go-to-start, in mm/s. | */
+   PB_CFG_RANGE_HL_DURATION_MIN_MS=500, /* PB_CFG_TIMING takeoff_s and land_s: shortest high-level take-off or landing, in ms. | */
+   PB_CFG_RANGE_GOTO_SPEED_MAX_MM_S=2000, /* PB_CFG_TIMING goto_speed: fastest go-to-start, in mm/s. | */
+   PB_CFG_RANGE_RUN_LIMIT_MAX_S=3600, /* PB_CFG_TIMING run_limit_s: longest limit on the time in RUN, in s. | */
+   PB_CFG_RANGE_HL_DURATION_MAX_MS=10000, /* PB_CFG_TIMING takeoff_s and land_s: longest high-level take-off or landing, in ms. | */
+   PB_CFG_RANGE_ENUM_END=10001, /*  | */
+} PB_CFG_RANGE;
+#endif
+
 // MAVLINK VERSION
 
 #ifndef MAVLINK_VERSION
