@@ -105,13 +105,29 @@ def random_storm(rng: random.Random, count: int, keep_flying: bool) -> list[byte
     return storm
 
 
-def send_storm(port: int, storm: list[bytes]) -> None:
-    """Send ``storm`` to 127.0.0.1:``port``, pausing so the socket buffers keep up."""
+#: Datagrams a storm may have in flight before it waits for the drone to count them: far inside
+#: a UDP socket buffer, so none is dropped for a slow (loaded) server.
+STORM_WINDOW = 200
+
+
+def send_storm(port: int, storm: list[bytes], received=None) -> None:
+    """Send ``storm`` to 127.0.0.1:``port`` at the pace the drone takes it.
+
+    ``received()`` is how many datagrams the drone has counted so far (bad and handled):
+    sending waits for it to come within ``STORM_WINDOW`` of what was sent, so the storm is
+    as fast as the server and no datagram is lost to a full socket buffer on a busy machine.
+    Without it, a fixed pause per hundred.
+    """
     sender = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+    start = received() if received is not None else 0
     try:
         for i, datagram in enumerate(storm):
             sender.sendto(datagram, ("127.0.0.1", port))
             if i % 100 == 99:
-                time.sleep(0.002)  # stay inside the socket buffers: count what arrives
+                if received is None:
+                    time.sleep(0.002)
+                else:
+                    wait_until(lambda n=i + 1: received() - start >= n - STORM_WINDOW, 10.0,
+                               0.001)
     finally:
         sender.close()

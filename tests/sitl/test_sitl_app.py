@@ -194,12 +194,14 @@ def test_that_ten_thousand_random_datagrams_leave_an_app_drone_in_flight(swarm10
         assert wait_until(lambda: abs(truth(swarm10, k)["z"] - 0.5) < 0.03, timeout=4.0)
         t_before = swarm10.server.call(swarm10.backends[k].time_ms)
 
-        send_storm(swarm10.server.base_port + k,
-                   random_storm(random.Random(2024), STORM_SIZE, keep_flying=True))
+        def received() -> int:
+            return swarm10.server.call(
+                lambda: sum(services.bad_packets.values()) + sum(services.handled.values()))
 
-        assert wait_until(lambda: swarm10.server.call(
-            lambda: sum(services.bad_packets.values()) + sum(services.handled.values()))
-            >= STORM_SIZE * 0.9)
+        before = received()
+        send_storm(swarm10.server.base_port + k,
+                   random_storm(random.Random(2024), STORM_SIZE, keep_flying=True), received)
+        assert wait_until(lambda: received() - before >= STORM_SIZE * 0.9, 10.0)
         state = truth(swarm10, k)
         assert state["motors_on"] and not state["locked"] and not state["crashed"]
         assert all(math.isfinite(state[a]) for a in ("x", "y", "z")) and state["z"] > 0.1

@@ -23,11 +23,14 @@ def test_that_ten_thousand_random_datagrams_leave_the_drone_in_flight(drones):
         assert wait_until(lambda: abs(backend_state(drones)[0][2] - 0.5) < 0.02)
         t_before = drones.call(backend.time_ms)
 
-        send_storm(port, random_storm(random.Random(2024), STORM_SIZE, keep_flying=True))
+        def received() -> int:
+            return drones.call(
+                lambda: sum(services.bad_packets.values()) + sum(services.handled.values()))
 
-        assert wait_until(lambda: drones.call(
-            lambda: sum(services.bad_packets.values()) + sum(services.handled.values()))
-            >= STORM_SIZE * 0.9)
+        before = received()
+        send_storm(port, random_storm(random.Random(2024), STORM_SIZE, keep_flying=True),
+                   received)
+        assert wait_until(lambda: received() - before >= STORM_SIZE * 0.9, 10.0)
         position, _, flying = backend_state(drones)
         assert flying and not backend.locked
         assert all(math.isfinite(v) for v in position) and position[2] > 0.0
@@ -43,7 +46,12 @@ def test_that_ten_thousand_random_datagrams_leave_the_drone_in_flight(drones):
 
 def test_that_fully_random_datagrams_never_stop_the_server(drones):
     services, backend = drones.drones[0], drones.backends[0]
-    send_storm(drones.base_port, random_storm(random.Random(7), STORM_SIZE, keep_flying=False))
+    def received() -> int:
+        return drones.call(
+            lambda: sum(services.bad_packets.values()) + sum(services.handled.values()))
+
+    send_storm(drones.base_port, random_storm(random.Random(7), STORM_SIZE, keep_flying=False),
+               received)
     t_mid = drones.call(backend.time_ms)
     with connected(drones.uris[0]) as scf:  # still answers a full cflib connect
         assert scf.cf.platform.get_protocol_version() == 12
