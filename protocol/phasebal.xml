@@ -171,6 +171,12 @@
       <entry value="1" name="PB_CFG_RANGE_RUN_LIMIT_MIN_S"><description>PB_CFG_TIMING run_limit_s: shortest limit on the time in RUN, in s.</description></entry>
       <entry value="3600" name="PB_CFG_RANGE_RUN_LIMIT_MAX_S"><description>PB_CFG_TIMING run_limit_s: longest limit on the time in RUN, in s.</description></entry>
     </enum>
+    <enum name="PB_CFG_POSITIONING_RANGE">
+      <description>PB_CFG_POSITIONING's upper bounds (whole mm, ms, base stations), the one definition pb_wire.h, the Python codec and the mission loader take theirs from (a separate enum: MAVLink enum values are unique).</description>
+      <entry value="10000" name="PB_CFG_POSITIONING_RANGE_STD_MAX_MM"><description>std_max_mm: largest estimator std. dev. bound, in mm.</description></entry>
+      <entry value="60000" name="PB_CFG_POSITIONING_RANGE_HEALTH_TIMEOUT_MAX_MS"><description>health_timeout_ms: longest positioning-health timeout, in ms.</description></entry>
+      <entry value="16" name="PB_CFG_POSITIONING_RANGE_BASE_STATIONS_MAX"><description>min_base_stations: most Lighthouse base stations a mission may require (the deck's 16 channels).</description></entry>
+    </enum>
   </enums>
   <messages>
     <message id="0" name="PB_HELLO">

@@ -7,6 +7,7 @@ from pathlib import Path
 
 import pytest
 from phasebal import core
+from phasebal.drone_config import mission_configs
 from phasebal.mission import (
     SCHEMA,
     MissionError,
@@ -15,6 +16,8 @@ from phasebal.mission import (
     parse_mission,
     reference_markdown,
 )
+from phasebal.protocol import wire
+from phasebal.protocol.wire import config_packets
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLES = ROOT / "examples"
@@ -317,3 +320,23 @@ def test_that_every_problem_of_a_file_names_the_file(tmp_path):
     lines = str(info.value).splitlines()
     assert len(lines) == 2 and all(line.startswith(f"{path}: ") for line in lines)
     assert info.value.key == "law.bogus"
+
+
+@pytest.mark.parametrize(("key", "bound"), [
+    ("std_max_m", wire.POSITION_STD_MAX_MM / 1000.0),
+    ("health_timeout_s", wire.HEALTH_TIMEOUT_MAX_MS / 1000.0),
+    ("min_base_stations", wire.MAX_BASE_STATIONS),
+])
+def test_that_the_positioning_bounds_are_the_wires(key, bound):
+    # The loader's upper bound is PB_CFG_POSITIONING_RANGE's: a mission at it is sent (the
+    # codec's own check passes); just past it is refused by the loader naming the key, not
+    # by the codec later.
+    def text(value) -> str:
+        return (CIRCLE + "\n[safety]\narena_min = [-3.0, -3.0, 0.0]\narena_max = [3.0, 3.0, 2.0]\n"
+                f'\n[positioning]\nsystem = "lighthouse"\n{key} = {value}\n')
+
+    mission = parse_mission(text(bound))
+    for cfg in mission_configs(mission, 7):
+        assert config_packets(cfg, wire.Sender())
+    past = bound + 1 if key == "min_base_stations" else bound * 1.001
+    assert f"positioning.{key}" in str(rejection(text(past)))

@@ -401,6 +401,9 @@ AGENTS = Section(
 #: there), as the decimals they round from: take-off and landing durations (s), go-to speed (m/s).
 HL_DURATION_RANGE_S = _decimals(wire.HL_DURATION_RANGE_S)
 GOTO_SPEED_RANGE = _decimals(wire.GOTO_SPEED_RANGE)
+#: PB_CFG_POSITIONING's ranges in the mission's units: whole mm and ms on the wire, at least 1.
+POSITION_STD_RANGE_M = (0.001, wire.POSITION_STD_MAX_MM / 1000.0)
+HEALTH_TIMEOUT_RANGE_S = (0.001, wire.HEALTH_TIMEOUT_MAX_MS / 1000.0)
 
 FLIGHT = Section(
     "flight",
@@ -486,17 +489,17 @@ POSITIONING = Section(
             "Lighthouse deck and base stations; \"loco\": Loco deck and UWB anchors (TDoA for a "
             "swarm). With lighthouse or loco nothing streams poses: `phasebal fly` needs no "
             "--mocap", default="mocap"),
-        Key("std_max_m", POSITIVE, "m",
+        Key("std_max_m", _between(*POSITION_STD_RANGE_M), "m",
             "estimator position std. dev. (the largest of kalman.varX/Y/Z, square-rooted) at "
             "which a drone in RUN holds its hover; at twice it lands; take-off and the preflight "
             "need at most half of it", default=0.1, only_when=("system", ONBOARD_SYSTEMS),
             example="0.1"),
-        Key("health_timeout_s", POSITIVE, "s",
+        Key("health_timeout_s", _between(*HEALTH_TIMEOUT_RANGE_S), "s",
             "how long the system's own health (Lighthouse: status and active base stations; "
             "Loco TWR: anchors ranging) may stay bad before a drone in RUN holds its hover; at "
             "twice it lands", default=0.5, only_when=("system", ONBOARD_SYSTEMS),
             example="0.5"),
-        Key("min_base_stations", _integer_between(1, 16), "",
+        Key("min_base_stations", _integer_between(1, wire.MAX_BASE_STATIONS), "",
             "base stations that must be active (lighthouse.bsActive) for take-off and in flight",
             default=2, only_when=("system", "lighthouse"), example="2"),
     ),

@@ -68,10 +68,11 @@
 #define PB_WIRE_GOTO_SPEED_MAX ((float)PB_CFG_RANGE_GOTO_SPEED_MAX_MM_S / 1000.0f)
 #define PB_WIRE_RUN_LIMIT_MIN_S ((float)PB_CFG_RANGE_RUN_LIMIT_MIN_S)
 #define PB_WIRE_RUN_LIMIT_MAX_S ((float)PB_CFG_RANGE_RUN_LIMIT_MAX_S)
-/** PB_CFG_POSITIONING ranges: std. dev. bound (mm), health timeout (ms), base stations. */
-#define PB_WIRE_POSITION_STD_MAX_MM 10000u
-#define PB_WIRE_HEALTH_TIMEOUT_MAX_MS 60000u
-#define PB_WIRE_MAX_BASE_STATIONS 16u
+/** PB_CFG_POSITIONING ranges, from phasebal.xml's PB_CFG_POSITIONING_RANGE: std. dev. bound (mm),
+ *  health timeout (ms), base stations. */
+#define PB_WIRE_POSITION_STD_MAX_MM ((uint32_t)PB_CFG_POSITIONING_RANGE_STD_MAX_MM)
+#define PB_WIRE_HEALTH_TIMEOUT_MAX_MS ((uint32_t)PB_CFG_POSITIONING_RANGE_HEALTH_TIMEOUT_MAX_MS)
+#define PB_WIRE_MAX_BASE_STATIONS ((uint32_t)PB_CFG_POSITIONING_RANGE_BASE_STATIONS_MAX)
 /** PB_STATUS position byte: the verdict in bits 0-1 (at most 2), the why bits above. */
 #define PB_WIRE_POSITION_VERDICT_MASK 0x03u
 #define PB_WIRE_POSITION_VERDICT_MAX 2u

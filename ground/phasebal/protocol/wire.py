@@ -54,11 +54,11 @@ def _cfg_range(name: str, unit: str, scale: float) -> tuple[float, float]:
 HL_DURATION_RANGE_S: tuple[float, float] = _cfg_range("HL_DURATION", "MS", 1000.0)
 GOTO_SPEED_RANGE: tuple[float, float] = _cfg_range("GOTO_SPEED", "MM_S", 1000.0)
 RUN_LIMIT_RANGE_S: tuple[float, float] = _cfg_range("RUN_LIMIT", "S", 1.0)
-#: PB_CFG_POSITIONING ranges (pb_wire.h PB_WIRE_POSITION_STD_MAX_MM, _HEALTH_TIMEOUT_MAX_MS,
-#: _MAX_BASE_STATIONS): std. dev. bound (mm), health timeout (ms), base stations.
-POSITION_STD_MAX_MM = 10000
-HEALTH_TIMEOUT_MAX_MS = 60000
-MAX_BASE_STATIONS = 16
+#: PB_CFG_POSITIONING ranges, from PB_CFG_POSITIONING_RANGE as pb_wire.h takes them: std. dev.
+#: bound (mm), health timeout (ms), base stations a mission may require.
+POSITION_STD_MAX_MM: int = gen.PB_CFG_POSITIONING_RANGE_STD_MAX_MM
+HEALTH_TIMEOUT_MAX_MS: int = gen.PB_CFG_POSITIONING_RANGE_HEALTH_TIMEOUT_MAX_MS
+MAX_BASE_STATIONS: int = gen.PB_CFG_POSITIONING_RANGE_BASE_STATIONS_MAX
 #: PB_STATUS position byte: verdict in bits 0-1 (at most 2), why bits from bit 2.
 POSITION_VERDICT_MASK = 0x03
 POSITION_VERDICT_MAX = 2

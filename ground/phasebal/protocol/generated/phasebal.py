@@ -672,6 +672,18 @@ enums["PB_CFG_RANGE"][10000] = EnumEntry("PB_CFG_RANGE_HL_DURATION_MAX_MS", """P
 PB_CFG_RANGE_ENUM_END = 10001
 enums["PB_CFG_RANGE"][10001] = EnumEntry("PB_CFG_RANGE_ENUM_END", """""")
 
+# PB_CFG_POSITIONING_RANGE
+enums["PB_CFG_POSITIONING_RANGE"] = Enum()
+enums["PB_CFG_POSITIONING_RANGE"].bitmask = False
+PB_CFG_POSITIONING_RANGE_BASE_STATIONS_MAX = 16
+enums["PB_CFG_POSITIONING_RANGE"][16] = EnumEntry("PB_CFG_POSITIONING_RANGE_BASE_STATIONS_MAX", """min_base_stations: most Lighthouse base stations a mission may require (the deck's 16 channels).""")
+PB_CFG_POSITIONING_RANGE_STD_MAX_MM = 10000
+enums["PB_CFG_POSITIONING_RANGE"][10000] = EnumEntry("PB_CFG_POSITIONING_RANGE_STD_MAX_MM", """std_max_mm: largest estimator std. dev. bound, in mm.""")
+PB_CFG_POSITIONING_RANGE_HEALTH_TIMEOUT_MAX_MS = 60000
+enums["PB_CFG_POSITIONING_RANGE"][60000] = EnumEntry("PB_CFG_POSITIONING_RANGE_HEALTH_TIMEOUT_MAX_MS", """health_timeout_ms: longest positioning-health timeout, in ms.""")
+PB_CFG_POSITIONING_RANGE_ENUM_END = 60001
+enums["PB_CFG_POSITIONING_RANGE"][60001] = EnumEntry("PB_CFG_POSITIONING_RANGE_ENUM_END", """""")
+
 # message IDs
 MAVLINK_MSG_ID_BAD_DATA = -1
 MAVLINK_MSG_ID_UNKNOWN = -2

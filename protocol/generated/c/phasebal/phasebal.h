@@ -286,6 +286,18 @@ typedef enum PB_CFG_RANGE
 } PB_CFG_RANGE;
 #endif
 
+/** @brief PB_CFG_POSITIONING's upper bounds (whole mm, ms, base stations), the one definition pb_wire.h, the Python codec and the mission loader take theirs from (a separate enum: MAVLink enum values are unique). */
+#ifndef HAVE_ENUM_PB_CFG_POSITIONING_RANGE
+#define HAVE_ENUM_PB_CFG_POSITIONING_RANGE
+typedef enum PB_CFG_POSITIONING_RANGE
+{
+   PB_CFG_POSITIONING_RANGE_BASE_STATIONS_MAX=16, /* min_base_stations: most Lighthouse base stations a mission may require (the deck's 16 channels). | */
+   PB_CFG_POSITIONING_RANGE_STD_MAX_MM=10000, /* std_max_mm: largest estimator std. dev. bound, in mm. | */
+   PB_CFG_POSITIONING_RANGE_HEALTH_TIMEOUT_MAX_MS=60000, /* health_timeout_ms: longest positioning-health timeout, in ms. | */
+   PB_CFG_POSITIONING_RANGE_ENUM_END=60001, /*  | */
+} PB_CFG_POSITIONING_RANGE;
+#endif
+
 // MAVLINK VERSION
 
 #ifndef MAVLINK_VERSION
