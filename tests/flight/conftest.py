@@ -5,9 +5,12 @@ from __future__ import annotations
 import contextlib
 import itertools
 import os
+import subprocess
+import sys
 import threading
 from pathlib import Path
 
+import phasebal
 import pytest
 from phasebal.mission import parse_mission
 from phasebal.sitl import server
@@ -17,6 +20,10 @@ EXAMPLES = ROOT / "examples"
 ARENA = "[safety]\narena_min = [-3.5, -3.5, -0.5]\narena_max = [3.5, 3.5, 2.0]\n"
 #: Maneuver length of the flight tests (s): SITL runs at wall-clock rate.
 MANEUVER_S = 25
+#: rad: gap error and order parameter after the maneuver of a flight of virtual drones (the bare
+#: law reaches 1e-3 by 20 s; a flight adds pose noise, the velocity loop and the time alignment
+#: of four-rate telemetry).
+GAP_TOLERANCE = 0.03
 _ports = itertools.count(21000 + 40 * (os.getpid() % 200), 10)
 
 
@@ -138,3 +145,38 @@ class CuttableFactory:
         cf.send_packet = cut_send
         cf.link_established.add_callback(patch_receive)
         return scf
+
+
+@contextlib.contextmanager
+def fly_process(mission: Path, qtm_address: str, out: Path, tmp_path: Path):
+    """``phasebal fly MISSION --mocap qtm:ADDRESS`` as a user runs it, in its own process.
+
+    Yields ``(proc, lines)`` once the flight is in its run phase (``lines`` keeps growing with
+    the output); a process still running at the end is killed.
+    """
+    src = str(Path(phasebal.__file__).resolve().parents[1])
+    env = dict(os.environ, PYTHONUNBUFFERED="1", XDG_CACHE_HOME=str(tmp_path / "cache"))
+    env["PYTHONPATH"] = os.pathsep.join([src, env.get("PYTHONPATH", "")]).rstrip(os.pathsep)
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "phasebal", "fly", str(mission), "--mocap", f"qtm:{qtm_address}",
+         "--out", str(out), "--no-live"],
+        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
+    lines: list[str] = []
+    running = threading.Event()
+
+    def read() -> None:
+        assert proc.stdout is not None
+        for line in proc.stdout:
+            lines.append(line)
+            if "phase run" in line:
+                running.set()
+
+    reader = threading.Thread(target=read, daemon=True)
+    reader.start()
+    try:
+        assert running.wait(60), "".join(lines)
+        yield proc, lines
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+        reader.join(5)

@@ -10,6 +10,7 @@ import json
 import threading
 
 from conftest import (
+    GAP_TOLERANCE,
     CuttableFactory,
     landed,
     mission_text,
@@ -24,9 +25,6 @@ from phasebal.flight.preflight import DroneSpec
 from phasebal.mission import parse_mission
 from phasebal.swarm import BaseStation, PositioningSettings
 from typer.testing import CliRunner
-
-#: rad: the gap error after the maneuver (test_fly_sitl.py's bound for MoCap flights).
-GAP_TOLERANCE = 0.03
 
 
 def positioning_text(system: str, maneuver_s: float = 22, safety: str = "") -> str:

@@ -7,16 +7,12 @@ SITL time runs at wall-clock rate, so each flight is take-off (2 s), go-to-start
 from __future__ import annotations
 
 import json
-import os
 import signal
-import subprocess
-import sys
-import threading
 import time
-from pathlib import Path
 
-import phasebal
 from conftest import (
+    GAP_TOLERANCE,
+    fly_process,
     free_base_port,
     landed,
     mission_text,
@@ -30,10 +26,6 @@ from phasebal.flight.preflight import DroneSpec
 from phasebal.mission import parse_mission
 from phasebal.protocol import PROTOCOL_VERSION
 from typer.testing import CliRunner
-
-#: rad: gap error after 25 s of maneuver (the bare law reaches 1e-3 by 20 s; the flight
-#: adds MoCap noise, the velocity loop and the time alignment of four-rate telemetry).
-GAP_TOLERANCE = 0.03
 
 
 def _check_balanced_and_bounded(summary: dict) -> None:
@@ -101,47 +93,17 @@ def test_that_fly_flies_the_paper_ellipse_in_virtual_heading_mode_until_balanced
     assert timings["run_end"] - timings["run"] < 39
 
 
-def _env() -> dict[str, str]:
-    src = str(Path(phasebal.__file__).resolve().parents[1])
-    env = dict(os.environ, PYTHONUNBUFFERED="1")
-    env["PYTHONPATH"] = os.pathsep.join([src, env.get("PYTHONPATH", "")]).rstrip(os.pathsep)
-    return env
-
-
 def test_that_ctrl_c_mid_maneuver_lands_every_drone(tmp_path):
     with virtual_swarm(mission_text("circle_paper"), qtm=True) as (swarm, qtm):
         text = mission_text("circle_paper", maneuver_s=60, uris=swarm.uris)
         mission = write_mission(tmp_path, text)
-        env = _env()
-        env["XDG_CACHE_HOME"] = str(tmp_path / "cache")
-        proc = subprocess.Popen(
-            [sys.executable, "-m", "phasebal", "fly", str(mission), "--mocap",
-             f"qtm:{qtm.address}", "--out", str(tmp_path / "run"), "--no-live"],
-            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
-        lines: list[str] = []
-        running = threading.Event()
-
-        def read() -> None:
-            assert proc.stdout is not None
-            for line in proc.stdout:
-                lines.append(line)
-                if "phase run" in line:
-                    running.set()
-
-        reader = threading.Thread(target=read, daemon=True)
-        reader.start()
-        try:
-            assert running.wait(60), "".join(lines)
+        with fly_process(mission, qtm.address, tmp_path / "run", tmp_path) as (proc, lines):
             time.sleep(3.0)
             airborne = [t["z"] for t in swarm.server.call(
                 lambda: [d.truth() for d in swarm.world.drones])]
             assert min(airborne) > 0.4, airborne
             proc.send_signal(signal.SIGINT)
             assert proc.wait(40) == 130, "".join(lines)
-        finally:
-            if proc.poll() is None:
-                proc.kill()
-        reader.join(5)
         assert landed(swarm), "".join(lines)
     output = "".join(lines)
     assert "Ctrl-C: landing everyone" in output and "Traceback" not in output

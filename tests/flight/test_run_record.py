@@ -5,17 +5,13 @@ from __future__ import annotations
 
 import csv
 import json
-import os
 import signal
-import subprocess
-import sys
 import threading
 import time
 from pathlib import Path
 
-import phasebal
 import pytest
-from conftest import landed, mission_text, virtual_swarm, write_mission
+from conftest import fly_process, landed, mission_text, virtual_swarm, write_mission
 from phasebal.cli import app
 from phasebal.flight.link import default_factory
 from phasebal.flight.preflight import DroneSpec
@@ -29,13 +25,6 @@ from typer.testing import CliRunner
 QUICK = "takeoff_s = 1.0\ngoto_speed = 1.0\nland_s = 1.5\n"
 
 
-def _env() -> dict[str, str]:
-    src = str(Path(phasebal.__file__).resolve().parents[1])
-    env = dict(os.environ, PYTHONUNBUFFERED="1")
-    env["PYTHONPATH"] = os.pathsep.join([src, env.get("PYTHONPATH", "")]).rstrip(os.pathsep)
-    return env
-
-
 def _rows(path: Path) -> list[dict[str, str]]:
     with path.open(encoding="utf-8", newline="") as f:
         return list(csv.DictReader(f))
@@ -46,35 +35,12 @@ def test_that_a_killed_ground_leaves_a_record_that_report_reads(tmp_path):
         text = mission_text("circle_paper", maneuver_s=60, uris=swarm.uris, flight=QUICK,
                             safety="heartbeat_timeout_s = 1.0\n")
         mission = write_mission(tmp_path, text)
-        env = _env()
-        env["XDG_CACHE_HOME"] = str(tmp_path / "cache")
         out = tmp_path / "run"
-        proc = subprocess.Popen(
-            [sys.executable, "-m", "phasebal", "fly", str(mission), "--mocap",
-             f"qtm:{qtm.address}", "--out", str(out), "--no-live"],
-            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
-        lines: list[str] = []
-        running = threading.Event()
-
-        def read() -> None:
-            assert proc.stdout is not None
-            for line in proc.stdout:
-                lines.append(line)
-                if "phase run" in line:
-                    running.set()
-
-        reader = threading.Thread(target=read, daemon=True)
-        reader.start()
-        try:
-            assert running.wait(60), "".join(lines)
+        with fly_process(mission, qtm.address, out, tmp_path) as (proc, lines):
             time.sleep(3.0)
             proc.send_signal(signal.SIGKILL)  # no finally, no shutdown: what is on disk stays
             killed_at = time.monotonic()
             proc.wait(10)
-        finally:
-            if proc.poll() is None:
-                proc.kill()
-        reader.join(5)
         # Nobody lands them: each drone's heartbeat failsafe does (1 s, then 1.5 s down).
         deadline = killed_at + 7.0
         while not landed(swarm) and time.monotonic() < deadline:
