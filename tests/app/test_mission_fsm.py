@@ -77,8 +77,8 @@ ACT_NONE, ACT_TAKEOFF, ACT_GOTO, ACT_LAND = 0, 1, 2, 3
 STREAM_NONE, STREAM_LAW, STREAM_HOVER = 0, 1, 2
 
 
-@pytest.fixture(scope="module")
-def lib():
+def fsm_library():
+    """The app library with the state machine's and the position rule's types declared."""
     lib = ctypes.CDLL(str(library_path()))
     lib.pbFsmCommand.restype = ctypes.c_int32
     lib.pbFsmConfigure.argtypes = [ctypes.POINTER(Fsm), ctypes.POINTER(Limits), ctypes.c_uint32]
@@ -87,6 +87,11 @@ def lib():
     lib.pbPosConfigure.restype = ctypes.c_int32
     lib.pbPosTakeoffOk.restype = ctypes.c_bool
     return lib
+
+
+@pytest.fixture(scope="module")
+def lib():
+    return fsm_library()
 
 
 def limits(**kw) -> Limits:

@@ -12,7 +12,6 @@ import ctypes
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from phasebal.swarm.app_instance import library_path
 from test_mission_fsm import (
     ABORT,
     CMD_TAKEOFF,
@@ -21,9 +20,8 @@ from test_mission_fsm import (
     RUN,
     STREAM_HOVER,
     STREAM_LAW,
-    Fsm,
-    Limits,
     Machine,
+    fsm_library,
     limits,
 )
 
@@ -32,14 +30,7 @@ OK, HOLD_V, LOST = 0, 1, 2
 
 @pytest.fixture(scope="module")
 def lib():
-    lib = ctypes.CDLL(str(library_path()))
-    lib.pbFsmCommand.restype = ctypes.c_int32
-    lib.pbFsmConfigure.argtypes = [ctypes.POINTER(Fsm), ctypes.POINTER(Limits), ctypes.c_uint32]
-    lib.pbFsmCheckLimits.restype = ctypes.c_int32
-    lib.pbPosStep.restype = ctypes.c_int32
-    lib.pbPosConfigure.restype = ctypes.c_int32
-    lib.pbPosTakeoffOk.restype = ctypes.c_bool
-    return lib
+    return fsm_library()
 ERR_HEARTBEAT, ERR_RUN_TIME, ERR_POSITION, ERR_ALONE, NOTE_GROUND_LOST = 81, 91, 94, 95, 96
 OPTIONAL = 1
 ONBOARD = dict(positionError=ERR_POSITION)
