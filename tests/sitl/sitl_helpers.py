@@ -110,6 +110,13 @@ def random_storm(rng: random.Random, count: int, keep_flying: bool) -> list[byte
 STORM_WINDOW = 200
 
 
+def datagrams_counted(server, services):
+    """``received()`` for :func:`send_storm`: the datagrams drone ``services`` has counted so
+    far (bad and handled), read in the server's thread."""
+    return lambda: server.call(
+        lambda: sum(services.bad_packets.values()) + sum(services.handled.values()))
+
+
 def send_storm(port: int, storm: list[bytes], received=None) -> None:
     """Send ``storm`` to 127.0.0.1:``port`` at the pace the drone takes it.
 

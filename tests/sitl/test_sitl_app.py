@@ -22,6 +22,7 @@ from sitl_helpers import (
     CONNECT_TIMEOUT_S,
     STORM_SIZE,
     connected,
+    datagrams_counted,
     free_base_port,
     random_storm,
     send_storm,
@@ -194,10 +195,7 @@ def test_that_ten_thousand_random_datagrams_leave_an_app_drone_in_flight(swarm10
         assert wait_until(lambda: abs(truth(swarm10, k)["z"] - 0.5) < 0.03, timeout=4.0)
         t_before = swarm10.server.call(swarm10.backends[k].time_ms)
 
-        def received() -> int:
-            return swarm10.server.call(
-                lambda: sum(services.bad_packets.values()) + sum(services.handled.values()))
-
+        received = datagrams_counted(swarm10.server, services)
         before = received()
         send_storm(swarm10.server.base_port + k,
                    random_storm(random.Random(2024), STORM_SIZE, keep_flying=True), received)

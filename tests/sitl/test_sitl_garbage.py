@@ -9,6 +9,7 @@ from sitl_helpers import (
     STORM_SIZE,
     backend_state,
     connected,
+    datagrams_counted,
     random_storm,
     send_storm,
     wait_until,
@@ -23,10 +24,7 @@ def test_that_ten_thousand_random_datagrams_leave_the_drone_in_flight(drones):
         assert wait_until(lambda: abs(backend_state(drones)[0][2] - 0.5) < 0.02)
         t_before = drones.call(backend.time_ms)
 
-        def received() -> int:
-            return drones.call(
-                lambda: sum(services.bad_packets.values()) + sum(services.handled.values()))
-
+        received = datagrams_counted(drones, services)
         before = received()
         send_storm(port, random_storm(random.Random(2024), STORM_SIZE, keep_flying=True),
                    received)
@@ -46,10 +44,7 @@ def test_that_ten_thousand_random_datagrams_leave_the_drone_in_flight(drones):
 
 def test_that_fully_random_datagrams_never_stop_the_server(drones):
     services, backend = drones.drones[0], drones.backends[0]
-    def received() -> int:
-        return drones.call(
-            lambda: sum(services.bad_packets.values()) + sum(services.handled.values()))
-
+    received = datagrams_counted(drones, services)
     send_storm(drones.base_port, random_storm(random.Random(7), STORM_SIZE, keep_flying=False),
                received)
     t_mid = drones.call(backend.time_ms)
