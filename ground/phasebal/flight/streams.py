@@ -20,7 +20,8 @@ PB_CMD_HEARTBEAT to every drone it has not been told to :meth:`~Heartbeat.drop`.
 
 from __future__ import annotations
 
-import math
+import csv
+import io
 import os
 import queue
 import threading
@@ -32,6 +33,7 @@ from pathlib import Path
 from ..mocap import MocapError, MocapSource, MocapTimeoutError
 from ..mocap.frame import Frame
 from ..mocap.replay import COLUMNS as MOCAP_COLUMNS
+from ..mocap.replay import frame_rows
 from .link import DroneLink
 
 #: How often the file writers push what they hold to disk (s): at least once a second.
@@ -116,13 +118,9 @@ class MocapWriter(Supervised):
             self.dropped += 1
 
     def _rows(self, frame: Frame) -> str:
-        t = repr(float(frame.timestamp))
-        lines = []
-        for name, pose in frame.poses.items():
-            values = (pose.x, pose.y, pose.z, pose.qx, pose.qy, pose.qz, pose.qw) \
-                if pose is not None else (math.nan,) * 7
-            lines.append(",".join((t, name, *(repr(float(v)) for v in values))) + "\n")
-        return "".join(lines)
+        text = io.StringIO()
+        csv.writer(text, lineterminator="\n").writerows(frame_rows(frame))
+        return text.getvalue()
 
     def _drain(self) -> None:
         batch = []

@@ -32,6 +32,17 @@ def mocap_file(path: str | Path) -> Path:
     return path
 
 
+def frame_rows(frame: Frame) -> list[tuple[str, ...]]:
+    """The CSV rows of one frame, one per body (an untracked body: a row of ``nan``)."""
+    t = repr(float(frame.timestamp))
+    rows = []
+    for name, pose in frame.poses.items():
+        values = (pose.x, pose.y, pose.z, pose.qx, pose.qy, pose.qz, pose.qw) \
+            if pose is not None else (math.nan,) * 7
+        rows.append((t, name, *(repr(float(v)) for v in values)))
+    return rows
+
+
 class MocapRecorder:
     """Appends frames to a MoCap CSV; use as a context manager or call :meth:`close`."""
 
@@ -47,11 +58,7 @@ class MocapRecorder:
         """Write every body of ``frame`` (untracked ones as nan rows)."""
         if self._file is None:
             raise MocapError(f"the recorder for {self.path} is closed")
-        t = repr(float(frame.timestamp))
-        for name, pose in frame.poses.items():
-            values = (pose.x, pose.y, pose.z, pose.qx, pose.qy, pose.qz, pose.qw) \
-                if pose is not None else (math.nan,) * 7
-            self._writer.writerow((t, name, *(repr(float(v)) for v in values)))
+        self._writer.writerows(frame_rows(frame))
         self.frames_written += 1
 
     def flush(self) -> None:
